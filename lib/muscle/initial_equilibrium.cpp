@@ -1,0 +1,55 @@
+#include "muscle/initial_equilibrium.h"
+
+#include <boost/math/tools/roots.hpp>
+#include <boost/math/tools/toms748_solve.hpp>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+
+#include "common/input_error.h"
+#include "muscle/activation_dynamics.h"
+#include "muscle/isometric_force_length.h"
+#include "muscle/parallel_elastic_element.h"
+#include "muscle/serial_elastic_element.h"
+
+namespace ehtm {
+
+double isometricBalanceResidual(const MuscleModel& muscle, double l_CE, double l_MTU,
+                                double q) {
+  const MuscleParameters& p = muscle.params();
+  return serialElasticForce(muscle, l_MTU - l_CE) -
+         p.F_max * q * isometricForceLength(p, l_CE) - parallelElasticForce(muscle, l_CE);
+}
+
+FibreEquilibrium solveFibreEquilibrium(const MuscleModel& muscle, double l_MTU,
+                                       double activation_state) {
+  const MuscleParameters& p = muscle.params();
+  const auto q_at = [&](double l_CE) {
+    return activity(p.activation, activation_state, l_CE / p.l_CEopt);
+  };
+  const auto residual = [&](double l_CE) {
+    return isometricBalanceResidual(muscle, l_CE, l_MTU, q_at(l_CE));
+  };
+  const double lo = 0.0;
+  const double hi = l_MTU;
+  const double r_lo = residual(lo);
+  const double r_hi = residual(hi);
+  if (!(l_MTU > 0.0) || !(r_lo > 0.0) || !(r_hi < 0.0)) {
+    throw std::runtime_error(
+        "no fibre force equilibrium for l_MTU = " + formatNumber(l_MTU) +
+        " m: the residual F_SEE - F_CE - F_PEE does not change sign on [0, l_MTU] (" +
+        formatNumber(r_lo) + " N to " + formatNumber(r_hi) +
+        " N); the MTU is slack (l_SEE0 = " + formatNumber(p.l_SEE0) + " m)");
+  }
+  std::uintmax_t max_iter = 200;
+  const boost::math::tools::eps_tolerance<double> tol(std::numeric_limits<double>::digits - 2);
+  const auto bracket =
+      boost::math::tools::toms748_solve(residual, lo, hi, r_lo, r_hi, tol, max_iter);
+  // Of the final bracket, report the end with the smaller residual.
+  const double r_a = residual(bracket.first);
+  const double r_b = residual(bracket.second);
+  const double l_CE = std::fabs(r_a) <= std::fabs(r_b) ? bracket.first : bracket.second;
+  return {l_CE, q_at(l_CE), residual(l_CE)};
+}
+
+}  // namespace ehtm

@@ -1,0 +1,31 @@
+#pragma once
+// Initial force equilibrium (paper section 2.2, umat41's start-up): with
+// v_CE = 0 and v_MTU = 0 the SDE carries nothing, and l_CE is the root in
+// (0, l_MTU) of
+//   F_SEE(l_MTU - l_CE) - F_max q F_isom(l_CE) - F_PEE(l_CE) = 0,
+// found by a bracketing solver (TOMS 748, Boost.Math) on [0, l_MTU], as umat41
+// uses Brent's ZEROIN on the same interval. The residual falls monotonically
+// on the ascending limb; on the descending limb several roots can exist and
+// the solver returns one of them.
+
+#include "muscle/muscle_model.h"
+
+namespace ehtm {
+
+struct FibreEquilibrium {
+  double l_CE;      ///< fibre length [m]
+  double q;         ///< activity at that length [-]
+  double residual;  ///< F_SEE - F_CE - F_PEE at the root [N]
+};
+
+/// The balance residual F_SEE(l_MTU - l_CE) - F_max q F_isom(l_CE) - F_PEE(l_CE) [N].
+double isometricBalanceResidual(const MuscleModel& muscle, double l_CE, double l_MTU,
+                                double q);
+
+/// Solves for l_CE at a given activation state (q0 / gamma; ignored for the
+/// constant model). Throws std::runtime_error when the MTU is so short that
+/// no root exists (the tendon is slack at every fibre length).
+FibreEquilibrium solveFibreEquilibrium(const MuscleModel& muscle, double l_MTU,
+                                       double activation_state);
+
+}  // namespace ehtm

@@ -1,0 +1,72 @@
+#include "muscle/initial_equilibrium.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "muscle/activation_dynamics.h"
+#include "muscle/contraction_dynamics.h"
+#include "muscle/reference_muscles.h"
+
+namespace ehtm {
+namespace {
+
+class InitialEquilibriumTest : public ::testing::TestWithParam<ActivationModel> {};
+
+TEST_P(InitialEquilibriumTest, ResidualTinyAndFibreInsideTheMtu) {
+  MuscleParameters p = testing::vivaBicepsLongHead();
+  p.activation.model = GetParam();
+  p.activation.q = 0.8;
+  const MuscleModel m(p);
+  const double l_opt_mtu = p.l_CEopt + p.l_SEE0;
+  for (double stretch : {0.75, 0.9, 1.0, 1.1, 1.3}) {
+    const double l_MTU = stretch * l_opt_mtu;
+    for (double stim : {0.0, 0.2, 1.0}) {
+      const double state = steadyActivationState(p.activation, stim);
+      const FibreEquilibrium eq = solveFibreEquilibrium(m, l_MTU, state);
+      EXPECT_GT(eq.l_CE, 0.0);
+      EXPECT_LT(eq.l_CE, l_MTU);
+      EXPECT_LT(std::fabs(eq.residual), 1e-9 * p.F_max)
+          << "stretch " << stretch << " stim " << stim;
+      EXPECT_DOUBLE_EQ(eq.q, activity(p.activation, state, eq.l_CE / p.l_CEopt));
+      // Independent check: the balance residual recomputed from the element forces.
+      EXPECT_LT(std::fabs(isometricBalanceResidual(m, eq.l_CE, l_MTU, eq.q)), 1e-9 * p.F_max);
+      // The contraction dynamics agree that nothing moves there.
+      const ContractionResult r = contractionDynamics(m, {eq.l_CE, l_MTU, 0.0, eq.q});
+      EXPECT_NEAR(r.v_CE, 0.0, 1e-9 * p.l_CEopt);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllActivationModels, InitialEquilibriumTest,
+                         ::testing::Values(ActivationModel::kZajac, ActivationModel::kHatze,
+                                           ActivationModel::kHatzeSimplified,
+                                           ActivationModel::kConstant),
+                         [](const ::testing::TestParamInfo<ActivationModel>& info) {
+                           return std::string(activationModelName(info.param));
+                         });
+
+TEST(InitialEquilibrium, FullyActiveFibreAtOptimumCarriesFmaxThroughTheTendon) {
+  MuscleParameters p = testing::vivaBicepsLongHead();
+  p.activation.model = ActivationModel::kConstant;
+  p.activation.q = 1.0;
+  const MuscleModel m(p);
+  // Put the fibre at l_CEopt: the tendon must then carry F_max + F_PEE(l_CEopt).
+  // (L_PEE0 = 0.95, so the PEE is stretched there.) On the linear part of the
+  // SEE that fixes l_SEE in closed form.
+  const double F_total = p.F_max + m.derived().K_PEE *
+                                       std::pow(p.l_CEopt - m.derived().l_PEE0, p.nu_PEE);
+  const double l_SEE = m.derived().l_SEEnll + (F_total - p.dF_SEE0) / m.derived().K_SEEl;
+  const FibreEquilibrium eq = solveFibreEquilibrium(m, p.l_CEopt + l_SEE, 0.0);
+  EXPECT_NEAR(eq.l_CE, p.l_CEopt, 1e-12);
+}
+
+TEST(InitialEquilibrium, SlackMtuHasNoEquilibrium) {
+  const MuscleModel m(testing::vivaBicepsLongHead());
+  EXPECT_THROW(solveFibreEquilibrium(m, 0.9 * m.params().l_SEE0, 0.0), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace ehtm
