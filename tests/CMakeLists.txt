@@ -1,15 +1,29 @@
 find_package(GTest REQUIRED CONFIG)
 include(GoogleTest)
 
-add_executable(muscle_tests
-  muscle/activation_dynamics_test.cpp
-  muscle/contraction_dynamics_test.cpp
-  muscle/force_elements_test.cpp
-  muscle/initial_equilibrium_test.cpp
-  muscle/muscle_file_test.cpp
-)
-target_link_libraries(muscle_tests PRIVATE ehtm_muscle GTest::gtest_main ehtm_warnings)
-target_include_directories(muscle_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(muscle_tests PRIVATE
-  EHTM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(muscle_tests)
+# One test binary per library, mirroring lib/.
+function(ehtm_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main ehtm_warnings)
+  target_compile_definitions(${name} PRIVATE EHTM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
+endfunction()
+
+ehtm_test(common_tests SOURCES common/piecewise_linear_test.cpp LIBS ehtm_common)
+
+ehtm_test(muscle_tests
+  SOURCES
+    muscle/activation_dynamics_test.cpp
+    muscle/contraction_dynamics_test.cpp
+    muscle/force_elements_test.cpp
+    muscle/initial_equilibrium_test.cpp
+    muscle/muscle_file_test.cpp
+  LIBS ehtm_muscle)
+
+ehtm_test(sim_tests SOURCES sim/single_muscle_test.cpp LIBS ehtm_sim)
+
+ehtm_test(cli_tests SOURCES apps/ehtm_cli_test.cpp LIBS ehtm_common)
+target_compile_definitions(cli_tests PRIVATE EHTM_BINARY="$<TARGET_FILE:ehtm>")
+add_dependencies(cli_tests ehtm)

@@ -1,0 +1,19 @@
+#pragma once
+// Subcommands of the `ehtm` program. Each adds itself to the app and runs
+// through the callback it sets; errors are thrown and turned into exit codes
+// by main (InputError: 2, a failed simulation: 3, anything else: 1).
+
+#include <CLI/CLI.hpp>
+#include <stdexcept>
+
+namespace ehtm::cli {
+
+/// Thrown when a simulation stopped early; what it wrote up to then is kept.
+class SimulationFailed : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+void addMuscleCommand(CLI::App& app);
+
+}  // namespace ehtm::cli

@@ -1,0 +1,32 @@
+// ehtm: the command line of ehtm-arm. One binary, one subcommand per task.
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "common/input_error.h"
+#include "ehtm/commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "ehtm-arm: the extended Hill-type muscle (EHTM) with its internal controllers on a "
+      "Simbody elbow. SI units throughout (m, s, N, kg, rad; degrees only where a name "
+      "says deg)."};
+  app.require_subcommand(1);
+  ehtm::cli::addMuscleCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const ehtm::InputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const ehtm::cli::SimulationFailed& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,36 @@
+#pragma once
+// Which Simbody integrator a simulation uses, and how tightly.
+
+#include <Simbody.h>
+
+#include <memory>
+#include <string>
+
+namespace ehtm {
+
+enum class IntegratorKind {
+  kRungeKuttaMerson,     ///< "rk_merson": 4th order, error controlled (default)
+  kRungeKutta3,          ///< "rk3": 3rd order, error controlled
+  kRungeKuttaFeldberg,   ///< "rk_feldberg": 4(5), error controlled
+  kCPodes,               ///< "cpodes": BDF/Newton, for stiff problems
+  kSemiExplicitEuler2,   ///< "semi_explicit_euler2": 1st/2nd order, error controlled
+  kExplicitEuler,        ///< "explicit_euler": fixed step (fixed_step_s required)
+};
+
+struct IntegratorSettings {
+  IntegratorKind kind{IntegratorKind::kRungeKuttaMerson};
+  double accuracy{1e-5};     ///< relative accuracy of the error control [-]
+  double max_step_s{0.0};    ///< largest step [s]; 0: no limit
+  double fixed_step_s{0.0};  ///< > 0: take fixed steps of this size [s]
+};
+
+const char* integratorName(IntegratorKind kind);
+/// InputError naming `context` for an unknown name.
+IntegratorKind integratorFromName(const std::string& name, const std::string& context);
+/// InputError naming `context` for values out of range.
+void validate(const IntegratorSettings& settings, const std::string& context);
+
+std::unique_ptr<SimTK::Integrator> makeIntegrator(const SimTK::System& system,
+                                                  const IntegratorSettings& settings);
+
+}  // namespace ehtm

@@ -1,0 +1,128 @@
+#include "sim/run_simulation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <stdexcept>
+
+#include "common/input_error.h"
+
+namespace ehtm {
+
+namespace {
+
+bool allFinite(const SimTK::Vector& v) {
+  for (int i = 0; i < v.size(); ++i) {
+    if (!std::isfinite(v[i])) return false;
+  }
+  return true;
+}
+
+// One end of an integrator step.
+struct StepEnd {
+  double t{};
+  SimTK::Vector y, ydot;
+  void take(const SimTK::State& s) {
+    t = s.getTime();
+    y = s.getY();
+    ydot = s.getYDot();
+  }
+};
+
+// Cubic Hermite interpolation of y between two step ends.
+void hermite(const StepEnd& a, const StepEnd& b, double t, SimTK::Vector& y) {
+  const double h = b.t - a.t;
+  const double s = (t - a.t) / h;
+  const double s2 = s * s, s3 = s2 * s;
+  const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s;
+  const double h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
+  for (int i = 0; i < y.size(); ++i) {
+    y[i] = h00 * a.y[i] + h10 * h * a.ydot[i] + h01 * b.y[i] + h11 * h * b.ydot[i];
+  }
+}
+
+bool sameTime(double a, double b) { return std::fabs(a - b) <= 1e-12 * std::max(1.0, std::fabs(a)); }
+
+}  // namespace
+
+SimulationStats runSimulation(const SimTK::MultibodySystem& system,
+                              const SimTK::State& initial, const ScheduleClock& clock,
+                              const IntegratorSettings& settings, double end_time_s,
+                              double dt_out_s, const OutputCallback& out) {
+  const auto start = std::chrono::steady_clock::now();
+  SimulationStats stats;
+  const auto integ = makeIntegrator(system, settings);
+  integ->setReturnEveryInternalStep(true);
+  const double t0 = initial.getTime();
+  const long n_out = static_cast<long>(std::ceil((end_time_s - t0) / dt_out_s - 1e-9));
+  long k = 1;  // next output index
+  const auto outputTime = [&](long i) { return std::min(t0 + i * dt_out_s, end_time_s); };
+  try {
+    SimTK::State s0 = initial;
+    clock.setActiveTime(s0, t0);
+    integ->initialize(s0);
+    system.realize(integ->getState(), SimTK::Stage::Dynamics);
+    out(integ->getState());
+
+    SimTK::State scratch = integ->getState();  // the one copy; reused for every output
+    StepEnd previous, current;
+    system.realize(integ->getState(), SimTK::Stage::Acceleration);
+    previous.take(integ->getState());
+    SimTK::Vector y_out(previous.y.size());
+
+    while (k <= n_out) {
+      const double t_break = std::min(clock.nextBreakpoint(integ->getTime(), false), end_time_s);
+      const auto status = integ->stepTo(t_break, t_break);
+      if (status == SimTK::Integrator::EndOfSimulation) {
+        throw std::runtime_error("the integrator ended the simulation early");
+      }
+      const SimTK::State& s = integ->getState();
+      if (!allFinite(s.getY())) throw std::runtime_error("the state is no longer finite");
+      if (s.getTime() <= previous.t) continue;  // start of an interval: no step taken
+      system.realize(s, SimTK::Stage::Acceleration);
+      current.take(s);
+      const bool at_break = sameTime(current.t, t_break) && t_break < end_time_s;
+      // Outputs inside the step (and at its end unless a switch happens there).
+      for (; k <= n_out; ++k) {
+        const double t = outputTime(k);
+        if (sameTime(t, current.t)) {
+          if (at_break) break;  // shown after the switch below
+          out(s);
+          continue;
+        }
+        if (t > current.t) break;
+        hermite(previous, current, t, y_out);
+        scratch.setTime(t);
+        scratch.updY() = y_out;
+        clock.setActiveTime(scratch, clock.activeTime(s));
+        system.realize(scratch, SimTK::Stage::Dynamics);
+        out(scratch);
+      }
+      if (at_break) {
+        clock.setActiveTime(integ->updAdvancedState(), t_break);
+        integ->reinitialize(SimTK::Stage::Time, false);
+        if (k <= n_out && sameTime(outputTime(k), t_break)) {
+          system.realize(integ->getState(), SimTK::Stage::Dynamics);
+          out(integ->getState());
+          ++k;
+        }
+        system.realize(integ->getState(), SimTK::Stage::Acceleration);
+        current.take(integ->getState());
+      }
+      std::swap(previous, current);
+    }
+  } catch (const std::exception& e) {
+    stats.failed = true;
+    stats.failure = "simulation failed at t = " + formatNumber(integ->getTime()) +
+                    " s: " + e.what();
+  }
+  stats.simulated_time_s = integ->getTime() - t0;
+  stats.steps = integ->getNumStepsTaken();
+  stats.realizations = integ->getNumRealizations();
+  stats.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return stats;
+}
+
+}  // namespace ehtm

@@ -1,0 +1,41 @@
+#pragma once
+// Runs a prepared system from an initial state to an end time, reporting the
+// state at every output time (row 0 at the start). A failure of the
+// integrator, or a non-finite state, ends the run: the rows reported before it
+// stand, and the returned stats say when and why.
+
+#include <Simbody.h>
+
+#include <functional>
+#include <string>
+
+#include "sim/integrator_settings.h"
+#include "sim/schedule_clock.h"
+
+namespace ehtm {
+
+struct SimulationStats {
+  double simulated_time_s{};  ///< time reached [s]
+  double wall_time_s{};
+  long steps{};          ///< integrator steps taken
+  long realizations{};   ///< right-hand-side evaluations (system realizations)
+  bool failed{false};
+  std::string failure;   ///< what went wrong, with the time
+};
+
+/// Called at each output time with the state realized to Stage::Dynamics.
+using OutputCallback = std::function<void(const SimTK::State&)>;
+
+/// Drives the integrator step by step (not through SimTK::TimeStepper, which
+/// would end a step at every output time): only the clock's breakpoints end a
+/// step. Output states between steps are cubic Hermite interpolants of y from
+/// the two step ends (third order, like Simbody's own interpolation, which
+/// would copy a whole State per output), written into one scratch State. At a
+/// breakpoint that is also an output time the row shows the state after the
+/// switch.
+SimulationStats runSimulation(const SimTK::MultibodySystem& system,
+                              const SimTK::State& initial, const ScheduleClock& clock,
+                              const IntegratorSettings& settings, double end_time_s,
+                              double dt_out_s, const OutputCallback& out);
+
+}  // namespace ehtm

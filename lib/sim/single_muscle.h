@@ -1,0 +1,37 @@
+#pragma once
+// One muscle-tendon unit with a prescribed MTU length l_MTU(t) and an
+// open-loop stimulation STIM(t), integrated by the same Simbody machinery as
+// the arm (EhtmMuscleForce, ScheduleClock, runSimulation). Row 0 is the
+// initial equilibrium at t = 0 (v_CE = 0, activation at rest).
+
+#include <functional>
+
+#include "common/piecewise_linear.h"
+#include "muscle/muscle_parameters.h"
+#include "sim/integrator_settings.h"
+#include "sim/run_simulation.h"
+
+namespace ehtm {
+
+struct SingleMuscleProtocol {
+  PiecewiseLinear l_MTU_m = PiecewiseLinear::constant(0.3);  ///< MTU length [m]
+  PiecewiseLinear stim = PiecewiseLinear::constant(0.0);     ///< STIM [-]
+  double duration_s{1.0};
+  double dt_out_s{0.001};
+  IntegratorSettings integrator{};
+};
+
+struct SingleMuscleRow {
+  double t, stim, q, l_CE, v_CE, l_MTU, v_MTU, F_MTU, F_CE, F_PEE, F_SEE, F_SDE;
+};
+
+/// The CSV header of SingleMuscleRow, in order (SI units).
+const char* singleMuscleCsvHeader();
+
+/// InputError for a bad protocol (names the field); std::runtime_error if the
+/// MTU is slack at t = 0. A failure during the run is reported in the stats.
+SimulationStats runSingleMuscle(const MuscleParameters& params,
+                                const SingleMuscleProtocol& protocol,
+                                const std::function<void(const SingleMuscleRow&)>& row);
+
+}  // namespace ehtm

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs what ehtm-arm needs from Debian 12's packages (run as root, or with
+# sudo available). Does nothing when everything is already there.
+set -euo pipefail
+
+packages=(
+  cmake g++ make
+  libsimbody-dev        # Simbody 3.7: multibody dynamics, integrators
+  libeigen3-dev         # linear algebra
+  libnlopt-cxx-dev      # optimisation
+  libgtest-dev          # tests
+  libcli11-dev          # command line
+  nlohmann-json3-dev    # model and result files
+  libboost-dev          # Boost.Math root finders (header only)
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+echo "setup: installing ${missing[*]}" >&2
+as_root=()
+if [ "$(id -u)" -ne 0 ]; then as_root=(sudo); fi
+export DEBIAN_FRONTEND=noninteractive
+"${as_root[@]}" apt-get update -qq
+"${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2

@@ -1,0 +1,132 @@
+#include "sim/single_muscle.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "muscle/activation_dynamics.h"
+#include "muscle/contraction_dynamics.h"
+#include "muscle/initial_equilibrium.h"
+#include "muscle/isometric_force_length.h"
+
+namespace ehtm {
+namespace {
+
+MuscleParameters bicepsLongHead(ActivationModel model) {
+  MuscleParameters p = withTable1Defaults(283.0, 0.10918, 0.19362);
+  p.activation.model = model;
+  return p;
+}
+
+std::vector<SingleMuscleRow> run(const MuscleParameters& p, const SingleMuscleProtocol& protocol,
+                                 SimulationStats* stats = nullptr) {
+  std::vector<SingleMuscleRow> rows;
+  const SimulationStats s =
+      runSingleMuscle(p, protocol, [&](const SingleMuscleRow& r) { rows.push_back(r); });
+  EXPECT_FALSE(s.failed) << s.failure;
+  if (stats != nullptr) *stats = s;
+  return rows;
+}
+
+TEST(SingleMuscle, IsometricContractionRisesToFmaxTimesFisomAndFallsBack) {
+  const MuscleParameters p = bicepsLongHead(ActivationModel::kZajac);
+  SingleMuscleProtocol protocol;
+  protocol.l_MTU_m = PiecewiseLinear::constant(0.31);
+  protocol.stim = PiecewiseLinear::parse("0:0,0.1:0,0.1:1,1.1:1,1.1:0", "stim");
+  protocol.duration_s = 2.0;
+  const auto rows = run(p, protocol);
+  ASSERT_EQ(rows.size(), 2001u);
+  // Row 0: the initial equilibrium.
+  EXPECT_DOUBLE_EQ(rows[0].t, 0.0);
+  EXPECT_NEAR(rows[0].v_CE, 0.0, 1e-12);
+  EXPECT_NEAR(rows[0].q, p.activation.q0, 1e-15);
+  // Plateau at t = 1.1 s: F_MTU = F_max q F_isom(l_CE) + F_PEE, q = 1.
+  const SingleMuscleRow& plateau = rows[1100];
+  EXPECT_NEAR(plateau.t, 1.1, 1e-12);
+  EXPECT_NEAR(plateau.q, 1.0, 1e-12);
+  const double expected = p.F_max * isometricForceLength(p, plateau.l_CE) + plateau.F_PEE;
+  EXPECT_NEAR(plateau.F_MTU, expected, 1e-4 * p.F_max);
+  // Force rises monotonically, up to integration noise: at accuracy 1e-5 the
+  // scaled fibre length is controlled to ~1e-6 m, which the tendon's linear
+  // stiffness (~3.4e4 N/m) turns into ~0.03 N = 1e-4 F_max.
+  for (int i = 101; i < 1100; ++i) {
+    ASSERT_GE(rows[i].F_MTU, rows[i - 1].F_MTU - 1e-4 * p.F_max) << "t " << rows[i].t;
+  }
+  // And falls back near the resting force after the stimulation stops.
+  EXPECT_NEAR(rows.back().F_MTU, rows[0].F_MTU, 0.01 * p.F_max);
+  EXPECT_LT(rows.back().q, 0.01);
+}
+
+// The Simbody layer against an independent fine RK4 integration of the same
+// equations (lib/muscle only), for a length ramp and a stimulation ramp.
+TEST(SingleMuscle, MatchesIndependentFixedStepIntegration) {
+  for (ActivationModel model : {ActivationModel::kZajac, ActivationModel::kHatze,
+                                ActivationModel::kHatzeSimplified}) {
+    const MuscleParameters p = bicepsLongHead(model);
+    const MuscleModel m(p);
+    SingleMuscleProtocol protocol;
+    protocol.l_MTU_m = PiecewiseLinear::parse("0:0.30,0.2:0.30,0.4:0.32,0.6:0.29", "l");
+    protocol.stim = PiecewiseLinear::parse("0:0,0.05:0,0.25:0.8,0.5:0.3", "stim");
+    protocol.duration_s = 0.8;
+    protocol.dt_out_s = 0.01;
+    protocol.integrator.accuracy = 1e-8;
+    const auto rows = run(p, protocol);
+
+    // Reference: RK4 at 10 us on the pure functions; the curves are evaluated
+    // on the piece in force at the step start, as the Simbody run does.
+    const auto& a = p.activation;
+    double l_CE = solveFibreEquilibrium(m, 0.30, restingActivationState(a)).l_CE;
+    double act = restingActivationState(a);
+    const double h = 1e-5;
+    const auto derivs = [&](double t_piece, double t, double l, double x, double* dl,
+                            double* dx) {
+      const double q = activity(a, x, l / p.l_CEopt);
+      const ContractionResult r = contractionDynamics(
+          m, {l, protocol.l_MTU_m.valueOnPiece(t_piece, t),
+              protocol.l_MTU_m.slopeOnPiece(t_piece, t), q});
+      *dl = r.v_CE;
+      *dx = activationStateDerivative(a, x, protocol.stim.valueOnPiece(t_piece, t));
+    };
+    for (int i = 0; i < 80000; ++i) {
+      const double t = i * h, tp = t + 1e-12;
+      double k1l, k1x, k2l, k2x, k3l, k3x, k4l, k4x;
+      derivs(tp, t, l_CE, act, &k1l, &k1x);
+      derivs(tp, t + h / 2, l_CE + h / 2 * k1l, act + h / 2 * k1x, &k2l, &k2x);
+      derivs(tp, t + h / 2, l_CE + h / 2 * k2l, act + h / 2 * k2x, &k3l, &k3x);
+      derivs(tp, t + h, l_CE + h * k3l, act + h * k3x, &k4l, &k4x);
+      l_CE += h / 6 * (k1l + 2 * k2l + 2 * k3l + k4l);
+      act += h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
+      if ((i + 1) % 1000 == 0) {
+        const SingleMuscleRow& r = rows[(i + 1) / 1000];
+        ASSERT_NEAR(r.l_CE, l_CE, 1e-7) << activationModelName(model) << " t " << r.t;
+      }
+    }
+  }
+}
+
+TEST(SingleMuscle, SameInputsGiveBitIdenticalRows) {
+  const MuscleParameters p = bicepsLongHead(ActivationModel::kHatzeSimplified);
+  SingleMuscleProtocol protocol;
+  protocol.l_MTU_m = PiecewiseLinear::parse("0:0.30,0.5:0.33", "l");
+  protocol.stim = PiecewiseLinear::parse("0:0.2,0.3:1", "stim");
+  protocol.duration_s = 0.6;
+  const auto a = run(p, protocol);
+  const auto b = run(p, protocol);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].F_MTU, b[i].F_MTU);
+    EXPECT_EQ(a[i].l_CE, b[i].l_CE);
+  }
+}
+
+TEST(SingleMuscle, SlackMtuAtStartIsAnError) {
+  SingleMuscleProtocol protocol;
+  protocol.l_MTU_m = PiecewiseLinear::constant(0.15);  // below l_SEE0 = 0.19362 m
+  EXPECT_THROW(runSingleMuscle(bicepsLongHead(ActivationModel::kZajac), protocol,
+                               [](const SingleMuscleRow&) {}),
+               std::runtime_error);
+}
+
+}  // namespace
+}  // namespace ehtm
