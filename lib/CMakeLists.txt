@@ -29,3 +29,17 @@ add_library(ehtm_sim
 )
 target_include_directories(ehtm_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ehtm_sim PUBLIC ehtm_muscle ehtm_common ehtm_simbody PRIVATE ehtm_warnings)
+
+target_sources(ehtm_common PRIVATE common/json_fields.cpp)
+target_link_libraries(ehtm_common PUBLIC nlohmann_json::nlohmann_json)
+
+# lib/arm: the elbow model (file format, no Simbody) and its Simbody system.
+add_library(ehtm_arm
+  arm/arm_model.cpp
+  arm/arm_protocol.cpp
+  arm/arm_system.cpp
+  arm/torque_angle.cpp
+  arm/via_point_path.cpp
+)
+target_include_directories(ehtm_arm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ehtm_arm PUBLIC ehtm_sim Eigen3::Eigen PRIVATE ehtm_warnings)

@@ -15,5 +15,6 @@ class SimulationFailed : public std::runtime_error {
 };
 
 void addMuscleCommand(CLI::App& app);
+void addArmCommands(CLI::App& app);
 
 }  // namespace ehtm::cli

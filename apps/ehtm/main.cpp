@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
       "says deg)."};
   app.require_subcommand(1);
   ehtm::cli::addMuscleCommand(app);
+  ehtm::cli::addArmCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -49,7 +49,8 @@ bool sameTime(double a, double b) { return std::fabs(a - b) <= 1e-12 * std::max(
 SimulationStats runSimulation(const SimTK::MultibodySystem& system,
                               const SimTK::State& initial, const ScheduleClock& clock,
                               const IntegratorSettings& settings, double end_time_s,
-                              double dt_out_s, const OutputCallback& out) {
+                              double dt_out_s, const OutputCallback& out,
+                              const BreakpointCallback& on_breakpoint) {
   const auto start = std::chrono::steady_clock::now();
   SimulationStats stats;
   const auto integ = makeIntegrator(system, settings);
@@ -100,8 +101,11 @@ SimulationStats runSimulation(const SimTK::MultibodySystem& system,
         out(scratch);
       }
       if (at_break) {
-        clock.setActiveTime(integ->updAdvancedState(), t_break);
-        integ->reinitialize(SimTK::Stage::Time, false);
+        SimTK::State& advanced = integ->updAdvancedState();
+        clock.setActiveTime(advanced, t_break);
+        SimTK::Stage changed = SimTK::Stage::Time;
+        if (on_breakpoint) changed = std::min(changed, on_breakpoint(advanced, t_break));
+        integ->reinitialize(changed, false);
         if (k <= n_out && sameTime(outputTime(k), t_break)) {
           system.realize(integ->getState(), SimTK::Stage::Dynamics);
           out(integ->getState());

@@ -33,9 +33,15 @@ using OutputCallback = std::function<void(const SimTK::State&)>;
 /// would copy a whole State per output), written into one scratch State. At a
 /// breakpoint that is also an output time the row shows the state after the
 /// switch.
+///
+/// `on_breakpoint`, if given, may change the state at each breakpoint (after
+/// the clock moved) and returns the lowest stage it changed.
+using BreakpointCallback = std::function<SimTK::Stage(SimTK::State&, double t)>;
+
 SimulationStats runSimulation(const SimTK::MultibodySystem& system,
                               const SimTK::State& initial, const ScheduleClock& clock,
                               const IntegratorSettings& settings, double end_time_s,
-                              double dt_out_s, const OutputCallback& out);
+                              double dt_out_s, const OutputCallback& out,
+                              const BreakpointCallback& on_breakpoint = {});
 
 }  // namespace ehtm

@@ -1,0 +1,156 @@
+#include "arm/arm_system.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "arm/via_point_path.h"
+#include "common/input_error.h"
+#include "muscle/activation_dynamics.h"
+
+namespace ehtm {
+
+namespace {
+
+SimTK::Vec3 vec(const Vec3d& p) { return {p[0], p[1], p[2]}; }
+
+SimTK::Body::Rigid forearmBody(const ForearmSegment& f) {
+  SimTK::Mat33 I;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) I(r, c) = f.inertia_about_com_kg_m2[r][c];
+  }
+  const SimTK::Inertia about_com(I);
+  return SimTK::Body::Rigid(SimTK::MassProperties(
+      f.mass_kg, vec(f.com_m), about_com.shiftFromMassCenter(vec(f.com_m), f.mass_kg)));
+}
+
+SimTK::Transform elbowFrame(const ElbowJoint& e) {
+  return SimTK::Transform(SimTK::Rotation(SimTK::UnitVec3(vec(e.axis)), SimTK::ZAxis),
+                          vec(e.location_m));
+}
+
+// External loads on the clock: an elbow torque or a force at a forearm point.
+class ScheduledLoads : public SimTK::Force::Custom::Implementation {
+ public:
+  ScheduledLoads(const SimTK::MobilizedBody& forearm, std::vector<ExternalLoad> loads,
+                 const ScheduleClock& clock)
+      : forearm_(forearm), loads_(std::move(loads)), clock_(clock) {}
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobility_forces) const override {
+    const double t_active = clock_.activeTime(s);
+    for (const ExternalLoad& load : loads_) {
+      const double size = load.schedule.valueOnPiece(t_active, s.getTime());
+      if (load.kind == ExternalLoad::Kind::kElbowTorque) {
+        forearm_.applyOneMobilityForce(s, 0, size, mobility_forces);
+      } else {
+        forearm_.applyForceToBodyPoint(s, vec(load.point_m), size * vec(load.direction),
+                                       body_forces);
+      }
+    }
+  }
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+
+ private:
+  const SimTK::MobilizedBody& forearm_;
+  std::vector<ExternalLoad> loads_;
+  const ScheduleClock& clock_;
+};
+
+}  // namespace
+
+ArmSystem::ArmSystem(const ArmModel& model, const ArmSetup& setup)
+    : model_(model),
+      setup_(setup),
+      matter_(system_),
+      forces_(system_),
+      clock_(forces_),
+      forearm_(matter_.Ground(), elbowFrame(model.elbow), forearmBody(model.forearm),
+               elbowFrame(model.elbow)) {
+  forces_.setNumberOfThreads(1);
+  if (setup.stimulation.size() != model.muscles.size()) {
+    throw InputError("arm setup: " + std::to_string(setup.stimulation.size()) +
+                     " stimulation schedules for " + std::to_string(model.muscles.size()) +
+                     " muscles");
+  }
+  const ElbowJoint& e = model.elbow;
+  SimTK::Force::MobilityLinearStop(forces_, forearm_, SimTK::MobilizerQIndex(0),
+                                   e.limit_stiffness_N_m_per_rad, e.limit_dissipation_s_per_rad,
+                                   e.range_min_rad, e.range_max_rad);
+  if (e.damping_N_m_s_per_rad > 0) {
+    SimTK::Force::MobilityLinearDamper(forces_, forearm_, SimTK::MobilizerUIndex(0),
+                                       e.damping_N_m_s_per_rad);
+  }
+  if (setup.gravity) SimTK::Force::UniformGravity(forces_, matter_, vec(model.gravity_m_s2));
+  for (std::size_t i = 0; i < model.muscles.size(); ++i) {
+    const ArmMuscle& m = model.muscles[i];
+    muscles_.push_back(&EhtmMuscleForce::add(
+        forces_, m.id, MuscleModel(m.params, model.name + ": " + m.id),
+        std::make_unique<ViaPointPath>(matter_.Ground(), forearm_, m.path, m.path_length_offset_m),
+        std::make_unique<ScheduledStimulation>(setup.stimulation[i], clock_,
+                                               "stimulation of " + m.id)));
+  }
+  for (const ExternalLoad& load : setup.loads) clock_.addBreakpoints(load.schedule.breakpoints());
+  if (!setup.loads.empty()) {
+    SimTK::Force::Custom(forces_, new ScheduledLoads(forearm_, setup.loads, clock_));
+  }
+  if (setup.hold_until_s > 0) clock_.addBreakpoints({setup.hold_until_s});
+  system_.realizeTopology();
+}
+
+SimTK::State ArmSystem::initialState(double angle_rad,
+                                     const std::vector<double>& activation_states) const {
+  const ElbowJoint& e = model_.elbow;
+  if (!(angle_rad >= e.range_min_rad && angle_rad <= e.range_max_rad)) {
+    throw InputError(model_.name + ": start angle " + formatNumber(angle_rad * 180 / M_PI) +
+                     " deg is outside the elbow's range [" +
+                     formatNumber(e.range_min_rad * 180 / M_PI) + ", " +
+                     formatNumber(e.range_max_rad * 180 / M_PI) + "] deg");
+  }
+  SimTK::State s = system_.getDefaultState();
+  s.setTime(0.0);
+  forearm_.setOneQ(s, 0, angle_rad);
+  forearm_.setOneU(s, 0, 0.0);
+  for (int i = 0; i < muscleCount(); ++i) {
+    const double state = activation_states.empty()
+                             ? restingActivationState(model_.muscles[i].params.activation)
+                             : activation_states.at(i);
+    muscles_[i]->setActivationState(s, state);
+  }
+  system_.realize(s, SimTK::Stage::Position);
+  for (const EhtmMuscleForce* m : muscles_) m->equilibrateFibre(s);
+  if (setup_.hold_until_s > 0) {
+    forearm_.lock(s);
+    system_.realize(s, SimTK::Stage::Position);
+  }
+  return s;
+}
+
+SimulationStats ArmSystem::run(const SimTK::State& initial, const IntegratorSettings& integrator,
+                               double end_time_s, double dt_out_s,
+                               const OutputCallback& out) const {
+  const double hold = setup_.hold_until_s;
+  return runSimulation(system_, initial, clock_, integrator, end_time_s, dt_out_s, out,
+                       [this, hold](SimTK::State& s, double t) {
+                         if (hold > 0 && t == hold) {
+                           forearm_.unlock(s);
+                           return SimTK::Stage::Instance;
+                         }
+                         return SimTK::Stage::Time;
+                       });
+}
+
+double ArmSystem::momentArm(const SimTK::State& s, int i) const {
+  SimTK::Vector_<SimTK::SpatialVec> body_forces(matter_.getNumBodies(),
+                                                SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+  muscles_[i]->path().applyTension(s, 1.0, body_forces);
+  SimTK::Vector generalized;
+  matter_.multiplyBySystemJacobianTranspose(s, body_forces, generalized);
+  return generalized[forearm_.getFirstUIndex(s)];
+}
+
+double ArmSystem::muscleTorque(const SimTK::State& s) const {
+  double torque = 0.0;
+  for (int i = 0; i < muscleCount(); ++i) torque += muscles_[i]->outputs(s).forces.F_MTU * momentArm(s, i);
+  return torque;
+}
+
+}  // namespace ehtm

@@ -1,0 +1,84 @@
+#pragma once
+// The arm as a Simbody system: the upper arm is Ground (shoulder and upper arm
+// fixed in space, paper appendix D.2), the forearm+hand one rigid body on a
+// Pin at the elbow (flexion q = 0 at full extension, positive = flexion),
+// soft joint limits (MobilityLinearStop), optional passive damping, gravity,
+// one EhtmMuscleForce per muscle on a ViaPointPath, and scheduled external
+// loads. Each ArmSystem owns its MultibodySystem; simulations on separate
+// ArmSystems may run on separate threads.
+
+#include <Simbody.h>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "arm/arm_model.h"
+#include "common/piecewise_linear.h"
+#include "sim/ehtm_muscle_force.h"
+#include "sim/run_simulation.h"
+#include "sim/schedule_clock.h"
+
+namespace ehtm {
+
+/// An external load with its own time schedule.
+struct ExternalLoad {
+  enum class Kind { kElbowTorque, kForearmForce };
+  Kind kind{Kind::kElbowTorque};
+  PiecewiseLinear schedule = PiecewiseLinear::constant(0.0);  ///< N m (torque) or N (force)
+  Vec3d point_m{};         ///< force: point of application in the forearm frame [m]
+  Vec3d direction{0, 0, 1};  ///< force: direction in the upper-arm frame (unit)
+};
+
+/// What drives the arm in one simulation.
+struct ArmSetup {
+  std::vector<PiecewiseLinear> stimulation;  ///< per muscle, in the model's order
+  std::vector<ExternalLoad> loads;
+  bool gravity{true};
+  double hold_until_s{0.0};  ///< the elbow is locked until then (settling)
+};
+
+class ArmSystem {
+ public:
+  /// InputError if the setup does not fit the model.
+  ArmSystem(const ArmModel& model, const ArmSetup& setup);
+  ArmSystem(const ArmSystem&) = delete;
+  ArmSystem& operator=(const ArmSystem&) = delete;
+
+  /// At rest at `angle_rad`, each activation state as given (or at rest),
+  /// every fibre in force equilibrium; locked if the setup holds the elbow.
+  SimTK::State initialState(double angle_rad,
+                            const std::vector<double>& activation_states = {}) const;
+
+  /// Runs from `initial` to `end_time_s`; unlocks the elbow at hold_until_s.
+  SimulationStats run(const SimTK::State& initial, const IntegratorSettings& integrator,
+                      double end_time_s, double dt_out_s, const OutputCallback& out) const;
+
+  double angle(const SimTK::State& s) const { return forearm_.getOneQ(s, 0); }
+  double angularSpeed(const SimTK::State& s) const { return forearm_.getOneU(s, 0); }
+  int muscleCount() const { return static_cast<int>(muscles_.size()); }
+  const EhtmMuscleForce& muscle(int i) const { return *muscles_[i]; }
+  /// The elbow torque per newton of tension in muscle i (its moment arm, +
+  /// flexion) from the forces its path applies. Needs Stage::Position.
+  double momentArm(const SimTK::State& s, int i) const;
+  /// The elbow torque of all muscles [N m]; needs Stage::Dynamics.
+  double muscleTorque(const SimTK::State& s) const;
+
+  const SimTK::MultibodySystem& system() const { return system_; }
+  const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
+  const SimTK::MobilizedBody::Pin& forearm() const { return forearm_; }
+  const ArmModel& model() const { return model_; }
+
+ private:
+  ArmModel model_;
+  ArmSetup setup_;
+  SimTK::MultibodySystem system_;
+  SimTK::SimbodyMatterSubsystem matter_;
+  SimTK::GeneralForceSubsystem forces_;
+  ScheduleClock clock_;
+  SimTK::MobilizedBody::Pin forearm_;
+  std::vector<const EhtmMuscleForce*> muscles_;
+};
+
+}  // namespace ehtm

@@ -1,0 +1,50 @@
+#include "arm/torque_angle.h"
+
+#include <cmath>
+
+#include "arm/arm_system.h"
+#include "muscle/initial_equilibrium.h"
+#include "muscle/serial_elastic_element.h"
+
+namespace ehtm {
+
+std::vector<TorqueAngleRow> torqueAngle(const ArmModel& model, double from_deg, double to_deg,
+                                        double step_deg) {
+  ArmSetup setup;
+  setup.stimulation.assign(model.muscles.size(), PiecewiseLinear::constant(0.0));
+  setup.gravity = false;
+  const ArmSystem arm(model, setup);
+  std::vector<MuscleModel> active;
+  for (const ArmMuscle& m : model.muscles) {
+    MuscleParameters p = m.params;
+    p.activation.model = ActivationModel::kConstant;
+    p.activation.q = 1.0;
+    active.emplace_back(p, model.name + ": " + m.id);
+  }
+  std::vector<TorqueAngleRow> rows;
+  SimTK::State s = arm.system().getDefaultState();
+  const int n = static_cast<int>(std::floor((to_deg - from_deg) / step_deg + 1e-9));
+  for (int k = 0; k <= n; ++k) {
+    TorqueAngleRow row{from_deg + k * step_deg, {}, {}, {}, 0.0, 0.0};
+    arm.forearm().setOneQ(s, 0, row.angle_deg * M_PI / 180.0);
+    arm.system().realize(s, SimTK::Stage::Position);
+    for (int i = 0; i < arm.muscleCount(); ++i) {
+      const double l_MTU = arm.muscle(i).path().length(s);
+      const FibreEquilibrium eq = solveFibreEquilibrium(active[i], l_MTU, 1.0);
+      const double F = serialElasticForce(active[i], l_MTU - eq.l_CE);
+      const double r = arm.momentArm(s, i);
+      row.force_N.push_back(F);
+      row.moment_arm_m.push_back(r);
+      row.torque_N_m.push_back(F * r);
+      if (model.muscles[i].function == MuscleFunction::kFlexor) {
+        row.flexor_torque_N_m += F * r;
+      } else {
+        row.extensor_torque_N_m -= F * r;
+      }
+    }
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+}  // namespace ehtm

@@ -1,0 +1,235 @@
+#include "arm/arm_system.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "arm/arm_protocol.h"
+#include "arm/torque_angle.h"
+#include "sim/single_muscle.h"
+
+namespace ehtm {
+namespace {
+
+const std::string kRoot = EHTM_SOURCE_DIR;
+constexpr double kDeg = M_PI / 180.0;
+
+ArmModel viva() { return readArmModel(kRoot + "/models/viva_female_arm.json"); }
+ArmModel thums() { return readArmModel(kRoot + "/models/thums_v3_male_arm.json"); }
+
+ArmSetup quiet(const ArmModel& model) {
+  ArmSetup setup;
+  setup.stimulation.assign(model.muscles.size(), PiecewiseLinear::constant(0.0));
+  return setup;
+}
+
+TEST(ArmSystem, ForearmSwingingUnderGravityConservesEnergy) {
+  ArmModel model = viva();
+  model.muscles.clear();
+  model.elbow.range_min_rad = -170 * kDeg;  // keep the limits out of the swing
+  model.elbow.range_max_rad = 170 * kDeg;
+  const ArmSystem arm(model, quiet(model));
+  const SimTK::State s0 = arm.initialState(60 * kDeg);
+  arm.system().realize(s0, SimTK::Stage::Dynamics);
+  const double e0 = arm.system().calcEnergy(s0);
+  IntegratorSettings tight;
+  tight.accuracy = 1e-9;
+  double worst = 0.0, min_angle = 1e9;
+  const SimulationStats stats = arm.run(s0, tight, 2.0, 0.01, [&](const SimTK::State& s) {
+    worst = std::max(worst, std::fabs(arm.system().calcEnergy(s) - e0));
+    min_angle = std::min(min_angle, arm.angle(s));
+  });
+  ASSERT_FALSE(stats.failed) << stats.failure;
+  EXPECT_LT(min_angle, -50 * kDeg);  // it really swung through the hanging posture
+  // Energy scale: m g r ~ 1.2 kg * 9.81 m/s^2 * 0.16 m ~ 1.9 J.
+  EXPECT_LT(worst, 1e-6) << "energy drift " << worst << " J";
+}
+
+TEST(ArmSystem, MomentArmFromForcesMatchesPathLengthDerivative) {
+  for (const ArmModel& model : {viva(), thums()}) {
+    const ArmSystem arm(model, quiet(model));
+    SimTK::State s = arm.system().getDefaultState();
+    for (double deg = 10; deg <= 145; deg += 15) {
+      for (int i = 0; i < arm.muscleCount(); ++i) {
+        const double h = 1e-6;
+        const auto length = [&](double q) {
+          arm.forearm().setOneQ(s, 0, q);
+          arm.system().realize(s, SimTK::Stage::Position);
+          return arm.muscle(i).path().length(s);
+        };
+        const double fd = -(length(deg * kDeg + h) - length(deg * kDeg - h)) / (2 * h);
+        length(deg * kDeg);
+        const double r = arm.momentArm(s, i);
+        EXPECT_NEAR(r, fd, 1e-6 * std::fabs(fd) + 1e-12)
+            << model.name << " " << model.muscles[i].id << " at " << deg << " deg";
+      }
+    }
+  }
+}
+
+TEST(ArmSystem, MusclePowerEqualsMinusTorqueTimesSpeed) {
+  const ArmModel model = viva();
+  const ArmProtocol protocol =
+      readArmProtocol(kRoot + "/experiments/examples/flexion_step.json", model);
+  const ArmSystem arm(model, protocol.setup);
+  int checked = 0;
+  const SimulationStats stats =
+      arm.run(arm.initialState(protocol.start_angle_rad), protocol.integrator, 0.6, 0.01,
+              [&](const SimTK::State& s) {
+                double power = 0.0, scale = 0.0;
+                for (int i = 0; i < arm.muscleCount(); ++i) {
+                  const MuscleOutputs& o = arm.muscle(i).outputs(s);
+                  power += o.forces.F_MTU * o.v_MTU;
+                  scale += std::fabs(o.forces.F_MTU * o.v_MTU);
+                }
+                const double joint_power = -arm.muscleTorque(s) * arm.angularSpeed(s);
+                EXPECT_NEAR(power, joint_power, 1e-9 * scale + 1e-12) << "t " << s.getTime();
+                ++checked;
+              });
+  ASSERT_FALSE(stats.failed) << stats.failure;
+  EXPECT_EQ(checked, 61);
+}
+
+// The shared table (moment_arms.csv, cm, 50th-percentile male). Our arms use
+// the same fixed via points, scaled by the model's geometry scale, so the
+// via-point columns must be matched to rounding (0.05 mm); against the full
+// wrapping model the via-point fit itself is off by up to 10.15 mm (BRD at
+// 0 deg, shared README; 10.2 mm with the table's rounding), which bounds the
+// magnitude check there.
+TEST(ArmSystem, MomentArmsMatchTheSharedGeometryTable) {
+  std::ifstream in(kRoot + "/models/reference/holzbaur2005_moment_arms.csv");
+  ASSERT_TRUE(in.good());
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::vector<double>> table;
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) row.push_back(std::stod(cell));
+    table.push_back(row);
+  }
+  ASSERT_EQ(table.size(), 31u);
+  for (const auto& [model, scale] : {std::pair{thums(), 1.0}, std::pair{viva(), 0.919538}}) {
+    const ArmSystem arm(model, quiet(model));
+    SimTK::State s = arm.system().getDefaultState();
+    for (const auto& row : table) {
+      const double deg = row[0];
+      arm.forearm().setOneQ(s, 0, deg * kDeg);
+      arm.system().realize(s, SimTK::Stage::Position);
+      for (int i = 0; i < 9; ++i) {
+        const double ours_cm = 100 * arm.momentArm(s, i);
+        const double full_cm = scale * row[1 + i];
+        const double via_cm = scale * row[10 + i];
+        EXPECT_NEAR(ours_cm, via_cm, 0.005) << model.name << " " << model.muscles[i].id << " " << deg;
+        if (deg >= 30) {
+          const bool flexor = model.muscles[i].function == MuscleFunction::kFlexor;
+          EXPECT_EQ(ours_cm > 0, flexor) << model.muscles[i].id << " " << deg;
+        }
+        if (deg <= 130) {
+          EXPECT_NEAR(ours_cm, full_cm, 1.02 * scale) << model.muscles[i].id << " " << deg;
+        }
+      }
+    }
+  }
+}
+
+std::vector<std::pair<double, double>> runProtocol(const ArmModel& model, const std::string& file,
+                                                   SimulationStats* stats) {
+  const ArmProtocol protocol = readArmProtocol(kRoot + "/experiments/examples/" + file, model);
+  const ArmSystem arm(model, protocol.setup);
+  std::vector<std::pair<double, double>> angle_speed;
+  *stats = arm.run(arm.initialState(protocol.start_angle_rad,
+                                    initialActivationStates(model, protocol)),
+                   protocol.integrator, protocol.duration_s, 0.01, [&](const SimTK::State& s) {
+                     angle_speed.emplace_back(arm.angle(s) / kDeg, arm.angularSpeed(s) / kDeg);
+                   });
+  return angle_speed;
+}
+
+TEST(ArmSystem, RelaxedArmSettlesToAPassiveEquilibrium) {
+  for (const ArmModel& model : {viva(), thums()}) {
+    SimulationStats stats;
+    const auto a = runProtocol(model, "relaxed_3s.json", &stats);
+    ASSERT_FALSE(stats.failed) << stats.failure;
+    ASSERT_EQ(a.size(), 301u);
+    for (const auto& [angle, speed] : a) {
+      ASSERT_TRUE(std::isfinite(angle) && std::isfinite(speed));
+      ASSERT_GT(angle, -1.0);
+      ASSERT_LT(angle, 151.0);
+    }
+    EXPECT_LT(std::fabs(a.back().second), 1.0) << model.name;           // deg/s
+    EXPECT_LT(std::fabs(a.back().first - a[250].first), 0.5) << model.name;  // last 0.5 s
+  }
+}
+
+TEST(ArmSystem, HandFoundCocontractionHoldsTheElbowAtNinetyDegrees) {
+  for (const auto& [model, file] :
+       {std::pair{viva(), "cocontraction_hold_90deg_viva.json"},
+        std::pair{thums(), "cocontraction_hold_90deg_thums.json"}}) {
+    SimulationStats stats;
+    const auto a = runProtocol(model, file, &stats);
+    ASSERT_FALSE(stats.failed) << stats.failure;
+    for (const auto& [angle, speed] : a) EXPECT_NEAR(angle, 90.0, 0.5) << model.name;
+    EXPECT_LT(std::fabs(a.back().second), 1.0);
+  }
+}
+
+TEST(ArmSystem, TorqueAnglePeaks) {
+  for (const ArmModel& model : {viva(), thums()}) {
+    const auto rows = torqueAngle(model, 0, 150, 5);
+    double flex = 0, ext = 0, flex_at = 0, ext_at = 0;
+    for (const auto& r : rows) {
+      if (r.flexor_torque_N_m > flex) flex = r.flexor_torque_N_m, flex_at = r.angle_deg;
+      if (r.extensor_torque_N_m > ext) ext = r.extensor_torque_N_m, ext_at = r.angle_deg;
+    }
+    EXPECT_GE(flex_at, 80) << model.name;
+    EXPECT_LE(flex_at, 100) << model.name;
+    // Extensors: the fixed-via-point triceps loses lever arm with flexion
+    // (2.2 cm at 60 deg to 1.0 cm at 130 deg, shared geometry README), which
+    // holds the extensor peak at 75 deg under the calibration rule; a
+    // cylinder wrap would move it towards 90 deg. Asserted as measured.
+    EXPECT_GE(ext_at, 70) << model.name;
+    EXPECT_LE(ext_at, 80) << model.name;
+  }
+}
+
+// The same muscle, fibre and stimulation in the arm (elbow locked) and alone
+// at the path length of that angle: the same numbers within the accuracy.
+TEST(ArmSystem, LockedArmMuscleEqualsSingleMuscleAtThatLength) {
+  const ArmModel model = viva();
+  ArmSetup setup = quiet(model);
+  const PiecewiseLinear stim = PiecewiseLinear::parse("0:0,0.05:0,0.05:1,0.4:1,0.4:0", "stim");
+  setup.stimulation[0] = stim;  // BILH
+  setup.hold_until_s = 10.0;    // locked throughout
+  const ArmSystem arm(model, setup);
+  const SimTK::State s0 = arm.initialState(80 * kDeg);
+  const double l_MTU = arm.muscle(0).path().length(s0);
+  IntegratorSettings tight;
+  tight.accuracy = 1e-9;
+  std::vector<double> arm_l_CE;
+  ASSERT_FALSE(arm.run(s0, tight, 0.6, 0.01, [&](const SimTK::State& s) {
+                    EXPECT_NEAR(arm.angle(s), 80 * kDeg, 1e-12);
+                    arm_l_CE.push_back(arm.muscle(0).outputs(s).l_CE);
+                  }).failed);
+  SingleMuscleProtocol protocol;
+  protocol.l_MTU_m = PiecewiseLinear::constant(l_MTU);
+  protocol.stim = stim;
+  protocol.duration_s = 0.6;
+  protocol.dt_out_s = 0.01;
+  protocol.integrator = tight;
+  std::size_t k = 0;
+  runSingleMuscle(model.muscles[0].params, protocol, [&](const SingleMuscleRow& r) {
+    ASSERT_LT(k, arm_l_CE.size());
+    EXPECT_NEAR(r.l_CE, arm_l_CE[k], 1e-8) << "t " << r.t;
+    ++k;
+  });
+  EXPECT_EQ(k, arm_l_CE.size());
+}
+
+}  // namespace
+}  // namespace ehtm
