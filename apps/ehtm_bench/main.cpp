@@ -1,14 +1,17 @@
 // ehtm_bench: speed figures of ehtm-arm, printed as a table. A program, not a
 // test: it measures, it does not judge.
 //
-// Cases: one EHTM contraction-dynamics evaluation (ns), and a single-muscle
-// isometric contraction integrated in Simbody (real-time factor).
+// Cases: one EHTM contraction-dynamics evaluation (ns), a single-muscle
+// isometric contraction integrated in Simbody, and the nine-muscle arms under
+// the example protocols (real-time factor). Run from the repository root.
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <vector>
 
+#include "arm/arm_protocol.h"
+#include "arm/arm_system.h"
 #include "muscle/contraction_dynamics.h"
 #include "muscle/initial_equilibrium.h"
 #include "sim/single_muscle.h"
@@ -57,6 +60,24 @@ void benchSingleMuscle() {
               1e3 * w, protocol.duration_s / w, stats.steps, stats.realizations);
 }
 
+void benchArm(const char* model_file, const char* protocol_file, const char* label) {
+  const ehtm::ArmModel model = ehtm::readArmModel(model_file);
+  const ehtm::ArmProtocol protocol = ehtm::readArmProtocol(protocol_file, model);
+  std::vector<double> wall;
+  ehtm::SimulationStats stats;
+  for (int rep = 0; rep < 5; ++rep) {
+    const ehtm::ArmSystem arm(model, protocol.setup);
+    const SimTK::State s0 =
+        arm.initialState(protocol.start_angle_rad, ehtm::initialActivationStates(model, protocol));
+    stats = arm.run(s0, protocol.integrator, protocol.duration_s, protocol.dt_out_s,
+                    [](const SimTK::State&) {});
+    wall.push_back(stats.wall_time_s);
+  }
+  const double w = median(wall);
+  std::printf("| %s | %.2f ms | %.0fx | %ld | %ld |\n", label, 1e3 * w, protocol.duration_s / w,
+              stats.steps, stats.realizations);
+}
+
 }  // namespace
 
 int main() {
@@ -64,5 +85,11 @@ int main() {
   std::printf("|---|---|---|---|---|\n");
   benchContractionDynamics();
   benchSingleMuscle();
+  benchArm("models/viva_female_arm.json", "experiments/examples/relaxed_3s.json",
+           "female arm, 9 muscles, relaxed_3s (3 s, gravity), rk_merson 1e-5");
+  benchArm("models/viva_female_arm.json", "experiments/examples/flexion_step.json",
+           "female arm, 9 muscles, flexion_step (2 s), rk_merson 1e-5");
+  benchArm("models/thums_v3_male_arm.json", "experiments/examples/relaxed_3s.json",
+           "male arm, 9 muscles, relaxed_3s (3 s, gravity), rk_merson 1e-5");
   return 0;
 }
