@@ -48,13 +48,7 @@ void runSimulate(const SimulateOptions& o) {
         }
         csv.row(row);
       });
-  std::fprintf(stderr,
-               "ehtm simulate: simulated %.4g s in %.4g s wall (%.0fx real time), %ld steps, %ld "
-               "realizations, wrote %s\n",
-               stats.simulated_time_s, stats.wall_time_s,
-               stats.simulated_time_s / std::max(stats.wall_time_s, 1e-9), stats.steps,
-               stats.realizations, o.out.c_str());
-  if (stats.failed) throw SimulationFailed(stats.failure + " (rows up to then are in " + o.out + ")");
+  reportRun("ehtm simulate", stats, o.out);
 }
 
 struct TorqueAngleOptions {

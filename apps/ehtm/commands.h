@@ -5,6 +5,9 @@
 
 #include <CLI/CLI.hpp>
 #include <stdexcept>
+#include <string>
+
+#include "sim/run_simulation.h"
 
 namespace ehtm::cli {
 
@@ -13,6 +16,10 @@ class SimulationFailed : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// Prints a run's summary line on stderr and throws SimulationFailed if the
+/// run stopped early (naming `out`, which keeps the rows written until then).
+void reportRun(const char* command, const SimulationStats& stats, const std::string& out);
 
 void addMuscleCommand(CLI::App& app);
 void addArmCommands(CLI::App& app);

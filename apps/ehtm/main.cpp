@@ -1,11 +1,26 @@
 // ehtm: the command line of ehtm-arm. One binary, one subcommand per task.
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 
 #include "common/input_error.h"
 #include "ehtm/commands.h"
+
+namespace ehtm::cli {
+
+void reportRun(const char* command, const SimulationStats& stats, const std::string& out) {
+  std::fprintf(stderr,
+               "%s: simulated %.4g s in %.4g s wall (%.0fx real time), %ld steps, %ld "
+               "realizations, wrote %s\n",
+               command, stats.simulated_time_s, stats.wall_time_s,
+               stats.simulated_time_s / std::max(stats.wall_time_s, 1e-9), stats.steps,
+               stats.realizations, out.c_str());
+  if (stats.failed) throw SimulationFailed(stats.failure + " (rows up to then are in " + out + ")");
+}
+
+}  // namespace ehtm::cli
 
 int main(int argc, char** argv) {
   CLI::App app{

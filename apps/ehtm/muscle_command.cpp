@@ -46,15 +46,7 @@ void runMuscle(const MuscleOptions& o) {
     csv.row({r.t, r.stim, r.q, r.l_CE, r.v_CE, r.l_MTU, r.v_MTU, r.F_MTU, r.F_CE, r.F_PEE,
              r.F_SEE, r.F_SDE});
   });
-  std::fprintf(stderr,
-               "ehtm muscle: simulated %.4g s in %.4g s wall (%.0fx real time), %ld steps, "
-               "%ld realizations, wrote %s\n",
-               stats.simulated_time_s, stats.wall_time_s,
-               stats.simulated_time_s / std::max(stats.wall_time_s, 1e-9), stats.steps,
-               stats.realizations, o.out.c_str());
-  if (stats.failed) {
-    throw SimulationFailed(stats.failure + " (rows up to then are in " + o.out + ")");
-  }
+  reportRun("ehtm muscle", stats, o.out);
 }
 
 }  // namespace

@@ -5,21 +5,13 @@
 #include <set>
 
 #include "common/input_error.h"
+#include "common/json_fields.h"
 #include "muscle/field_spec.h"
 
 namespace ehtm {
 namespace {
 
 using nlohmann::json;
-
-double numberField(const json& object, const std::string& name, const std::string& context) {
-  const json& value = object.at(name);
-  if (!value.is_number()) {
-    throw InputError(context + ": field '" + name + "' must be a number, got " +
-                     std::string(value.type_name()) + " " + value.dump());
-  }
-  return value.get<double>();
-}
 
 template <class Struct>
 bool isSpecField(const std::vector<FieldSpec<Struct>>& specs, const std::string& key) {
