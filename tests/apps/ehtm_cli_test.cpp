@@ -78,4 +78,42 @@ TEST(EhtmCli, BadInputExitsNonZeroAndNamesTheField) {
   EXPECT_NE(r.output.find("--lmtu"), std::string::npos) << r.output;
 }
 
+TEST(EhtmCli, SimulateRunsBothArmsAndWritesPerMuscleColumns) {
+  for (const char* arm : {"viva_female_arm", "thums_v3_male_arm"}) {
+    const std::string out = tempPath(std::string(arm) + "_sim.csv");
+    const Result r = runEhtm("simulate --model " + std::string(EHTM_SOURCE_DIR) + "/models/" + arm +
+                             ".json --protocol " + std::string(EHTM_SOURCE_DIR) +
+                             "/experiments/examples/flexion_step.json --out " + out);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("steps"), std::string::npos);
+    std::ifstream in(out);
+    std::string header, line;
+    std::getline(in, header);
+    const std::string prefix =
+        "t,angle_deg,omega_deg_s,BILH_stim,BILH_q,BILH_l_CE,BILH_v_CE,BILH_l_MTU,BILH_F_MTU,";
+    EXPECT_EQ(header.rfind(prefix, 0), 0u) << header;
+    EXPECT_NE(header.find("ECRL_F_MTU"), std::string::npos);
+    int rows = 0;
+    while (std::getline(in, line)) ++rows;
+    EXPECT_EQ(rows, 2001);
+  }
+}
+
+TEST(EhtmCli, TorqueAnglePrintsPeaks) {
+  const Result r = runEhtm("torque-angle --model " + std::string(EHTM_SOURCE_DIR) +
+                           "/models/thums_v3_male_arm.json --out " + tempPath("ta.csv"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("peak flexor torque"), std::string::npos) << r.output;
+}
+
+TEST(EhtmCli, SimulateBadProtocolExitsTwo) {
+  const std::string bad = tempPath("bad_protocol.json");
+  std::ofstream(bad) << R"({"start_angle_deg": 90, "duration_s": 1, "stimulation": {"DELT": 0.2}})";
+  const Result r = runEhtm("simulate --model " + std::string(EHTM_SOURCE_DIR) +
+                           "/models/viva_female_arm.json --protocol " + bad + " --out " +
+                           tempPath("y.csv"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("\"DELT\""), std::string::npos) << r.output;
+}
+
 }  // namespace
