@@ -20,10 +20,7 @@ ElbowJoint readElbow(const nlohmann::json& j, const std::string& ctx) {
               ctx);
   ElbowJoint e;
   e.location_m = vec3Field(j, "location_m", ctx);
-  e.axis = vec3Field(j, "axis", ctx);
-  const double norm = std::sqrt(e.axis[0] * e.axis[0] + e.axis[1] * e.axis[1] + e.axis[2] * e.axis[2]);
-  if (!(norm > 1e-9)) throw InputError(ctx + ": field 'axis' must not be zero");
-  for (double& a : e.axis) a /= norm;
+  e.axis = unitVec3Field(j, "axis", ctx);
   const nlohmann::json& range = requireField(j, "range_deg", ctx);
   if (!range.is_array() || range.size() != 2 || !range[0].is_number() || !range[1].is_number()) {
     throw InputError(ctx + ": field 'range_deg' must be [min, max] in degrees");

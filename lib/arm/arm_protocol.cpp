@@ -39,12 +39,7 @@ ExternalLoad readLoad(const nlohmann::json& j, const std::string& ctx) {
   } else if (type == "forearm_force") {
     load.kind = ExternalLoad::Kind::kForearmForce;
     load.point_m = vec3Field(j, "point_m", ctx);
-    load.direction = vec3Field(j, "direction", ctx);
-    const double n = std::sqrt(load.direction[0] * load.direction[0] +
-                               load.direction[1] * load.direction[1] +
-                               load.direction[2] * load.direction[2]);
-    if (!(n > 1e-9)) throw InputError(ctx + ": field 'direction' must not be zero");
-    for (double& d : load.direction) d /= n;
+    load.direction = unitVec3Field(j, "direction", ctx);
   } else {
     throw InputError(ctx + ": field 'type' = \"" + type +
                      "\" is not one of elbow_torque, forearm_force");

@@ -68,4 +68,13 @@ std::array<double, 3> vec3Field(const nlohmann::json& object, const char* key,
   return out;
 }
 
+std::array<double, 3> unitVec3Field(const nlohmann::json& object, const char* key,
+                                    const std::string& context) {
+  std::array<double, 3> v = vec3Field(object, key, context);
+  const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  if (!(norm > 1e-9)) throw InputError(context + ": field '" + std::string(key) + "' must not be zero");
+  for (double& c : v) c /= norm;
+  return v;
+}
+
 }  // namespace ehtm

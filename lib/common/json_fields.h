@@ -21,5 +21,8 @@ std::string stringField(const nlohmann::json& object, const char* key,
                         const std::string& context);
 std::array<double, 3> vec3Field(const nlohmann::json& object, const char* key,
                                 const std::string& context);
+/// A direction: vec3Field normalised to length 1; InputError if it is zero.
+std::array<double, 3> unitVec3Field(const nlohmann::json& object, const char* key,
+                                    const std::string& context);
 
 }  // namespace ehtm
