@@ -38,6 +38,8 @@ add_library(ehtm_arm
   arm/arm_model.cpp
   arm/arm_protocol.cpp
   arm/arm_system.cpp
+  arm/calibration.cpp
+  arm/cylinder_wrap.cpp
   arm/torque_angle.cpp
   arm/via_point_path.cpp
 )

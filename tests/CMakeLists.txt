@@ -28,4 +28,7 @@ ehtm_test(cli_tests SOURCES apps/ehtm_cli_test.cpp LIBS ehtm_common)
 target_compile_definitions(cli_tests PRIVATE EHTM_BINARY="$<TARGET_FILE:ehtm>")
 add_dependencies(cli_tests ehtm)
 
-ehtm_test(arm_tests SOURCES arm/arm_system_test.cpp arm/arm_model_test.cpp LIBS ehtm_arm)
+ehtm_test(arm_tests
+  SOURCES arm/arm_model_test.cpp arm/arm_system_test.cpp arm/calibration_test.cpp
+          arm/cylinder_wrap_test.cpp
+  LIBS ehtm_arm)

@@ -5,7 +5,13 @@
 #include <memory>
 #include <string>
 
+#include <fstream>
+#include <nlohmann/json.hpp>
+
 #include "arm/arm_protocol.h"
+#include "arm/calibration.h"
+#include "common/input_error.h"
+#include "muscle/muscle_file.h"
 #include "arm/arm_system.h"
 #include "arm/torque_angle.h"
 #include "ehtm/commands.h"
@@ -81,6 +87,30 @@ void runTorqueAngle(const TorqueAngleOptions& o) {
               ext_peak->extensor_torque_N_m, ext_peak->angle_deg, o.out.c_str());
 }
 
+struct CalibrateOptions {
+  std::string model, out;
+  double target_deg{90.0};
+};
+
+void runCalibrate(const CalibrateOptions& o) {
+  nlohmann::json file = readJsonFile(o.model);
+  const ArmModel model = readArmModel(o.model);
+  const CalibrationResult r = calibratePathOffsets(model, o.target_deg);
+  for (std::size_t i = 0; i < model.muscles.size(); ++i) {
+    file["muscles"][i]["path_length_offset_m"] = r.model.muscles[i].path_length_offset_m;
+  }
+  file["provenance"]["calibration_angle_deg"] = {{"flexor", r.theta_c_flexor_deg},
+                                                 {"extensor", r.theta_c_extensor_deg}};
+  file["provenance"]["torque_peak_deg"] = {{"flexor", r.peak_flexor_deg},
+                                           {"extensor", r.peak_extensor_deg}};
+  std::ofstream out(o.out);
+  if (!out) throw InputError(o.out + ": cannot open the file for writing");
+  out << file.dump(1) << "\n";
+  std::printf("%s: theta_c flexors %.0f deg (torque peak %.0f deg), extensors %.0f deg (peak %.0f deg); wrote %s\n",
+              model.name.c_str(), r.theta_c_flexor_deg, r.peak_flexor_deg, r.theta_c_extensor_deg,
+              r.peak_extensor_deg, o.out.c_str());
+}
+
 }  // namespace
 
 void addArmCommands(CLI::App& app) {
@@ -108,6 +138,18 @@ void addArmCommands(CLI::App& app) {
   tcmd->add_option("--model", ta->model, "arm model file (JSON)")->required()->check(CLI::ExistingFile);
   tcmd->add_option("--out", ta->out, "output CSV file")->required();
   tcmd->callback([ta]() { runTorqueAngle(*ta); });
+
+  auto cal = std::make_shared<CalibrateOptions>();
+  CLI::App* ccmd = app.add_subcommand(
+      "calibrate",
+      "Set each muscle's path_length_offset_m by the calibration rule (lib/arm/calibration.h): "
+      "per functional group, fully active fibres at l_CEopt at an angle theta_c chosen so "
+      "that the group's isometric torque peaks closest to the target angle.");
+  ccmd->add_option("--model", cal->model, "arm model file (JSON)")->required()->check(CLI::ExistingFile);
+  ccmd->add_option("--out", cal->out, "output model file (may be the same file)")->required();
+  ccmd->add_option("--target-deg", cal->target_deg, "angle of the torque peaks [deg]")
+      ->capture_default_str();
+  ccmd->callback([cal]() { runCalibrate(*cal); });
 }
 
 }  // namespace ehtm::cli

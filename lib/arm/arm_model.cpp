@@ -80,7 +80,9 @@ ForearmSegment readForearm(const nlohmann::json& j, const std::string& ctx) {
 }
 
 ArmMuscle readMuscle(const nlohmann::json& j, const std::string& ctx) {
-  checkFields(j, {"id", "name", "function", "group", "path_length_offset_m", "params", "path"}, ctx);
+  checkFields(j, {"id", "name", "function", "group", "path_length_offset_m", "params", "path",
+                  "wrap_cylinder"},
+              ctx);
   ArmMuscle m;
   m.id = stringField(j, "id", ctx);
   m.name = j.contains("name") ? stringField(j, "name", ctx) : m.id;
@@ -119,6 +121,22 @@ ArmMuscle readMuscle(const nlohmann::json& j, const std::string& ctx) {
     m.path.push_back(p);
   }
   if (!crosses) throw InputError(ctx + ": field 'path' never crosses the elbow (all points on one body)");
+  if (j.contains("wrap_cylinder")) {
+    const std::string wctx = ctx + ": wrap_cylinder";
+    const nlohmann::json& w = j["wrap_cylinder"];
+    checkFields(w, {"center_m", "axis", "radius_m", "sense"}, wctx);
+    CylinderSpec c;
+    c.center_m = vec3Field(w, "center_m", wctx);
+    c.axis = unitVec3Field(w, "axis", wctx);
+    c.radius_m = numberField(w, "radius_m", wctx);
+    if (!(c.radius_m > 0)) throw outOfRange(wctx, "radius_m", c.radius_m, "(0, inf) m");
+    if (w.contains("sense")) c.sense = stringField(w, "sense", wctx);
+    if (c.sense != "positive" && c.sense != "negative" && c.sense != "shorter") {
+      throw InputError(wctx + ": field 'sense' = \"" + c.sense +
+                       "\" is not one of positive, negative, shorter");
+    }
+    m.wrap_cylinder = c;
+  }
   return m;
 }
 

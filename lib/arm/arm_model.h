@@ -5,6 +5,7 @@
 // once. No Simbody here: arm_system.h builds the Simbody system from it.
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,15 @@ struct PathPoint {
   std::string name;
 };
 
+/// A wrapping cylinder fixed to the upper arm; the path segment that crosses
+/// the elbow wraps over it (cylinder_wrap.h).
+struct CylinderSpec {
+  Vec3d center_m{};      ///< a point on the axis, upper-arm frame [m]
+  Vec3d axis{0, 0, 1};   ///< unit, upper-arm frame
+  double radius_m{0.0};  ///< [m]
+  std::string sense{"shorter"};  ///< "positive" (counter-clockwise about axis), "negative", "shorter"
+};
+
 enum class MuscleFunction { kFlexor, kExtensor };
 
 struct ArmMuscle {
@@ -32,6 +42,7 @@ struct ArmMuscle {
   double path_length_offset_m{0.0};  ///< added to the via-point path length [m]
   MuscleParameters params{};
   std::vector<PathPoint> path;       ///< origin, via points, insertion
+  std::optional<CylinderSpec> wrap_cylinder;  ///< over the elbow-crossing segment
 };
 
 struct ElbowJoint {

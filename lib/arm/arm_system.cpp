@@ -84,7 +84,8 @@ ArmSystem::ArmSystem(const ArmModel& model, const ArmSetup& setup)
     const ArmMuscle& m = model.muscles[i];
     muscles_.push_back(&EhtmMuscleForce::add(
         forces_, m.id, MuscleModel(m.params, model.name + ": " + m.id),
-        std::make_unique<ViaPointPath>(matter_.Ground(), forearm_, m.path, m.path_length_offset_m),
+        std::make_unique<ViaPointPath>(matter_.Ground(), forearm_, m.path, m.path_length_offset_m,
+                                       m.wrap_cylinder),
         std::make_unique<ScheduledStimulation>(setup.stimulation[i], clock_,
                                                "stimulation of " + m.id)));
   }

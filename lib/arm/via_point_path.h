@@ -6,12 +6,20 @@
 // points on one body have constant length (summed once, with the offset) and
 // their force pairs cancel on that body, so only the segments that cross the
 // elbow are evaluated: +T u at their proximal end, -T u at their distal end.
+// With a wrapping cylinder on the upper arm (which is Ground), the crossing
+// segment is the geodesic over it (cylinder_wrap.h): its length changes at
+// rate u_end . v_end - u_start . v_start, and the tension acts along u_start
+// and u_end at the two ends; the contact force on the cylinder goes to
+// Ground.
 
 #include <Simbody.h>
 
 #include <vector>
 
+#include <optional>
+
 #include "arm/arm_model.h"
+#include "arm/cylinder_wrap.h"
 #include "sim/muscle_path.h"
 
 namespace ehtm {
@@ -19,7 +27,8 @@ namespace ehtm {
 class ViaPointPath : public MusclePath {
  public:
   ViaPointPath(const SimTK::MobilizedBody& upper_arm, const SimTK::MobilizedBody& forearm,
-               const std::vector<PathPoint>& points, double offset_m);
+               const std::vector<PathPoint>& points, double offset_m,
+               const std::optional<CylinderSpec>& wrap = std::nullopt);
 
   PathKinematics kinematics(const SimTK::State& s) const override;
   double length(const SimTK::State& s) const override;
@@ -33,7 +42,14 @@ class ViaPointPath : public MusclePath {
     const SimTK::MobilizedBody* to;
     SimTK::Vec3 p_to;
   };
+  struct SegmentGeometry {
+    double length;
+    SimTK::Vec3 u_start, u_end;  ///< unit directions at the two ends (Ground)
+  };
+  SegmentGeometry geometry(const SimTK::State& s, const CrossingSegment& c) const;
+
   std::vector<CrossingSegment> crossings_;
+  std::optional<WrapCylinder> wrap_;  ///< in Ground (the upper-arm frame)
   double constant_length_m_{0.0};
 };
 

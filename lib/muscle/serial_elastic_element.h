@@ -19,4 +19,12 @@ inline double serialElasticForce(const MuscleModel& muscle, double l_SEE) {
   return p.dF_SEE0 + d.K_SEEl * (l_SEE - d.l_SEEnll);
 }
 
+/// The inverse: the SEE length that carries a force F >= 0 (l_SEE0 for F = 0).
+inline double serialElasticLengthAtForce(const MuscleModel& muscle, double F) {
+  const MuscleParameters& p = muscle.params();
+  const DerivedConstants& d = muscle.derived();
+  if (F >= p.dF_SEE0) return d.l_SEEnll + (F - p.dF_SEE0) / d.K_SEEl;
+  return p.l_SEE0 + std::pow(F / d.K_SEEnl, 1.0 / d.nu_SEE);
+}
+
 }  // namespace ehtm

@@ -94,12 +94,16 @@ TEST(ArmSystem, MusclePowerEqualsMinusTorqueTimesSpeed) {
   EXPECT_EQ(checked, 61);
 }
 
-// The shared table (moment_arms.csv, cm, 50th-percentile male). Our arms use
-// the same fixed via points, scaled by the model's geometry scale, so the
-// via-point columns must be matched to rounding (0.05 mm); against the full
-// wrapping model the via-point fit itself is off by up to 10.15 mm (BRD at
-// 0 deg, shared README; 10.2 mm with the table's rounding), which bounds the
-// magnitude check there.
+// The shared table (moment_arms.csv, cm, 50th-percentile male), scaled by the
+// model's geometry scale. Muscles on fixed via points use the table's own via
+// points, so its via-point columns must be matched to rounding (0.05 mm), and
+// the full wrapping model within the via-point fit error (10.15 mm at worst,
+// BRD at 0 deg; 10.2 mm with the table's rounding). The triceps wraps over the
+// TRI cylinder as in the full model, so it must match the full model's
+// columns: within 0.3 mm up to 145 deg (the difference is the wrap algorithm:
+// a geodesic here, OpenSim's helix construction there). At 150 deg the full
+// model flips sign (its cylinder takes the shorter way round past ~147 deg,
+// an artefact the shared README describes); ours keeps the posterior side.
 TEST(ArmSystem, MomentArmsMatchTheSharedGeometryTable) {
   std::ifstream in(kRoot + "/models/reference/holzbaur2005_moment_arms.csv");
   ASSERT_TRUE(in.good());
@@ -122,16 +126,22 @@ TEST(ArmSystem, MomentArmsMatchTheSharedGeometryTable) {
       arm.forearm().setOneQ(s, 0, deg * kDeg);
       arm.system().realize(s, SimTK::Stage::Position);
       for (int i = 0; i < 9; ++i) {
+        const ArmMuscle& m = model.muscles[i];
         const double ours_cm = 100 * arm.momentArm(s, i);
         const double full_cm = scale * row[1 + i];
         const double via_cm = scale * row[10 + i];
-        EXPECT_NEAR(ours_cm, via_cm, 0.005) << model.name << " " << model.muscles[i].id << " " << deg;
         if (deg >= 30) {
-          const bool flexor = model.muscles[i].function == MuscleFunction::kFlexor;
-          EXPECT_EQ(ours_cm > 0, flexor) << model.muscles[i].id << " " << deg;
+          EXPECT_EQ(ours_cm > 0, m.function == MuscleFunction::kFlexor) << m.id << " " << deg;
         }
+        if (m.wrap_cylinder) {
+          if (deg <= 145) {
+            EXPECT_NEAR(ours_cm, full_cm, 0.03) << model.name << " " << m.id << " " << deg;
+          }
+          continue;
+        }
+        EXPECT_NEAR(ours_cm, via_cm, 0.005) << model.name << " " << m.id << " " << deg;
         if (deg <= 130) {
-          EXPECT_NEAR(ours_cm, full_cm, 1.02 * scale) << model.muscles[i].id << " " << deg;
+          EXPECT_NEAR(ours_cm, full_cm, 1.02 * scale) << m.id << " " << deg;
         }
       }
     }
@@ -189,12 +199,8 @@ TEST(ArmSystem, TorqueAnglePeaks) {
     }
     EXPECT_GE(flex_at, 80) << model.name;
     EXPECT_LE(flex_at, 100) << model.name;
-    // Extensors: the fixed-via-point triceps loses lever arm with flexion
-    // (2.2 cm at 60 deg to 1.0 cm at 130 deg, shared geometry README), which
-    // holds the extensor peak at 75 deg under the calibration rule; a
-    // cylinder wrap would move it towards 90 deg. Asserted as measured.
-    EXPECT_GE(ext_at, 70) << model.name;
-    EXPECT_LE(ext_at, 80) << model.name;
+    EXPECT_GE(ext_at, 80) << model.name;
+    EXPECT_LE(ext_at, 100) << model.name;
   }
 }
 

@@ -1,0 +1,42 @@
+#pragma once
+// A straight muscle segment from P to S that wraps over a cylinder (radius R,
+// axis through c along a) when the segment, projected along the axis, would
+// cut the circle: the path then runs P -> T1, along the surface, T2 -> S.
+// The shortest such path is a geodesic: unrolled, the two tangent lines and
+// the arc are one straight line, so its length is
+//   L = sqrt(L_2d^2 + dz^2),   L_2d = |P T1| + R |arc| + |T2 S|  (in the
+// plane normal to a), dz = the axial distance from P to S.
+// The way round is fixed (positive or negative sense about the axis), or the
+// shorter of the two ("quadrant all" in OpenSim). A fixed sense keeps the
+// path on its anatomical side: past about 180 deg of wrap the shorter way
+// flips to the other side of the cylinder, and with it the sign of the
+// moment arm (the shared geometry shows this for the triceps at 147.5 deg).
+// Either way the wrap joins the straight segment continuously where it
+// begins. The cylinder is taken as infinitely long. No Simbody here.
+
+#include <Eigen/Core>
+
+namespace ehtm {
+
+enum class WrapSense { kShorter, kPositive, kNegative };
+
+struct WrapCylinder {
+  Eigen::Vector3d center_m{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d axis{Eigen::Vector3d::UnitZ()};  ///< unit
+  double radius_m{0.0};
+  WrapSense sense{WrapSense::kShorter};  ///< kPositive: counter-clockwise about `axis`
+};
+
+struct WrappedSegment {
+  double length_m;
+  bool wrapped;
+  Eigen::Vector3d u_start;  ///< unit path direction leaving P
+  Eigen::Vector3d u_end;    ///< unit path direction arriving at S
+  Eigen::Vector3d contact_point;  ///< on the axis, between the tangent points (wrapped only)
+};
+
+/// P, S and the cylinder in one frame. P and S must lie outside the cylinder.
+WrappedSegment wrapSegment(const WrapCylinder& cylinder, const Eigen::Vector3d& P,
+                           const Eigen::Vector3d& S);
+
+}  // namespace ehtm
