@@ -18,6 +18,11 @@ target_include_directories(ehtm_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ehtm_common PRIVATE ehtm_warnings)
 target_link_libraries(ehtm_muscle PUBLIC ehtm_common)
 
+# lib/control: the controllers inside the muscle, pure functions (no Simbody).
+add_library(ehtm_control control/controller.cpp control/delay_line.cpp)
+target_include_directories(ehtm_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ehtm_control PUBLIC ehtm_common PRIVATE ehtm_warnings)
+
 # lib/sim: the thin Simbody layer (forces with state, schedules, running).
 add_library(ehtm_sim
   sim/ehtm_muscle_force.cpp
@@ -25,10 +30,9 @@ add_library(ehtm_sim
   sim/run_simulation.cpp
   sim/schedule_clock.cpp
   sim/single_muscle.cpp
-  sim/stimulation_source.cpp
 )
 target_include_directories(ehtm_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ehtm_sim PUBLIC ehtm_muscle ehtm_common ehtm_simbody PRIVATE ehtm_warnings)
+target_link_libraries(ehtm_sim PUBLIC ehtm_muscle ehtm_control ehtm_common ehtm_simbody PRIVATE ehtm_warnings)
 
 target_sources(ehtm_common PRIVATE common/json_fields.cpp)
 target_link_libraries(ehtm_common PUBLIC nlohmann_json::nlohmann_json)

@@ -36,7 +36,8 @@ void runSimulate(const SimulateOptions& o) {
 
   std::string header = "t,angle_deg,omega_deg_s";
   for (const ArmMuscle& m : model.muscles) {
-    for (const char* c : {"stim", "q", "l_CE", "v_CE", "l_MTU", "F_MTU"}) {
+    for (const char* c : {"stim", "stim_open", "stim_feedback", "stim_reflex", "stim_external",
+                          "q", "l_CE", "v_CE", "l_MTU", "F_MTU"}) {
       header += "," + m.id + "_" + c;
     }
   }
@@ -47,7 +48,9 @@ void runSimulate(const SimulateOptions& o) {
         row = {s.getTime(), arm.angle(s) * kDeg, arm.angularSpeed(s) * kDeg};
         for (int i = 0; i < arm.muscleCount(); ++i) {
           const MuscleOutputs& m = arm.muscle(i).outputs(s);
-          row.insert(row.end(), {m.stim, m.q, m.l_CE, m.forces.v_CE, m.l_MTU, m.forces.F_MTU});
+          row.insert(row.end(), {m.stim.total, m.stim.open_loop, m.stim.feedback, m.stim.reflex,
+                                 m.stim.external, m.q, m.l_CE, m.forces.v_CE, m.l_MTU,
+                                 m.forces.F_MTU});
         }
         for (double v : row) {
           if (!std::isfinite(v)) throw std::runtime_error("an output is not finite");
@@ -118,8 +121,9 @@ void addArmCommands(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "simulate",
       "Simulate the arm under a protocol. Writes a CSV with t [s], angle_deg, omega_deg_s and, "
-      "per muscle (prefixed with its id), stim [-], q [-], l_CE [m], v_CE [m/s], l_MTU [m], "
-      "F_MTU [N]; a summary line on stderr.");
+      "per muscle (prefixed with its id), stim (the total STIM) and its sources stim_open, "
+      "stim_feedback (the lambda term as it enters), stim_reflex, stim_external [-], q [-], "
+      "l_CE [m], v_CE [m/s], l_MTU [m], F_MTU [N]; a summary line on stderr.");
   cmd->add_option("--model", sim->model, "arm model file (JSON), e.g. models/viva_female_arm.json")
       ->required()
       ->check(CLI::ExistingFile);

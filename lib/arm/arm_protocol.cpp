@@ -47,12 +47,82 @@ ExternalLoad readLoad(const nlohmann::json& j, const std::string& ctx) {
   return load;
 }
 
+ControllerParameters readController(const nlohmann::json& j, const std::string& ctx) {
+  checkFields(j, {"type", "stim_open", "lambda_m", "kp", "kd_s", "delay_s",
+                  "feedback_only_when_stretched", "omega", "t_contr_s", "tau_s",
+                  "reflex_hold_while_stretched", "external"},
+              ctx);
+  ControllerParameters c;
+  const std::string type = stringField(j, "type", ctx);
+  bool known = false;
+  for (ControllerType t : {ControllerType::kAlpha, ControllerType::kLambda,
+                           ControllerType::kHybridKistemaker, ControllerType::kHybridStandard,
+                           ControllerType::kReflex}) {
+    if (type == controllerTypeName(t)) c.type = t, known = true;
+  }
+  if (!known) {
+    throw InputError(ctx + ": field 'type' = \"" + type +
+                     "\" is not one of alpha, lambda, hybrid_kistemaker, hybrid_standard, reflex");
+  }
+  if (j.contains("stim_open")) c.stim_open = curveField(j["stim_open"], ctx + ": field 'stim_open'");
+  if (j.contains("lambda_m")) c.lambda_m = curveField(j["lambda_m"], ctx + ": field 'lambda_m'");
+  if (j.contains("external")) c.external = curveField(j["external"], ctx + ": field 'external'");
+  c.kp = numberField(j, "kp", ctx, c.kp);
+  c.kd_s = numberField(j, "kd_s", ctx, c.kd_s);
+  c.delay_s = numberField(j, "delay_s", ctx, c.delay_s);
+  c.omega = numberField(j, "omega", ctx, c.omega);
+  c.t_contr_s = numberField(j, "t_contr_s", ctx, c.t_contr_s);
+  c.tau_s = numberField(j, "tau_s", ctx, c.tau_s);
+  for (const auto& [key, member] :
+       {std::pair{"feedback_only_when_stretched", &ControllerParameters::feedback_only_when_stretched},
+        std::pair{"reflex_hold_while_stretched", &ControllerParameters::reflex_hold_while_stretched}}) {
+    if (!j.contains(key)) continue;
+    if (!j[key].is_boolean()) throw InputError(ctx + ": field '" + key + "' must be true or false");
+    c.*member = j[key].get<bool>();
+  }
+  if (c.type == ControllerType::kLambda || c.type == ControllerType::kHybridKistemaker ||
+      c.type == ControllerType::kHybridStandard) {
+    if (!j.contains("lambda_m")) throw InputError(ctx + ": required field 'lambda_m' is missing");
+  }
+  return c;
+}
+
+// Calls f(muscle index, value, context) for each entry of object `field`,
+// whose keys are muscle ids or groups: groups first, then single muscles, so
+// that an id overrides its group.
+template <class F>
+void forEachNamedMuscle(const nlohmann::json& j, const char* field, const ArmModel& model,
+                        const std::string& ctx, F f) {
+  if (!j.contains(field)) return;
+  const nlohmann::json& entries = j[field];
+  if (!entries.is_object()) throw InputError(ctx + ": field '" + field + "' must be an object");
+  for (int pass = 0; pass < 2; ++pass) {
+    for (const auto& [key, value] : entries.items()) {
+      const std::string sctx = ctx + ": " + field + "." + key;
+      const int index = model.muscleIndex(key);
+      const std::vector<int> members = model.groupMembers(key);
+      if (index < 0 && members.empty()) {
+        throw InputError(ctx + ": field '" + field + "' names \"" + key +
+                         "\", which is neither a muscle id nor a group of " + model.name);
+      }
+      const bool is_group = index < 0 || members.size() > 1;
+      if ((pass == 0) != is_group) continue;
+      if (is_group) {
+        for (int m : members) f(m, value, sctx);
+      } else {
+        f(index, value, sctx);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 ArmProtocol armProtocolFromJson(const nlohmann::json& j, const ArmModel& model,
                                 const std::string& ctx) {
   checkFields(j, {"description", "start_angle_deg", "duration_s", "dt_out_s", "integrator",
-                  "hold_until_s", "gravity", "initial_activation", "stimulation", "loads"},
+                  "hold_until_s", "gravity", "initial_activation", "stimulation", "controllers",
+                  "loads"},
               ctx);
   ArmProtocol p;
   const double start_deg = numberField(j, "start_angle_deg", ctx);
@@ -89,33 +159,23 @@ ArmProtocol armProtocolFromJson(const nlohmann::json& j, const ArmModel& model,
       throw InputError(ctx + ": field 'initial_activation' = \"" + a + "\" is not one of rest, steady");
     }
   }
-  // Groups first, then single muscles, so that an id overrides its group.
-  p.setup.stimulation.assign(model.muscles.size(), PiecewiseLinear::constant(0.0));
-  if (j.contains("stimulation")) {
-    const nlohmann::json& stim = j["stimulation"];
-    if (!stim.is_object()) throw InputError(ctx + ": field 'stimulation' must be an object");
-    for (int pass = 0; pass < 2; ++pass) {
-      for (const auto& [key, value] : stim.items()) {
-        const std::string sctx = ctx + ": stimulation." + key;
-        const int index = model.muscleIndex(key);
-        const std::vector<int> members = model.groupMembers(key);
-        if (index < 0 && members.empty()) {
-          throw InputError(ctx + ": field 'stimulation' names \"" + key +
-                           "\", which is neither a muscle id nor a group of " + model.name);
-        }
-        const bool is_group = index < 0 || (members.size() > 1);
-        if ((pass == 0) != is_group) continue;
-        const PiecewiseLinear curve = curveField(value, sctx);
-        if (curve.minValue() < 0 || curve.maxValue() > 1) {
-          throw InputError(sctx + ": stimulation must lie in the allowed range [0, 1]");
-        }
-        if (is_group) {
-          for (int m : members) p.setup.stimulation[m] = curve;
-        } else {
-          p.setup.stimulation[index] = curve;
-        }
-      }
+  p.setup.controllers.assign(model.muscles.size(), ControllerParameters{});
+  std::vector<std::string> assigned_by(model.muscles.size());
+  forEachNamedMuscle(j, "stimulation", model, ctx, [&](int m, const nlohmann::json& v,
+                                                       const std::string& sctx) {
+    p.setup.controllers[m].stim_open = curveField(v, sctx);
+    assigned_by[m] = "stimulation";
+  });
+  forEachNamedMuscle(j, "controllers", model, ctx, [&](int m, const nlohmann::json& v,
+                                                       const std::string& sctx) {
+    if (assigned_by[m] == "stimulation") {
+      throw InputError(sctx + ": muscle " + model.muscles[m].id +
+                       " has both a 'stimulation' and a 'controllers' entry");
     }
+    p.setup.controllers[m] = readController(v, sctx);
+  });
+  for (std::size_t m = 0; m < model.muscles.size(); ++m) {
+    validate(p.setup.controllers[m], ctx + ": muscle " + model.muscles[m].id);
   }
   if (j.contains("loads")) {
     if (!j["loads"].is_array()) throw InputError(ctx + ": field 'loads' must be an array");
@@ -134,8 +194,9 @@ std::vector<double> initialActivationStates(const ArmModel& model, const ArmProt
   std::vector<double> states;
   for (std::size_t i = 0; i < model.muscles.size(); ++i) {
     const ActivationParameters& a = model.muscles[i].params.activation;
+    const ControllerParameters& c = protocol.setup.controllers[i];
     states.push_back(protocol.initial_activation == InitialActivation::kSteady
-                         ? steadyActivationState(a, protocol.setup.stimulation[i].value(0.0))
+                         ? steadyActivationState(a, clamp01(c.stim_open.value(0.0) + c.external.value(0.0)))
                          : restingActivationState(a));
   }
   return states;

@@ -11,8 +11,17 @@
 //   initial_activation  "rest" (default: q0 / gamma = 0) or "steady" (the
 //                        activation each muscle's STIM(0) settles to)
 //   stimulation         {"<muscle id or group>": number | "t:v,..."}, values
-//                        in [0, 1]; muscles not named get 0; a muscle id
-//                        overrides its group
+//                        in [0, 1]: an open-loop (alpha) controller; muscles
+//                        not named get STIM 0; a muscle id overrides its group
+//   controllers         {"<muscle id or group>": {"type": alpha | lambda |
+//                        hybrid_kistemaker | hybrid_standard | reflex,
+//                        "stim_open", "lambda_m" [m], "kp" [-], "kd_s" [s],
+//                        "delay_s" [s], "feedback_only_when_stretched",
+//                        "omega" [-], "t_contr_s" [s], "tau_s" [s],
+//                        "reflex_hold_while_stretched", "external"}}
+//                        (control/controller.h); schedules are numbers or
+//                        "t:v,..." strings; a muscle may not appear in both
+//                        stimulation and controllers
 //   loads               [{"type": "elbow_torque", "schedule": "t:N m,..."},
 //                        {"type": "forearm_force", "point_m": [x,y,z] (forearm
 //                         frame), "direction": [x,y,z] (upper-arm frame),
@@ -45,7 +54,8 @@ ArmProtocol readArmProtocol(const std::string& path, const ArmModel& model);
 ArmProtocol armProtocolFromJson(const nlohmann::json& j, const ArmModel& model,
                                 const std::string& context);
 
-/// The activation states the protocol starts from, one per muscle.
+/// The activation states the protocol starts from, one per muscle ("steady":
+/// the state that STIM_open(0) + external(0) settles to).
 std::vector<double> initialActivationStates(const ArmModel& model, const ArmProtocol& protocol);
 
 }  // namespace ehtm

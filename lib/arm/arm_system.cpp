@@ -66,10 +66,9 @@ ArmSystem::ArmSystem(const ArmModel& model, const ArmSetup& setup)
       forearm_(matter_.Ground(), elbowFrame(model.elbow), forearmBody(model.forearm),
                elbowFrame(model.elbow)) {
   forces_.setNumberOfThreads(1);
-  if (setup.stimulation.size() != model.muscles.size()) {
-    throw InputError("arm setup: " + std::to_string(setup.stimulation.size()) +
-                     " stimulation schedules for " + std::to_string(model.muscles.size()) +
-                     " muscles");
+  if (setup.controllers.size() != model.muscles.size()) {
+    throw InputError("arm setup: " + std::to_string(setup.controllers.size()) +
+                     " controllers for " + std::to_string(model.muscles.size()) + " muscles");
   }
   const ElbowJoint& e = model.elbow;
   SimTK::Force::MobilityLinearStop(forces_, forearm_, SimTK::MobilizerQIndex(0),
@@ -86,8 +85,7 @@ ArmSystem::ArmSystem(const ArmModel& model, const ArmSetup& setup)
         forces_, m.id, MuscleModel(m.params, model.name + ": " + m.id),
         std::make_unique<ViaPointPath>(matter_.Ground(), forearm_, m.path, m.path_length_offset_m,
                                        m.wrap_cylinder),
-        std::make_unique<ScheduledStimulation>(setup.stimulation[i], clock_,
-                                               "stimulation of " + m.id)));
+        setup.controllers[i], clock_));
   }
   for (const ExternalLoad& load : setup.loads) clock_.addBreakpoints(load.schedule.breakpoints());
   if (!setup.loads.empty()) {
@@ -125,18 +123,40 @@ SimTK::State ArmSystem::initialState(double angle_rad,
   return s;
 }
 
+ArmSetup ArmSystem::openLoop(const std::vector<PiecewiseLinear>& stimulation) {
+  ArmSetup setup;
+  for (const PiecewiseLinear& stim : stimulation) {
+    ControllerParameters alpha;
+    alpha.stim_open = stim;
+    setup.controllers.push_back(alpha);
+  }
+  return setup;
+}
+
 SimulationStats ArmSystem::run(const SimTK::State& initial, const IntegratorSettings& integrator,
                                double end_time_s, double dt_out_s,
                                const OutputCallback& out) const {
+  IntegratorSettings settings = integrator;
+  for (const EhtmMuscleForce* m : muscles_) {
+    const double delay = historyDelay(m->controller());
+    if (delay > 0) {
+      const double limit = kMaxStepPerDelay * delay;
+      settings.max_step_s = settings.max_step_s > 0 ? std::min(settings.max_step_s, limit) : limit;
+    }
+  }
   const double hold = setup_.hold_until_s;
-  return runSimulation(system_, initial, clock_, integrator, end_time_s, dt_out_s, out,
-                       [this, hold](SimTK::State& s, double t) {
-                         if (hold > 0 && t == hold) {
-                           forearm_.unlock(s);
-                           return SimTK::Stage::Instance;
-                         }
-                         return SimTK::Stage::Time;
-                       });
+  RunHooks hooks;
+  hooks.on_breakpoint = [this, hold](SimTK::State& s, double t) {
+    if (hold > 0 && t == hold) {
+      forearm_.unlock(s);
+      return SimTK::Stage::Instance;
+    }
+    return SimTK::Stage::Time;
+  };
+  hooks.sync_scratch = [this](const SimTK::State& from, SimTK::State& to) {
+    for (const EhtmMuscleForce* m : muscles_) m->copyHistory(from, to);
+  };
+  return runSimulation(system_, initial, clock_, settings, end_time_s, dt_out_s, out, hooks);
 }
 
 double ArmSystem::momentArm(const SimTK::State& s, int i) const {

@@ -16,6 +16,7 @@
 
 #include "arm/arm_model.h"
 #include "common/piecewise_linear.h"
+#include "control/controller.h"
 #include "sim/ehtm_muscle_force.h"
 #include "sim/run_simulation.h"
 #include "sim/schedule_clock.h"
@@ -33,7 +34,7 @@ struct ExternalLoad {
 
 /// What drives the arm in one simulation.
 struct ArmSetup {
-  std::vector<PiecewiseLinear> stimulation;  ///< per muscle, in the model's order
+  std::vector<ControllerParameters> controllers;  ///< per muscle, in the model's order
   std::vector<ExternalLoad> loads;
   bool gravity{true};
   double hold_until_s{0.0};  ///< the elbow is locked until then (settling)
@@ -52,6 +53,8 @@ class ArmSystem {
                             const std::vector<double>& activation_states = {}) const;
 
   /// Runs from `initial` to `end_time_s`; unlocks the elbow at hold_until_s.
+  /// With delayed feedback the step is limited to kMaxStepPerDelay times the
+  /// shortest delay.
   SimulationStats run(const SimTK::State& initial, const IntegratorSettings& integrator,
                       double end_time_s, double dt_out_s, const OutputCallback& out) const;
 
@@ -69,6 +72,8 @@ class ArmSystem {
   const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
   const SimTK::MobilizedBody::Pin& forearm() const { return forearm_; }
   const ArmModel& model() const { return model_; }
+  /// The setup with only open-loop (alpha) controllers at these schedules.
+  static ArmSetup openLoop(const std::vector<PiecewiseLinear>& stimulation);
 
  private:
   ArmModel model_;

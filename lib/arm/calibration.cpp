@@ -17,9 +17,7 @@ double bareLength(const ArmModel& model, int i, double q) {
   ArmModel bare = model;
   bare.muscles = {model.muscles[i]};
   bare.muscles[0].path_length_offset_m = 0.0;
-  ArmSetup setup;
-  setup.stimulation.assign(1, PiecewiseLinear::constant(0.0));
-  const ArmSystem arm(bare, setup);
+  const ArmSystem arm(bare, ArmSystem::openLoop({PiecewiseLinear::constant(0.0)}));
   SimTK::State s = arm.system().getDefaultState();
   arm.forearm().setOneQ(s, 0, q);
   arm.system().realize(s, SimTK::Stage::Position);

@@ -10,8 +10,8 @@ namespace ehtm {
 
 std::vector<TorqueAngleRow> torqueAngle(const ArmModel& model, double from_deg, double to_deg,
                                         double step_deg) {
-  ArmSetup setup;
-  setup.stimulation.assign(model.muscles.size(), PiecewiseLinear::constant(0.0));
+  ArmSetup setup = ArmSystem::openLoop(
+      std::vector<PiecewiseLinear>(model.muscles.size(), PiecewiseLinear::constant(0.0)));
   setup.gravity = false;
   const ArmSystem arm(model, setup);
   std::vector<MuscleModel> active;

@@ -9,20 +9,25 @@ namespace ehtm {
 
 EhtmMuscleForce::EhtmMuscleForce(const SimTK::GeneralForceSubsystem& forces, std::string name,
                                  MuscleModel muscle, std::unique_ptr<MusclePath> path,
-                                 std::unique_ptr<StimulationSource> stimulation)
+                                 ControllerParameters controller, const ScheduleClock& clock)
     : forces_(forces),
       name_(std::move(name)),
       muscle_(std::move(muscle)),
       path_(std::move(path)),
-      stimulation_(std::move(stimulation)),
-      has_activation_state_(activationStateCount(muscle_.params().activation.model) > 0) {}
+      controller_(std::move(controller)),
+      clock_(clock),
+      has_activation_state_(activationStateCount(muscle_.params().activation.model) > 0),
+      has_history_(needsHistory(controller_)) {}
 
 const EhtmMuscleForce& EhtmMuscleForce::add(SimTK::GeneralForceSubsystem& forces,
                                             std::string name, MuscleModel muscle,
                                             std::unique_ptr<MusclePath> path,
-                                            std::unique_ptr<StimulationSource> stimulation) {
+                                            ControllerParameters controller,
+                                            ScheduleClock& clock) {
+  validate(controller, "muscle " + name);
+  clock.addBreakpoints(controllerBreakpoints(controller));
   auto* impl = new EhtmMuscleForce(forces, std::move(name), std::move(muscle), std::move(path),
-                                   std::move(stimulation));
+                                   std::move(controller), clock);
   SimTK::Force::Custom(forces, impl);  // the subsystem takes ownership
   return *impl;
 }
@@ -35,6 +40,10 @@ void EhtmMuscleForce::realizeTopology(SimTK::State& s) const {
   z_ = forces_.allocateZ(s, z_init);
   outputs_index_ = forces_.allocateCacheEntry(s, SimTK::Stage::Dynamics,
                                               new SimTK::Value<MuscleOutputs>());
+  if (has_history_) {
+    history_index_ = forces_.allocateAutoUpdateDiscreteVariable(
+        s, SimTK::Stage::Dynamics, new SimTK::Value<MuscleHistory>(), SimTK::Stage::Dynamics);
+  }
 }
 
 double EhtmMuscleForce::fibreLength(const SimTK::State& s) const {
@@ -53,12 +62,32 @@ void EhtmMuscleForce::setActivationState(SimTK::State& s, double value) const {
   if (has_activation_state_) forces_.updZ(s)[z_ + 1] = value;
 }
 
+const MuscleHistory& EhtmMuscleForce::history(const SimTK::State& s) const {
+  if (!has_history_) return empty_history_;
+  return SimTK::Value<MuscleHistory>::downcast(forces_.getDiscreteVariable(s, history_index_))
+      .get();
+}
+
+void EhtmMuscleForce::copyHistory(const SimTK::State& from, SimTK::State& to) const {
+  if (!has_history_) return;
+  SimTK::Value<MuscleHistory>::updDowncast(forces_.updDiscreteVariable(to, history_index_))
+      .upd() = history(from);
+}
+
 void EhtmMuscleForce::equilibrateFibre(SimTK::State& s) const {
   const double l_MTU = path_->length(s);
+  double l_CE = 0.0;
   try {
-    setFibreLength(s, solveFibreEquilibrium(muscle_, l_MTU, activationState(s)).l_CE);
+    l_CE = solveFibreEquilibrium(muscle_, l_MTU, activationState(s)).l_CE;
   } catch (const std::runtime_error& e) {
     throw std::runtime_error("muscle " + name_ + ": " + e.what());
+  }
+  setFibreLength(s, l_CE);
+  if (has_history_) {
+    MuscleHistory h;
+    recordSample(controller_, {s.getTime(), l_CE, 0.0}, &h);
+    SimTK::Value<MuscleHistory>::updDowncast(forces_.updDiscreteVariable(s, history_index_))
+        .upd() = h;
   }
 }
 
@@ -71,8 +100,9 @@ MuscleOutputs EhtmMuscleForce::evaluate(const SimTK::State& s) const {
   o.l_CE = fibreLength(s);
   o.activation_state = activationState(s);
   o.q = activity(p.activation, o.activation_state, o.l_CE / p.l_CEopt);
-  o.stim = stimulation_->stimulation(s, {o.l_CE, p.l_CEopt});
   o.forces = contractionDynamics(muscle_, {o.l_CE, o.l_MTU, o.v_MTU, o.q});
+  o.stim = computeStimulation(controller_, s.getTime(), clock_.activeTime(s), history(s),
+                              {s.getTime(), o.l_CE, o.forces.v_CE}, p.l_CEopt);
   return o;
 }
 
@@ -85,10 +115,21 @@ void EhtmMuscleForce::calcForce(const SimTK::State& s,
   SimTK::Vector& zdot = forces_.updZDot(s);
   zdot[z_] = o.forces.v_CE / muscle_.params().l_CEopt;
   if (has_activation_state_) {
-    zdot[z_ + 1] =
-        activationStateDerivative(muscle_.params().activation, o.activation_state, o.stim);
+    zdot[z_ + 1] = activationStateDerivative(muscle_.params().activation, o.activation_state,
+                                             o.stim.total);
   }
   path_->applyTension(s, o.forces.F_MTU, body_forces);
+}
+
+void EhtmMuscleForce::realizeAcceleration(const SimTK::State& s) const {
+  if (!has_history_) return;
+  const MuscleOutputs& o = outputs(s);
+  MuscleHistory& update =
+      SimTK::Value<MuscleHistory>::updDowncast(forces_.updDiscreteVarUpdateValue(s, history_index_))
+          .upd();
+  update = history(s);  // reuses the update's capacity: no allocation once warm
+  recordSample(controller_, {s.getTime(), o.l_CE, o.forces.v_CE}, &update);
+  forces_.markDiscreteVarUpdateValueRealized(s, history_index_);
 }
 
 const MuscleOutputs& EhtmMuscleForce::outputs(const SimTK::State& s) const {

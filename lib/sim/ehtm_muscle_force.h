@@ -1,14 +1,23 @@
 #pragma once
-// The EHTM as a Simbody force element with its own continuous state.
+// The EHTM as a Simbody force element with its own continuous state and its
+// own controller (the paper's central idea: the controller lives inside the
+// muscle, with direct access to the muscle's own state).
 //
 // States (allocated with allocateZ): z0 = l_CE / l_CEopt (scaled so that the
 // integrator's error control sees a quantity of order 1), and, unless the
 // activation is constant, z1 = the activation state (q for Zajac, gamma for
-// Hatze). Once per realization, in calcForce (Stage::Dynamics, after the
-// matter subsystem's Velocity stage), the element
+// Hatze). A controller that reads delayed signals keeps a MuscleHistory in an
+// auto-update discrete variable: its update (the history plus the sample at
+// the current time) is computed at every realization to Acceleration and
+// swapped in by the integrator only after an accepted step, so the delay line
+// holds the trajectory and never a trial stage.
+//
+// Once per realization, in calcForce (Stage::Dynamics, after the matter
+// subsystem's Velocity stage), the element
 //   1. asks its path for l_MTU and v_MTU,
-//   2. asks its stimulation source for STIM,
-//   3. evaluates the activity q and the contraction dynamics (lib/muscle),
+//   2. evaluates the activity q and the contraction dynamics (lib/muscle),
+//   3. asks its controller for STIM (lib/control), from the schedules, its
+//      history and its current l_CE, v_CE,
 //   4. stores everything in a Dynamics-stage cache entry (outputs()),
 //   5. writes dz0/dt = v_CE / l_CEopt and dz1/dt from the activation dynamics,
 //   6. applies F_MTU along the path.
@@ -18,15 +27,16 @@
 #include <memory>
 #include <string>
 
+#include "control/controller.h"
 #include "muscle/contraction_dynamics.h"
 #include "muscle/muscle_model.h"
 #include "sim/muscle_path.h"
-#include "sim/stimulation_source.h"
+#include "sim/schedule_clock.h"
 
 namespace ehtm {
 
 struct MuscleOutputs {
-  double stim{};              ///< STIM [-]
+  StimulationParts stim{};    ///< each source and the total STIM [-]
   double activation_state{};  ///< q (Zajac) or gamma (Hatze); q for constant
   double q{};                 ///< activity [-]
   double l_CE{};              ///< [m]
@@ -38,14 +48,16 @@ struct MuscleOutputs {
 class EhtmMuscleForce : public SimTK::Force::Custom::Implementation {
  public:
   /// Adds itself to `forces` (which owns it) and returns a handle that stays
-  /// valid as long as the system.
+  /// valid as long as the system. Validates the controller (InputError naming
+  /// the muscle) and registers its breakpoints with the clock.
   static const EhtmMuscleForce& add(SimTK::GeneralForceSubsystem& forces, std::string name,
                                     MuscleModel muscle, std::unique_ptr<MusclePath> path,
-                                    std::unique_ptr<StimulationSource> stimulation);
+                                    ControllerParameters controller, ScheduleClock& clock);
 
   const std::string& name() const { return name_; }
   const MuscleModel& muscle() const { return muscle_; }
   const MusclePath& path() const { return *path_; }
+  const ControllerParameters& controller() const { return controller_; }
 
   /// All muscle quantities at the state; needs Stage::Dynamics.
   const MuscleOutputs& outputs(const SimTK::State& s) const;
@@ -56,31 +68,43 @@ class EhtmMuscleForce : public SimTK::Force::Custom::Implementation {
   void setActivationState(SimTK::State& s, double value) const;
 
   /// Puts the fibre in force equilibrium (v_CE = v_MTU = 0) at the path's
-  /// current length and the state's activation. Needs Stage::Position.
-  /// std::runtime_error naming the muscle if the MTU is slack.
+  /// current length and the state's activation, and starts the history with
+  /// that sample. Needs Stage::Position. std::runtime_error naming the muscle
+  /// if the MTU is slack.
   void equilibrateFibre(SimTK::State& s) const;
+
+  /// Copies the controller's history from one state to another (for states
+  /// made between steps, such as interpolated output states).
+  void copyHistory(const SimTK::State& from, SimTK::State& to) const;
+  /// The history in a state (empty if the controller keeps none).
+  const MuscleHistory& history(const SimTK::State& s) const;
 
   // Force::Custom::Implementation
   void realizeTopology(SimTK::State& s) const override;
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<SimTK::Vec3>& particle_forces,
                  SimTK::Vector& mobility_forces) const override;
+  void realizeAcceleration(const SimTK::State& s) const override;
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
 
  private:
   EhtmMuscleForce(const SimTK::GeneralForceSubsystem& forces, std::string name,
                   MuscleModel muscle, std::unique_ptr<MusclePath> path,
-                  std::unique_ptr<StimulationSource> stimulation);
+                  ControllerParameters controller, const ScheduleClock& clock);
   MuscleOutputs evaluate(const SimTK::State& s) const;
 
   const SimTK::GeneralForceSubsystem& forces_;
   std::string name_;
   MuscleModel muscle_;
   std::unique_ptr<MusclePath> path_;
-  std::unique_ptr<StimulationSource> stimulation_;
+  ControllerParameters controller_;
+  const ScheduleClock& clock_;
   bool has_activation_state_;
+  bool has_history_;
+  MuscleHistory empty_history_;
   mutable SimTK::ZIndex z_;
   mutable SimTK::CacheEntryIndex outputs_index_;
+  mutable SimTK::DiscreteVariableIndex history_index_;
 };
 
 }  // namespace ehtm

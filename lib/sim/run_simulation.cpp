@@ -50,7 +50,7 @@ SimulationStats runSimulation(const SimTK::MultibodySystem& system,
                               const SimTK::State& initial, const ScheduleClock& clock,
                               const IntegratorSettings& settings, double end_time_s,
                               double dt_out_s, const OutputCallback& out,
-                              const BreakpointCallback& on_breakpoint) {
+                              const RunHooks& hooks) {
   const auto start = std::chrono::steady_clock::now();
   SimulationStats stats;
   const auto integ = makeIntegrator(system, settings);
@@ -97,6 +97,7 @@ SimulationStats runSimulation(const SimTK::MultibodySystem& system,
         scratch.setTime(t);
         scratch.updY() = y_out;
         clock.setActiveTime(scratch, clock.activeTime(s));
+        if (hooks.sync_scratch) hooks.sync_scratch(s, scratch);
         system.realize(scratch, SimTK::Stage::Dynamics);
         out(scratch);
       }
@@ -104,7 +105,7 @@ SimulationStats runSimulation(const SimTK::MultibodySystem& system,
         SimTK::State& advanced = integ->updAdvancedState();
         clock.setActiveTime(advanced, t_break);
         SimTK::Stage changed = SimTK::Stage::Time;
-        if (on_breakpoint) changed = std::min(changed, on_breakpoint(advanced, t_break));
+        if (hooks.on_breakpoint) changed = std::min(changed, hooks.on_breakpoint(advanced, t_break));
         integ->reinitialize(changed, false);
         if (k <= n_out && sameTime(outputTime(k), t_break)) {
           system.realize(integ->getState(), SimTK::Stage::Dynamics);

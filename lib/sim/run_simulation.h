@@ -33,15 +33,19 @@ using OutputCallback = std::function<void(const SimTK::State&)>;
 /// would copy a whole State per output), written into one scratch State. At a
 /// breakpoint that is also an output time the row shows the state after the
 /// switch.
-///
-/// `on_breakpoint`, if given, may change the state at each breakpoint (after
-/// the clock moved) and returns the lowest stage it changed.
-using BreakpointCallback = std::function<SimTK::Stage(SimTK::State&, double t)>;
+struct RunHooks {
+  /// May change the state at each breakpoint (after the clock moved); returns
+  /// the lowest stage it changed.
+  std::function<SimTK::Stage(SimTK::State&, double t)> on_breakpoint;
+  /// Copies discrete state (controller histories) from the integrator's state
+  /// into the scratch state before an interpolated output.
+  std::function<void(const SimTK::State& from, SimTK::State& to)> sync_scratch;
+};
 
 SimulationStats runSimulation(const SimTK::MultibodySystem& system,
                               const SimTK::State& initial, const ScheduleClock& clock,
                               const IntegratorSettings& settings, double end_time_s,
                               double dt_out_s, const OutputCallback& out,
-                              const BreakpointCallback& on_breakpoint = {});
+                              const RunHooks& hooks = {});
 
 }  // namespace ehtm

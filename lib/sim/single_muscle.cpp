@@ -8,7 +8,6 @@
 #include "sim/ehtm_muscle_force.h"
 #include "sim/prescribed_length_path.h"
 #include "sim/schedule_clock.h"
-#include "sim/stimulation_source.h"
 
 namespace ehtm {
 
@@ -38,7 +37,12 @@ SimulationStats runSingleMuscle(const MuscleParameters& params,
   const EhtmMuscleForce& muscle = EhtmMuscleForce::add(
       forces, "muscle", MuscleModel(params),
       std::make_unique<PrescribedLengthPath>(protocol.l_MTU_m, clock),
-      std::make_unique<ScheduledStimulation>(protocol.stim, clock, "stim"));
+      [&] {
+        ControllerParameters alpha;
+        alpha.stim_open = protocol.stim;
+        return alpha;
+      }(),
+      clock);
 
   SimTK::State state = system.realizeTopology();
   state.setTime(0.0);
@@ -51,7 +55,7 @@ SimulationStats runSingleMuscle(const MuscleParameters& params,
       [&](const SimTK::State& s) {
         const MuscleOutputs& o = muscle.outputs(s);
         const ContractionResult& f = o.forces;
-        const SingleMuscleRow r{s.getTime(), o.stim,  o.q,     o.l_CE,  f.v_CE,  o.l_MTU,
+        const SingleMuscleRow r{s.getTime(), o.stim.total, o.q, o.l_CE, f.v_CE, o.l_MTU,
                                 o.v_MTU,     f.F_MTU, f.F_CE,  f.F_PEE, f.F_SEE, f.F_SDE};
         for (double v : {r.stim, r.q, r.l_CE, r.v_CE, r.F_MTU, r.F_CE, r.F_SDE}) {
           if (!std::isfinite(v)) throw std::runtime_error("a muscle output is not finite");

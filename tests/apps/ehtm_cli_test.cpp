@@ -90,7 +90,8 @@ TEST(EhtmCli, SimulateRunsBothArmsAndWritesPerMuscleColumns) {
     std::string header, line;
     std::getline(in, header);
     const std::string prefix =
-        "t,angle_deg,omega_deg_s,BILH_stim,BILH_q,BILH_l_CE,BILH_v_CE,BILH_l_MTU,BILH_F_MTU,";
+        "t,angle_deg,omega_deg_s,BILH_stim,BILH_stim_open,BILH_stim_feedback,BILH_stim_reflex,"
+        "BILH_stim_external,BILH_q,BILH_l_CE,BILH_v_CE,BILH_l_MTU,BILH_F_MTU,";
     EXPECT_EQ(header.rfind(prefix, 0), 0u) << header;
     EXPECT_NE(header.find("ECRL_F_MTU"), std::string::npos);
     int rows = 0;

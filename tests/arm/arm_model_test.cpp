@@ -86,7 +86,8 @@ TEST(ArmProtocol, BadInputNamesTheField) {
             std::string::npos) << protocolErrorOf(j);
   j = good;
   j["stimulation"] = {{"BILH", 1.2}};
-  EXPECT_NE(protocolErrorOf(j).find("stimulation.BILH: stimulation must lie in the allowed range [0, 1]"),
+  EXPECT_NE(protocolErrorOf(j).find("p.json: muscle BILH (alpha controller): field 'stim_open' has "
+                                    "values in [1.2, 1.2], outside the allowed range [0, 1]"),
             std::string::npos) << protocolErrorOf(j);
   j = good;
   j["stimulation"] = {{"DELT", 0.1}};
@@ -102,9 +103,9 @@ TEST(ArmProtocol, GroupsAndIdsSetStimulation) {
   const ArmProtocol p = armProtocolFromJson(
       {{"start_angle_deg", 90}, {"duration_s", 1.0}, {"stimulation", {{"BEF", 0.2}, {"BISH", 0.3}}}},
       model, "p.json");
-  EXPECT_DOUBLE_EQ(p.setup.stimulation[0].value(0.5), 0.2);  // BILH from its group
-  EXPECT_DOUBLE_EQ(p.setup.stimulation[1].value(0.5), 0.3);  // BISH by id overrides
-  EXPECT_DOUBLE_EQ(p.setup.stimulation[2].value(0.5), 0.0);  // BRAC not named
+  EXPECT_DOUBLE_EQ(p.setup.controllers[0].stim_open.value(0.5), 0.2);  // BILH from its group
+  EXPECT_DOUBLE_EQ(p.setup.controllers[1].stim_open.value(0.5), 0.3);  // BISH by id overrides
+  EXPECT_DOUBLE_EQ(p.setup.controllers[2].stim_open.value(0.5), 0.0);  // BRAC not named
 }
 
 }  // namespace

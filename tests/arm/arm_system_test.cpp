@@ -22,9 +22,8 @@ ArmModel viva() { return readArmModel(kRoot + "/models/viva_female_arm.json"); }
 ArmModel thums() { return readArmModel(kRoot + "/models/thums_v3_male_arm.json"); }
 
 ArmSetup quiet(const ArmModel& model) {
-  ArmSetup setup;
-  setup.stimulation.assign(model.muscles.size(), PiecewiseLinear::constant(0.0));
-  return setup;
+  return ArmSystem::openLoop(
+      std::vector<PiecewiseLinear>(model.muscles.size(), PiecewiseLinear::constant(0.0)));
 }
 
 TEST(ArmSystem, ForearmSwingingUnderGravityConservesEnergy) {
@@ -210,7 +209,7 @@ TEST(ArmSystem, LockedArmMuscleEqualsSingleMuscleAtThatLength) {
   const ArmModel model = viva();
   ArmSetup setup = quiet(model);
   const PiecewiseLinear stim = PiecewiseLinear::parse("0:0,0.05:0,0.05:1,0.4:1,0.4:0", "stim");
-  setup.stimulation[0] = stim;  // BILH
+  setup.controllers[0].stim_open = stim;  // BILH
   setup.hold_until_s = 10.0;    // locked throughout
   const ArmSystem arm(model, setup);
   const SimTK::State s0 = arm.initialState(80 * kDeg);

@@ -21,9 +21,8 @@ TEST(Calibration, BundledOffsetsFollowTheRule) {
   EXPECT_LE(r.peak_flexor_deg, 100);
   EXPECT_GE(r.peak_extensor_deg, 80);
   EXPECT_LE(r.peak_extensor_deg, 100);
-  ArmSetup setup;
-  setup.stimulation.assign(model.muscles.size(), PiecewiseLinear::constant(0.0));
-  const ArmSystem arm(r.model, setup);
+  const ArmSystem arm(r.model, ArmSystem::openLoop(std::vector<PiecewiseLinear>(
+                                    model.muscles.size(), PiecewiseLinear::constant(0.0))));
   SimTK::State s = arm.system().getDefaultState();
   for (std::size_t i = 0; i < model.muscles.size(); ++i) {
     EXPECT_NEAR(r.model.muscles[i].path_length_offset_m, model.muscles[i].path_length_offset_m, 1e-9)

@@ -1,0 +1,152 @@
+#include "control/controller.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/input_error.h"
+
+namespace ehtm {
+
+const char* controllerTypeName(ControllerType type) {
+  switch (type) {
+    case ControllerType::kAlpha: return "alpha";
+    case ControllerType::kLambda: return "lambda";
+    case ControllerType::kHybridKistemaker: return "hybrid_kistemaker";
+    case ControllerType::kHybridStandard: return "hybrid_standard";
+    case ControllerType::kReflex: return "reflex";
+  }
+  return "unknown";
+}
+
+double clamp01(double x) { return std::clamp(x, 0.0, 1.0); }
+
+namespace {
+
+bool usesOpenLoop(ControllerType t) {
+  return t == ControllerType::kAlpha || t == ControllerType::kHybridKistemaker ||
+         t == ControllerType::kHybridStandard;
+}
+bool usesLambda(ControllerType t) {
+  return t == ControllerType::kLambda || t == ControllerType::kHybridKistemaker ||
+         t == ControllerType::kHybridStandard;
+}
+
+void checkUnitRange(const PiecewiseLinear& curve, const std::string& context, const char* field) {
+  if (curve.minValue() < 0.0 || curve.maxValue() > 1.0) {
+    throw InputError(context + ": field '" + field + "' has values in [" +
+                     formatNumber(curve.minValue()) + ", " + formatNumber(curve.maxValue()) +
+                     "], outside the allowed range [0, 1]");
+  }
+}
+
+}  // namespace
+
+void validate(const ControllerParameters& c, const std::string& context) {
+  const std::string ctx = context + " (" + controllerTypeName(c.type) + " controller)";
+  checkUnitRange(c.stim_open, ctx, "stim_open");
+  checkUnitRange(c.external, ctx, "external");
+  if (!std::isfinite(c.kp)) throw outOfRange(ctx, "kp", c.kp, "(-inf, inf)");
+  if (!std::isfinite(c.kd_s)) throw outOfRange(ctx, "kd_s", c.kd_s, "(-inf, inf) s");
+  if (!(c.delay_s >= 0.0 && std::isfinite(c.delay_s))) {
+    throw outOfRange(ctx, "delay_s", c.delay_s, "[0, inf) s");
+  }
+  if (!(c.omega >= 0.0 && std::isfinite(c.omega))) throw outOfRange(ctx, "omega", c.omega, "[0, inf)");
+  if (!(c.tau_s >= 0.0 && std::isfinite(c.tau_s))) throw outOfRange(ctx, "tau_s", c.tau_s, "[0, inf) s");
+  if (!std::isfinite(c.t_contr_s)) throw outOfRange(ctx, "t_contr_s", c.t_contr_s, "(-inf, inf) s");
+  if (usesLambda(c.type) && !(c.lambda_m.minValue() > 0.0)) {
+    throw outOfRange(ctx, "lambda_m", c.lambda_m.minValue(), "(0, inf) m");
+  }
+}
+
+double historyDelay(const ControllerParameters& c) {
+  double d = 0.0;
+  if (usesLambda(c.type)) d = std::max(d, c.delay_s);
+  if (c.type == ControllerType::kReflex) d = std::max(d, c.tau_s);
+  return d;
+}
+
+bool needsHistory(const ControllerParameters& c) {
+  return (usesLambda(c.type) && c.delay_s > 0.0) || c.type == ControllerType::kReflex;
+}
+
+std::vector<double> controllerBreakpoints(const ControllerParameters& c) {
+  std::vector<double> t;
+  for (const PiecewiseLinear* curve : {&c.stim_open, &c.lambda_m, &c.external}) {
+    const auto b = curve->breakpoints();
+    t.insert(t.end(), b.begin(), b.end());
+  }
+  if (c.type == ControllerType::kReflex) {
+    t.push_back(c.t_contr_s);
+    t.push_back(c.t_contr_s + c.tau_s);
+  }
+  return t;
+}
+
+double lambdaTerm(double kp, double kd_s, double l_del, double v_del, double lambda,
+                  double dlambda, double l_CEopt) {
+  return (kp * (l_del - lambda) + kd_s * (v_del - dlambda)) / l_CEopt;
+}
+
+namespace {
+
+double reflexStrain(const ControllerParameters& c, double t, const MuscleHistory& h,
+                    const FibreSample& now) {
+  const double l_ref = h.reference_set ? h.l_CEref : h.line.at(c.t_contr_s).l_CE;
+  const double l_del = c.tau_s > 0.0 ? h.line.at(t - c.tau_s).l_CE : now.l_CE;
+  return (l_del - l_ref) / l_ref;
+}
+
+bool reflexFires(const ControllerParameters& c, double eps, bool was_on) {
+  return eps > c.omega || (c.reflex_hold_while_stretched && was_on && eps >= 0.0);
+}
+
+}  // namespace
+
+void recordSample(const ControllerParameters& c, const FibreSample& now, MuscleHistory* h) {
+  h->line.add(now);
+  if (c.type == ControllerType::kReflex) {
+    if (!h->reference_set && now.t >= c.t_contr_s) {
+      h->l_CEref = h->line.at(c.t_contr_s).l_CE;
+      h->reference_set = true;
+    }
+    h->reflex_on = now.t >= c.t_contr_s + c.tau_s &&
+                   reflexFires(c, reflexStrain(c, now.t, *h, now), h->reflex_on);
+  }
+  // Future queries reach back to at most (now - delay); keep a step's margin
+  // (steps are at most kMaxStepPerDelay delays long).
+  h->line.dropBefore(now.t - (1.0 + kMaxStepPerDelay) * historyDelay(c));
+}
+
+StimulationParts computeStimulation(const ControllerParameters& c, double t, double t_active,
+                                    const MuscleHistory& h, const FibreSample& now,
+                                    double l_CEopt) {
+  StimulationParts s;
+  double internal = 0.0;
+  if (usesOpenLoop(c.type)) s.open_loop = clamp01(c.stim_open.valueOnPiece(t_active, t));
+  if (usesLambda(c.type)) {
+    const FibreSample del = c.delay_s > 0.0 ? h.line.at(t - c.delay_s) : now;
+    const double lambda = c.lambda_m.valueOnPiece(t_active, t);
+    const double dlambda = c.lambda_m.slopeOnPiece(t_active, t);
+    const bool gated = c.feedback_only_when_stretched && !(del.l_CE > lambda);
+    s.feedback = gated ? 0.0 : lambdaTerm(c.kp, c.kd_s, del.l_CE, del.v_CE, lambda, dlambda, l_CEopt);
+  }
+  switch (c.type) {
+    case ControllerType::kAlpha: internal = s.open_loop; break;
+    case ControllerType::kLambda: internal = clamp01(s.feedback); break;
+    case ControllerType::kHybridKistemaker: internal = clamp01(s.open_loop + s.feedback); break;
+    case ControllerType::kHybridStandard:
+      internal = clamp01(s.open_loop + clamp01(s.feedback));
+      break;
+    case ControllerType::kReflex:
+      if (t >= c.t_contr_s + c.tau_s) {
+        s.reflex = reflexFires(c, reflexStrain(c, t, h, now), h.reflex_on) ? 1.0 : 0.0;
+      }
+      internal = s.reflex;
+      break;
+  }
+  s.external = c.external.valueOnPiece(t_active, t);
+  s.total = clamp01(internal + s.external);
+  return s;
+}
+
+}  // namespace ehtm

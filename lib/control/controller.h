@@ -1,0 +1,95 @@
+#pragma once
+// The controller inside each muscle (paper section 2.3): what stimulation
+// STIM the muscle gives itself, from a schedule, from its own (delayed) fibre
+// length and speed, and from a higher control layer. No Simbody here.
+// clamp01(x) is x clipped to [0, 1]; l_del, v_del are l_CE, v_CE at t - delay.
+//
+//   alpha (Eq. 3):               STIM = clamp01(STIM_open(t))
+//   lambda (Eq. 4):              STIM = clamp01(L),
+//       L = (kp (l_del - lambda(t)) + kd (v_del - dlambda/dt)) / l_CEopt
+//   hybrid, Kistemaker (Eq. 5):  STIM = clamp01(STIM_open + L)   (L may inhibit)
+//   hybrid, standard (Eq. 6):    STIM = clamp01(clamp01(STIM_open) + clamp01(L))
+//   stretch reflex (Eqs. 7-9):   l_CEref = l_CE(t_contr); for t >= t_contr + tau,
+//       eps = (l_CE(t - tau) - l_CEref) / l_CEref, STIM = 1 if eps > omega else 0
+//   external (section 4.3):      added to any of the above, the sum clipped to [0, 1].
+//
+// Feedback gating: with `feedback_only_when_stretched` (umat41's behaviour)
+// L acts only while l_del > lambda and is 0 otherwise; by default (false) L
+// acts always, as Eqs. 4-6 are written. With `reflex_hold_while_stretched`
+// (umat41) the reflex stays at 1 after firing while eps >= 0.
+
+#include <string>
+
+#include "common/piecewise_linear.h"
+#include "control/delay_line.h"
+
+namespace ehtm {
+
+enum class ControllerType { kAlpha, kLambda, kHybridKistemaker, kHybridStandard, kReflex };
+
+const char* controllerTypeName(ControllerType type);  ///< "alpha", "lambda", ...
+
+struct ControllerParameters {
+  ControllerType type{ControllerType::kAlpha};
+  PiecewiseLinear stim_open = PiecewiseLinear::constant(0.0);  ///< STIM_open(t) [-], in [0, 1]
+  PiecewiseLinear lambda_m = PiecewiseLinear::constant(0.0);   ///< target fibre length [m]; its slope is dlambda/dt
+  double kp{3.0};          ///< position gain [-]
+  double kd_s{1.0};        ///< speed gain [s]
+  double delay_s{0.0};     ///< neural delay of the length feedback [s]
+  bool feedback_only_when_stretched{false};
+  double omega{0.02};      ///< reflex strain threshold [-]
+  double t_contr_s{0.0};   ///< reflex controller start, where l_CEref is taken [s]
+  double tau_s{0.0};       ///< reflex delay [s]
+  bool reflex_hold_while_stretched{false};
+  PiecewiseLinear external = PiecewiseLinear::constant(0.0);   ///< parallel input [-], in [0, 1]
+};
+
+/// InputError naming `context` and the field (gains not finite, delays < 0,
+/// omega < 0, schedules outside [0, 1], lambda <= 0 where used).
+void validate(const ControllerParameters& c, const std::string& context);
+
+/// A simulation with delayed feedback limits the integrator's step to this
+/// fraction of the shortest delay, so that every delayed query falls inside
+/// the recorded history and is interpolated between close samples.
+constexpr double kMaxStepPerDelay = 0.25;
+
+/// The longest delay this controller reads its history at [s].
+double historyDelay(const ControllerParameters& c);
+/// Whether the controller needs the delay line at all (lambda, hybrids, reflex).
+bool needsHistory(const ControllerParameters& c);
+/// Schedule breakpoints, including the reflex start.
+std::vector<double> controllerBreakpoints(const ControllerParameters& c);
+
+/// What the muscle remembers for its controller (a discrete state variable).
+struct MuscleHistory {
+  DelayLine line;
+  bool reference_set{false};
+  double l_CEref{0.0};   ///< reflex reference length [m]
+  bool reflex_on{false}; ///< reflex output at the last accepted step (hold option)
+};
+
+/// Adds the accepted-step sample at `now` and updates the reflex reference and
+/// latch; drops samples older than any future query can need.
+void recordSample(const ControllerParameters& c, const FibreSample& now, MuscleHistory* history);
+
+/// Each source's contribution, and the STIM fed to the activation dynamics.
+struct StimulationParts {
+  double open_loop{0};  ///< clamp01(STIM_open) where the type uses it
+  double feedback{0};   ///< the lambda term L as it enters (after gating)
+  double reflex{0};     ///< 0 or 1
+  double external{0};
+  double total{0};      ///< in [0, 1]
+};
+
+/// The lambda term L of Eq. 4 (before gating and clipping).
+double lambdaTerm(double kp, double kd_s, double l_del, double v_del, double lambda,
+                  double dlambda, double l_CEopt);
+double clamp01(double x);
+
+/// STIM at time t (schedules on the piece in force at t_active), from the
+/// history (for delayed values) and the muscle's current sample.
+StimulationParts computeStimulation(const ControllerParameters& c, double t, double t_active,
+                                    const MuscleHistory& history, const FibreSample& now,
+                                    double l_CEopt);
+
+}  // namespace ehtm

@@ -1,0 +1,36 @@
+#pragma once
+// The neural delay line: past samples (t, l_CE, v_CE) of one muscle, read by
+// linear interpolation at t - delay. It never extrapolates: before its first
+// sample it returns the first sample (the initial value), and a query later
+// than its last sample returns the last one. Samples are added by the
+// simulation on accepted integrator steps only (sim/ehtm_muscle_force.h), so
+// the line holds the trajectory, never a trial stage.
+
+#include <vector>
+
+namespace ehtm {
+
+struct FibreSample {
+  double t;     ///< [s]
+  double l_CE;  ///< [m]
+  double v_CE;  ///< [m/s]
+};
+
+class DelayLine {
+ public:
+  /// Appends a sample; a sample at the time of the last one replaces it.
+  void add(const FibreSample& sample);
+  /// Drops samples no longer needed for queries at or after t_oldest_query,
+  /// keeping the one at or before it.
+  void dropBefore(double t_oldest_query);
+  /// The interpolated sample at t (see the header comment).
+  FibreSample at(double t) const;
+  bool empty() const { return samples_.empty(); }
+  std::size_t size() const { return samples_.size(); }
+  const std::vector<FibreSample>& samples() const { return samples_; }
+
+ private:
+  std::vector<FibreSample> samples_;
+};
+
+}  // namespace ehtm
