@@ -29,6 +29,11 @@ target_compile_definitions(cli_tests PRIVATE EHTM_BINARY="$<TARGET_FILE:ehtm>")
 add_dependencies(cli_tests ehtm)
 
 ehtm_test(arm_tests
-  SOURCES arm/arm_model_test.cpp arm/arm_system_test.cpp arm/calibration_test.cpp
+  SOURCES arm/arm_controllers_test.cpp arm/arm_model_test.cpp arm/arm_system_test.cpp
+          arm/calibration_test.cpp
           arm/cylinder_wrap_test.cpp
   LIBS ehtm_arm)
+
+ehtm_test(control_tests
+  SOURCES control/controller_test.cpp control/delay_line_test.cpp
+  LIBS ehtm_control)

@@ -60,9 +60,13 @@ void benchSingleMuscle() {
               1e3 * w, protocol.duration_s / w, stats.steps, stats.realizations);
 }
 
-void benchArm(const char* model_file, const char* protocol_file, const char* label) {
+void benchArm(const char* model_file, const char* protocol_file, const char* label,
+              double delay_s = -1.0) {
   const ehtm::ArmModel model = ehtm::readArmModel(model_file);
-  const ehtm::ArmProtocol protocol = ehtm::readArmProtocol(protocol_file, model);
+  ehtm::ArmProtocol protocol = ehtm::readArmProtocol(protocol_file, model);
+  if (delay_s >= 0) {
+    for (auto& c : protocol.setup.controllers) c.delay_s = delay_s;
+  }
   std::vector<double> wall;
   ehtm::SimulationStats stats;
   for (int rep = 0; rep < 5; ++rep) {
@@ -91,5 +95,10 @@ int main() {
            "female arm, 9 muscles, flexion_step (2 s), rk_merson 1e-5");
   benchArm("models/thums_v3_male_arm.json", "experiments/examples/relaxed_3s.json",
            "male arm, 9 muscles, relaxed_3s (3 s, gravity), rk_merson 1e-5");
+  // The cost of the delay line: the same closed-loop hold without and with it.
+  benchArm("models/viva_female_arm.json", "experiments/examples/hybrid_standard_hold_90deg_viva.json",
+           "female arm, standard hybrid hold (2 s), no delay", 0.0);
+  benchArm("models/viva_female_arm.json", "experiments/examples/hybrid_standard_hold_90deg_viva.json",
+           "female arm, standard hybrid hold (2 s), 25 ms delay", 0.025);
   return 0;
 }

@@ -100,6 +100,31 @@ TEST(EhtmCli, SimulateRunsBothArmsAndWritesPerMuscleColumns) {
   }
 }
 
+TEST(EhtmCli, SimulateRunsEachControllerTypeOnBothArms) {
+  for (const char* arm : {"viva", "thums"}) {
+    const std::string model = std::string(EHTM_SOURCE_DIR) + "/models/" +
+                              (std::string(arm) == "viva" ? "viva_female_arm" : "thums_v3_male_arm") +
+                              ".json";
+    for (const char* protocol : {"cocontraction_hold_90deg", "lambda_hold_90deg",
+                                 "hybrid_kistemaker_hold_90deg", "hybrid_standard_hold_90deg",
+                                 "reflex_drop"}) {
+      const std::string out = tempPath(std::string(protocol) + "_" + arm + ".csv");
+      const Result r = runEhtm("simulate --model " + model + " --protocol " +
+                               std::string(EHTM_SOURCE_DIR) + "/experiments/examples/" + protocol +
+                               "_" + arm + ".json --out " + out);
+      EXPECT_EQ(r.exit_code, 0) << protocol << " " << arm << ": " << r.output;
+      std::ifstream in(out);
+      std::string line;
+      int rows = -1;
+      while (std::getline(in, line)) {
+        EXPECT_EQ(line.find("nan"), std::string::npos) << protocol;
+        ++rows;
+      }
+      EXPECT_GT(rows, 1000) << protocol;
+    }
+  }
+}
+
 TEST(EhtmCli, TorqueAnglePrintsPeaks) {
   const Result r = runEhtm("torque-angle --model " + std::string(EHTM_SOURCE_DIR) +
                            "/models/thums_v3_male_arm.json --out " + tempPath("ta.csv"));

@@ -1,0 +1,152 @@
+#include "control/controller.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <string>
+
+#include "common/input_error.h"
+
+namespace ehtm {
+namespace {
+
+constexpr double kLopt = 0.1;
+
+ControllerParameters lambdaController(double lambda) {
+  ControllerParameters c;
+  c.type = ControllerType::kLambda;
+  c.lambda_m = PiecewiseLinear::constant(lambda);
+  c.kp = 3.0;
+  c.kd_s = 1.0;
+  return c;
+}
+
+double stimAt(const ControllerParameters& c, double l, double v, double t = 1.0) {
+  return computeStimulation(c, t, t, MuscleHistory{}, {t, l, v}, kLopt).total;
+}
+
+TEST(LambdaController, ZeroAtTargetAndStill) {
+  EXPECT_EQ(stimAt(lambdaController(0.1), 0.1, 0.0), 0.0);
+}
+
+TEST(LambdaController, ProportionalClippedAndDerivative) {
+  const ControllerParameters c = lambdaController(0.1);
+  for (double dl : {0.001, 0.005, 0.02}) {
+    EXPECT_NEAR(stimAt(c, 0.1 + dl, 0.0), 3.0 * dl / kLopt, 1e-12);
+  }
+  EXPECT_EQ(stimAt(c, 0.2, 0.0), 1.0);   // clipped at 1
+  EXPECT_EQ(stimAt(c, 0.09, 0.0), 0.0);  // clipped at 0
+  // Derivative term: kd (v - dlambda) / l_CEopt with a known v_CE.
+  EXPECT_NEAR(stimAt(c, 0.1, 0.004), 1.0 * 0.004 / kLopt, 1e-12);
+  ControllerParameters ramp = lambdaController(0.1);
+  ramp.lambda_m = PiecewiseLinear({{0.0, 0.1}, {2.0, 0.12}}, "lambda");  // dlambda = 0.01 m/s
+  const double lambda1 = 0.11;
+  EXPECT_NEAR(stimAt(ramp, lambda1 + 0.002, 0.015),
+              (3.0 * 0.002 + 1.0 * (0.015 - 0.01)) / kLopt, 1e-12);
+}
+
+TEST(LambdaController, GatingActsOnlyWhileShorterThanTarget) {
+  ControllerParameters c = lambdaController(0.1);
+  // Shorter than lambda but lengthening fast: the term is positive.
+  EXPECT_GT(stimAt(c, 0.099, 0.01), 0.0);
+  c.feedback_only_when_stretched = true;  // umat41
+  EXPECT_EQ(stimAt(c, 0.099, 0.01), 0.0);
+  EXPECT_NEAR(stimAt(c, 0.101, 0.0), 0.03, 1e-12);
+}
+
+TEST(LambdaController, DelayZeroReadsTheCurrentValueAndDelayReadsTheHistory) {
+  ControllerParameters c = lambdaController(0.1);
+  MuscleHistory h;
+  h.line.add({0.0, 0.1, 0.0});
+  h.line.add({0.5, 0.11, 0.0});
+  // delay 0: the current sample, whatever the history says.
+  EXPECT_NEAR(computeStimulation(c, 0.5, 0.5, h, {0.5, 0.102, 0.0}, kLopt).total, 0.06, 1e-12);
+  c.delay_s = 0.25;  // reads l(0.25) = 0.105 from the line
+  EXPECT_NEAR(computeStimulation(c, 0.5, 0.5, h, {0.5, 0.102, 0.0}, kLopt).total, 0.15, 1e-12);
+}
+
+TEST(HybridControllers, DifferExactlyWhereTheLambdaTermIsNegative) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> open(0.0, 1.0), l(0.09, 0.11), v(-0.02, 0.02);
+  ControllerParameters k = lambdaController(0.1), s = lambdaController(0.1);
+  k.type = ControllerType::kHybridKistemaker;
+  s.type = ControllerType::kHybridStandard;
+  int negative = 0;
+  for (int i = 0; i < 5000; ++i) {
+    const double o = open(rng), li = l(rng), vi = v(rng);
+    k.stim_open = s.stim_open = PiecewiseLinear::constant(o);
+    const double L = lambdaTerm(3.0, 1.0, li, vi, 0.1, 0.0, kLopt);
+    const double sk = stimAt(k, li, vi), ss = stimAt(s, li, vi);
+    EXPECT_DOUBLE_EQ(sk, clamp01(o + L));
+    EXPECT_DOUBLE_EQ(ss, clamp01(clamp01(o) + clamp01(L)));
+    if (L >= 0) {
+      EXPECT_EQ(sk, ss);
+    } else {
+      ++negative;
+      EXPECT_EQ(ss, o);  // the standard hybrid cannot inhibit
+      if (o > 0) {
+        EXPECT_LT(sk, ss);
+      }
+    }
+  }
+  EXPECT_GT(negative, 1000);
+}
+
+TEST(ReflexController, InactiveBeforeStartPlusDelayThenBangBang) {
+  ControllerParameters c;
+  c.type = ControllerType::kReflex;
+  c.omega = 0.03;
+  c.t_contr_s = 0.2;
+  c.tau_s = 0.02;
+  MuscleHistory h;
+  recordSample(c, {0.0, 0.1, 0.0}, &h);
+  recordSample(c, {0.2, 0.1, 0.0}, &h);  // reference at t_contr
+  ASSERT_TRUE(h.reference_set);
+  EXPECT_DOUBLE_EQ(h.l_CEref, 0.1);
+  recordSample(c, {0.21, 0.105, 0.0}, &h);
+  recordSample(c, {0.215, 0.11, 0.0}, &h);
+  // Before t_contr + tau nothing fires, however stretched the fibre is now.
+  EXPECT_EQ(computeStimulation(c, 0.219, 0.2, h, {0.219, 0.2, 0.0}, kLopt).reflex, 0.0);
+  // At t = 0.23 the strain 20 ms ago (l(0.21) = 0.105, 5 %) exceeds 3 %.
+  EXPECT_EQ(computeStimulation(c, 0.23, 0.2, h, {0.23, 0.2, 0.0}, kLopt).total, 1.0);
+  c.omega = 0.06;  // 5 % does not pass 6 %
+  EXPECT_EQ(computeStimulation(c, 0.23, 0.2, h, {0.23, 0.2, 0.0}, kLopt).total, 0.0);
+}
+
+TEST(Controllers, ExternalInputIsAddedAndTheSumClipped) {
+  ControllerParameters c;
+  c.stim_open = PiecewiseLinear::constant(0.7);
+  c.external = PiecewiseLinear::constant(0.2);
+  StimulationParts p = computeStimulation(c, 0.5, 0.5, MuscleHistory{}, {0.5, 0.1, 0}, kLopt);
+  EXPECT_DOUBLE_EQ(p.total, 0.9);
+  EXPECT_DOUBLE_EQ(p.external, 0.2);
+  c.external = PiecewiseLinear::constant(0.6);
+  EXPECT_DOUBLE_EQ(computeStimulation(c, 0.5, 0.5, MuscleHistory{}, {0.5, 0.1, 0}, kLopt).total, 1.0);
+}
+
+std::string errorOf(const ControllerParameters& c) {
+  try {
+    validate(c, "p.json: muscle BILH");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Controllers, BadValuesNameTheField) {
+  ControllerParameters c = lambdaController(0.1);
+  c.delay_s = -0.01;
+  EXPECT_NE(errorOf(c).find("field 'delay_s' = -0.01"), std::string::npos) << errorOf(c);
+  c = lambdaController(0.1);
+  c.kp = std::nan("");
+  EXPECT_NE(errorOf(c).find("field 'kp'"), std::string::npos);
+  c = lambdaController(0.1);
+  c.omega = -1;
+  EXPECT_NE(errorOf(c).find("field 'omega'"), std::string::npos);
+  c = lambdaController(-0.1);
+  EXPECT_NE(errorOf(c).find("field 'lambda_m'"), std::string::npos);
+  EXPECT_EQ(errorOf(lambdaController(0.1)), "");
+}
+
+}  // namespace
+}  // namespace ehtm

@@ -1,0 +1,69 @@
+#include "control/delay_line.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "control/controller.h"
+
+namespace ehtm {
+namespace {
+
+TEST(DelayLine, RampIsReadExactlyAtTheDelayedTime) {
+  DelayLine line;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> step(1e-4, 4e-3);
+  double t = 0.0;
+  for (int i = 0; i < 300; ++i, t += step(rng)) line.add({t, 0.1 + 0.5 * t, 0.5});
+  for (double q = 0.01; q < t - 0.01; q += 0.0137) {
+    EXPECT_NEAR(line.at(q).l_CE, 0.1 + 0.5 * q, 1e-15);
+    EXPECT_DOUBLE_EQ(line.at(q).v_CE, 0.5);
+  }
+}
+
+TEST(DelayLine, SineWithinTheLinearInterpolationBound) {
+  DelayLine line;
+  const double h = 1e-3, w = 2 * M_PI * 3.0;
+  for (int i = 0; i <= 1000; ++i) line.add({i * h, std::sin(w * i * h), 0.0});
+  // |f - p1| <= h^2/8 max|f''| = h^2 w^2 / 8.
+  const double bound = h * h * w * w / 8;
+  double worst = 0;
+  for (double q = 0.0; q <= 1.0; q += 1.7e-4) {
+    worst = std::max(worst, std::fabs(line.at(q).l_CE - std::sin(w * q)));
+  }
+  EXPECT_LE(worst, bound);
+  EXPECT_GT(worst, 0.3 * bound);  // the bound is tight, the check is real
+}
+
+TEST(DelayLine, NeverExtrapolates) {
+  DelayLine line;
+  line.add({0.0, 0.12, 0.0});
+  line.add({0.01, 0.13, 1.0});
+  EXPECT_DOUBLE_EQ(line.at(-0.5).l_CE, 0.12);  // before the first sample: the initial value
+  EXPECT_DOUBLE_EQ(line.at(0.5).l_CE, 0.13);   // after the last: the last, not a trend
+}
+
+TEST(DelayLine, RecordedHistoryStaysBoundedAndKeepsWhatQueriesNeed) {
+  ControllerParameters c;
+  c.type = ControllerType::kLambda;
+  c.lambda_m = PiecewiseLinear::constant(0.1);
+  c.delay_s = 0.025;
+  MuscleHistory h;
+  std::mt19937 rng(11);
+  const double h_min = 0.1 * kMaxStepPerDelay * c.delay_s;
+  std::uniform_real_distribution<double> step(h_min, kMaxStepPerDelay * c.delay_s);
+  double t = 0.0;
+  std::size_t largest = 0;
+  for (int i = 0; i < 100000; ++i, t += step(rng)) {
+    recordSample(c, {t, 0.1 + 0.01 * std::sin(t), 0.0}, &h);
+    largest = std::max(largest, h.line.size());
+    if (t > c.delay_s) {
+      ASSERT_LE(h.line.samples().front().t, t - c.delay_s);
+    }
+  }
+  EXPECT_LE(largest, static_cast<std::size_t>((1 + kMaxStepPerDelay) * c.delay_s / h_min) + 2);
+}
+
+}  // namespace
+}  // namespace ehtm
