@@ -49,3 +49,14 @@ add_library(ehtm_arm
 )
 target_include_directories(ehtm_arm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ehtm_arm PUBLIC ehtm_sim Eigen3::Eigen PRIVATE ehtm_warnings)
+
+# lib/optimise: equilibrium points by NLopt, lambda targets, transfer between arms.
+find_package(Threads REQUIRED)
+add_library(ehtm_optimise
+  optimise/eps_file.cpp
+  optimise/equilibrium_search.cpp
+  optimise/static_arm.cpp
+  optimise/transfer.cpp
+)
+target_include_directories(ehtm_optimise PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ehtm_optimise PUBLIC ehtm_arm NLopt::nlopt Threads::Threads PRIVATE ehtm_warnings)

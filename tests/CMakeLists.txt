@@ -37,3 +37,5 @@ ehtm_test(arm_tests
 ehtm_test(control_tests
   SOURCES control/controller_test.cpp control/delay_line_test.cpp
   LIBS ehtm_control)
+
+ehtm_test(optimise_tests SOURCES optimise/equilibrium_search_test.cpp LIBS ehtm_optimise)

@@ -23,5 +23,6 @@ void reportRun(const char* command, const SimulationStats& stats, const std::str
 
 void addMuscleCommand(CLI::App& app);
 void addArmCommands(CLI::App& app);
+void addOptimiseCommands(CLI::App& app);
 
 }  // namespace ehtm::cli

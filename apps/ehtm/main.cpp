@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   ehtm::cli::addMuscleCommand(app);
   ehtm::cli::addArmCommands(app);
+  ehtm::cli::addOptimiseCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

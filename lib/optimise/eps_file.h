@@ -1,0 +1,44 @@
+#pragma once
+// The equilibrium-point file (eps.json): for each target elbow angle, the
+// stimulation that holds it (per group and per muscle), the lambda targets
+// (each muscle's equilibrium fibre length, Eq. 14), and what a simulation
+// achieved with them. SI units; angles in degrees where the name says deg.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "arm/arm_model.h"
+
+namespace ehtm {
+
+struct EquilibriumPoint {
+  double target_deg{};
+  std::map<std::string, double> group_stimulation;  ///< per optimisation group [-]
+  std::map<std::string, double> stimulation;        ///< per muscle id [-]
+  std::map<std::string, double> lambda_m;           ///< per muscle id [m]
+  double achieved_angle_deg{};      ///< simulated, at t1
+  double achieved_speed_deg_s{};    ///< simulated, at t1
+  double disturbance_displacement_deg{};  ///< simulated, after t1 (Eq. 13)
+  double static_stiffness_N_m_per_rad{};  ///< -d torque / d angle at rest
+};
+
+struct EpsFile {
+  std::string model;
+  std::string criterion;  ///< "stiffness", "effort" or "transfer"
+  unsigned seed{0};
+  double t1_s{1.0};
+  bool gravity{false};
+  std::vector<EquilibriumPoint> equilibria;
+};
+
+void writeEpsFile(const EpsFile& eps, const std::string& path);
+/// InputError naming the file and field; checks the ids against `model`.
+EpsFile readEpsFile(const std::string& path, const ArmModel& model);
+
+/// The per-muscle vector of a per-id map, in the model's order (InputError if
+/// an id is missing).
+std::vector<double> perMuscle(const std::map<std::string, double>& values, const ArmModel& model,
+                              const std::string& context);
+
+}  // namespace ehtm

@@ -1,0 +1,268 @@
+#include "optimise/equilibrium_search.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <mutex>
+#include <nlopt.hpp>
+#include <random>
+#include <thread>
+
+#include "common/input_error.h"
+#include "muscle/activation_dynamics.h"
+#include "optimise/static_arm.h"
+
+namespace ehtm {
+
+const char* criterionName(Criterion c) { return c == Criterion::kStiffness ? "stiffness" : "effort"; }
+
+Criterion criterionFromName(const std::string& name, const std::string& context) {
+  if (name == "stiffness") return Criterion::kStiffness;
+  if (name == "effort") return Criterion::kEffort;
+  throw InputError(context + ": criterion \"" + name + "\" is not one of stiffness, effort");
+}
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+constexpr double kTorqueTolerance = 1e-6;  // N m, the balance (equality constraint)
+
+struct Problem {
+  const ArmModel* model;
+  const StaticArm* arm;
+  const SearchOptions* options;
+  std::vector<int> group_of_muscle;  ///< index into the group vector
+  std::vector<int> free_groups;      ///< groups that are variables, in order
+  std::vector<double> fixed_value;   ///< per group: its fixed stimulation, or -1
+  long evaluations = 0, failures = 0;
+
+  std::vector<double> groupStim(const double* x) const {
+    std::vector<double> u = fixed_value;
+    for (std::size_t k = 0; k < free_groups.size(); ++k) u[free_groups[k]] = std::clamp(x[k], 0.0, 1.0);
+    return u;
+  }
+  std::vector<double> muscleStim(const double* x) const {
+    const std::vector<double> u = groupStim(x);
+    std::vector<double> s;
+    for (int g : group_of_muscle) s.push_back(u[g]);
+    return s;
+  }
+};
+
+double objective(unsigned n, const double* u, double*, void* data) {
+  auto* p = static_cast<Problem*>(data);
+  ++p->evaluations;
+  const std::vector<double> stim = p->muscleStim(u);
+  if (p->options->criterion == Criterion::kEffort) {
+    double sum = 0;
+    for (double s : stim) sum += s;
+    (void)n;
+    return sum;
+  }
+  try {
+    return -p->arm->stiffness(stim, p->options->gravity);  // N m/rad
+  } catch (const std::exception&) {
+    ++p->failures;
+    return 1e6;
+  }
+}
+
+double balance(unsigned, const double* u, double*, void* data) {
+  auto* p = static_cast<Problem*>(data);
+  try {
+    return p->arm->torque(p->muscleStim(u), p->options->gravity);
+  } catch (const std::exception&) {
+    ++p->failures;
+    return 1e3;
+  }
+}
+
+struct AngleResult {
+  EquilibriumPoint point;
+  long evaluations = 0, failures = 0, simulations = 0;
+  bool verified = false;
+  std::string error;
+};
+
+AngleResult searchAngle(const ArmModel& model, double angle_deg, unsigned seed,
+                        const SearchOptions& options, std::mutex& print_mutex,
+                        std::chrono::steady_clock::time_point start) {
+  AngleResult r;
+  const StaticArm arm(model, angle_deg * kDeg);
+  const std::vector<std::string> groups = model.groups();
+  Problem problem{&model, &arm, &options, {}, {}, {}};
+  for (const ArmMuscle& m : model.muscles) {
+    problem.group_of_muscle.push_back(static_cast<int>(
+        std::find(groups.begin(), groups.end(), m.group) - groups.begin()));
+  }
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const auto fixed = options.fixed_groups.find(groups[g]);
+    problem.fixed_value.push_back(fixed == options.fixed_groups.end() ? -1.0 : fixed->second);
+    if (fixed == options.fixed_groups.end()) problem.free_groups.push_back(static_cast<int>(g));
+  }
+  const unsigned n = static_cast<unsigned>(problem.free_groups.size());
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<double> best_u;
+  for (int k = 0; k <= options.starts; ++k) {
+    std::vector<double> u(n, 0.3);
+    if (k > 0) {
+      for (double& x : u) x = unit(rng);
+    }
+    nlopt::opt opt(nlopt::LN_COBYLA, n);
+    opt.set_lower_bounds(std::vector<double>(n, 0.0));
+    opt.set_upper_bounds(std::vector<double>(n, 1.0));
+    opt.set_min_objective(objective, &problem);
+    opt.add_equality_constraint(balance, &problem, kTorqueTolerance);
+    opt.set_xtol_rel(1e-7);
+    opt.set_maxeval(3000);
+    double value = 0;
+    try {
+      opt.optimize(u, value);
+    } catch (const std::exception&) {
+      // COBYLA ends with roundoff or a limit: u holds its last point; judged below.
+    }
+    const double residual = std::fabs(balance(n, u.data(), nullptr, &problem));
+    const bool feasible = residual < 1e-4;
+    const double v = objective(n, u.data(), nullptr, &problem);
+    if (feasible && v < best) {
+      best = v;
+      best_u = u;
+    }
+    if (!options.quiet) {
+      std::lock_guard<std::mutex> lock(print_mutex);
+      std::fprintf(stderr,
+                   "  [%5.1f deg] start %d/%d: objective %.6g, |torque| %.2e N m, best %.6g, "
+                   "%ld evaluations, %.2f s\n",
+                   angle_deg, k + 1, options.starts + 1, v, residual, best, problem.evaluations,
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+  }
+  r.evaluations = problem.evaluations;
+  r.failures = problem.failures;
+  if (best_u.empty()) {
+    r.error = "no start reached the torque balance at " + formatNumber(angle_deg) + " deg";
+    return r;
+  }
+  EquilibriumPoint& p = r.point;
+  p.target_deg = angle_deg;
+  const std::vector<double> stim = problem.muscleStim(best_u.data());
+  const std::vector<double> lambda = arm.fibreLengths(stim);
+  const std::vector<double> u = problem.groupStim(best_u.data());
+  for (std::size_t g = 0; g < groups.size(); ++g) p.group_stimulation[groups[g]] = u[g];
+  for (std::size_t i = 0; i < model.muscles.size(); ++i) {
+    p.stimulation[model.muscles[i].id] = stim[i];
+    p.lambda_m[model.muscles[i].id] = lambda[i];
+  }
+  p.static_stiffness_N_m_per_rad = arm.stiffness(stim, options.gravity);
+  r.verified = verifyEquilibrium(model, options, &p);
+  r.simulations = 1;
+  return r;
+}
+
+}  // namespace
+
+bool verifyEquilibrium(const ArmModel& model, const SearchOptions& options, EquilibriumPoint* p) {
+  const std::vector<double> stim = perMuscle(p->stimulation, model, "equilibrium");
+  std::vector<PiecewiseLinear> curves;
+  std::vector<double> activation;
+  for (std::size_t i = 0; i < stim.size(); ++i) {
+    curves.push_back(PiecewiseLinear::constant(stim[i]));
+    activation.push_back(steadyActivationState(model.muscles[i].params.activation, stim[i]));
+  }
+  ArmSetup setup = ArmSystem::openLoop(curves);
+  setup.gravity = options.gravity;
+  ExternalLoad load = options.disturbance;
+  const double t1 = options.t1_s, t2 = t1 + options.disturbance_duration_s;
+  const double size = options.disturbance.schedule.value(0);
+  load.schedule = PiecewiseLinear({{0, 0}, {t1, 0}, {t1, size}}, "disturbance");
+  setup.loads = {load};
+  const ArmSystem arm(model, setup);
+  double angle_t1 = 0, speed_t1 = 0, angle_t2 = 0;
+  const SimulationStats stats =
+      arm.run(arm.initialState(p->target_deg * kDeg, activation), options.integrator, t2, 0.01,
+              [&](const SimTK::State& s) {
+                if (std::fabs(s.getTime() - t1) < 1e-9) {
+                  angle_t1 = arm.angle(s);
+                  speed_t1 = arm.angularSpeed(s);
+                }
+                angle_t2 = arm.angle(s);
+              });
+  p->achieved_angle_deg = angle_t1 / kDeg;
+  p->achieved_speed_deg_s = speed_t1 / kDeg;
+  p->disturbance_displacement_deg = (angle_t2 - angle_t1) / kDeg;
+  return !stats.failed && std::fabs(p->achieved_angle_deg - p->target_deg) < options.eps_angle_deg &&
+         std::fabs(p->achieved_speed_deg_s) < options.eps_speed_deg_s;
+}
+
+SearchReport findEquilibria(const ArmModel& model, const std::vector<double>& angles_deg,
+                            const SearchOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  for (double a : angles_deg) {
+    if (!(a * kDeg >= model.elbow.range_min_rad && a * kDeg <= model.elbow.range_max_rad)) {
+      throw outOfRange("--angles", "angle", a,
+                       "[" + formatNumber(model.elbow.range_min_rad / kDeg) + ", " +
+                           formatNumber(model.elbow.range_max_rad / kDeg) + "] deg (" + model.name +
+                           ")");
+    }
+  }
+  const std::vector<std::string> groups = model.groups();
+  for (const auto& [g, v] : options.fixed_groups) {
+    if (std::find(groups.begin(), groups.end(), g) == groups.end()) {
+      throw InputError("fixed group \"" + g + "\" is not a group of " + model.name);
+    }
+    if (!(v >= 0 && v <= 1)) throw outOfRange("fixed groups", g, v, "[0, 1]");
+  }
+  if (options.fixed_groups.size() >= groups.size()) {
+    throw InputError("every group of " + model.name + " is fixed: nothing to optimise");
+  }
+  std::vector<AngleResult> results(angles_deg.size());
+  std::mutex print_mutex;
+  std::vector<std::thread> pool;
+  std::size_t next = 0;
+  std::mutex next_mutex;
+  const int threads = std::max(1, std::min<int>(options.threads, static_cast<int>(angles_deg.size())));
+  for (int t = 0; t < threads; ++t) {
+    pool.emplace_back([&] {
+      for (;;) {
+        std::size_t i;
+        {
+          std::lock_guard<std::mutex> lock(next_mutex);
+          if (next >= angles_deg.size()) return;
+          i = next++;
+        }
+        // Each angle's random starts come from seed + i: the result does not
+        // depend on the thread count.
+        try {
+          results[i] = searchAngle(model, angles_deg[i], options.seed + static_cast<unsigned>(i),
+                                   options, print_mutex, start);
+        } catch (const std::exception& e) {
+          results[i].error = e.what();
+        }
+      }
+    });
+  }
+  for (std::thread& t : pool) t.join();
+
+  SearchReport report;
+  report.eps.model = model.name;
+  report.eps.criterion = criterionName(options.criterion);
+  report.eps.seed = options.seed;
+  report.eps.t1_s = options.t1_s;
+  report.eps.gravity = options.gravity;
+  for (AngleResult& r : results) {
+    if (!r.error.empty()) throw std::runtime_error(r.error);
+    report.evaluations += r.evaluations;
+    report.failures += r.failures;
+    report.simulations += r.simulations;
+    report.all_verified = report.all_verified && r.verified;
+    report.eps.equilibria.push_back(r.point);
+  }
+  report.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return report;
+}
+
+}  // namespace ehtm

@@ -1,0 +1,77 @@
+#include "optimise/transfer.h"
+
+#include <cmath>
+
+#include "arm/arm_system.h"
+#include "common/input_error.h"
+#include "muscle/activation_dynamics.h"
+
+namespace ehtm {
+
+namespace {
+constexpr double kDeg = M_PI / 180.0;
+}
+
+double lambdaScale(const ArmMuscle& from, const ArmMuscle& to) {
+  return (to.params.l_CEopt + to.params.l_SEE0) / (from.params.l_CEopt + from.params.l_SEE0);
+}
+
+TransferResult transferEquilibria(const ArmModel& from, const EpsFile& eps, const ArmModel& to,
+                                  const TransferSettings& settings) {
+  if (settings.iterations < 1) throw outOfRange("--iterations", "iterations", settings.iterations, "[1, inf)");
+  for (const ArmMuscle& m : to.muscles) {
+    if (from.muscleIndex(m.id) < 0) {
+      throw InputError(to.name + ": muscle " + m.id + " has no counterpart in " + from.name);
+    }
+  }
+  TransferResult result;
+  result.eps = eps;
+  result.eps.model = to.name;
+  result.eps.criterion = "transfer";
+  result.angle_error_deg.assign(settings.iterations, {});
+  for (EquilibriumPoint& p : result.eps.equilibria) {
+    std::vector<double> stim, lambda;
+    for (const ArmMuscle& m : to.muscles) {
+      const ArmMuscle& src = from.muscles[from.muscleIndex(m.id)];
+      stim.push_back(p.stimulation.at(m.id));
+      lambda.push_back(p.lambda_m.at(m.id) * lambdaScale(src, m));
+    }
+    for (int k = 0; k < settings.iterations; ++k) {
+      ArmSetup setup;
+      setup.gravity = eps.gravity;
+      std::vector<double> activation;
+      for (std::size_t i = 0; i < to.muscles.size(); ++i) {
+        ControllerParameters c;
+        c.type = ControllerType::kHybridKistemaker;
+        c.stim_open = PiecewiseLinear::constant(stim[i]);
+        c.lambda_m = PiecewiseLinear::constant(lambda[i]);
+        c.kp = settings.kp;
+        c.kd_s = settings.kd_s;
+        c.delay_s = settings.delay_s;
+        setup.controllers.push_back(c);
+        activation.push_back(steadyActivationState(to.muscles[i].params.activation, stim[i]));
+      }
+      const ArmSystem arm(to, setup);
+      SimTK::State end;
+      const SimulationStats stats =
+          arm.run(arm.initialState(p.target_deg * kDeg, activation), settings.integrator, eps.t1_s,
+                  0.01, [&](const SimTK::State& s) { end = s; });
+      if (stats.failed) throw std::runtime_error("transfer: " + stats.failure);
+      arm.system().realize(end, SimTK::Stage::Dynamics);
+      for (int i = 0; i < arm.muscleCount(); ++i) stim[i] = arm.muscle(i).outputs(end).stim.total;
+      p.achieved_angle_deg = arm.angle(end) / kDeg;
+      p.achieved_speed_deg_s = arm.angularSpeed(end) / kDeg;
+      result.angle_error_deg[k].push_back(std::fabs(p.achieved_angle_deg - p.target_deg));
+    }
+    for (std::size_t i = 0; i < to.muscles.size(); ++i) {
+      p.stimulation[to.muscles[i].id] = stim[i];
+      p.lambda_m[to.muscles[i].id] = lambda[i];
+    }
+    p.group_stimulation.clear();
+    p.disturbance_displacement_deg = 0;
+    p.static_stiffness_N_m_per_rad = 0;
+  }
+  return result;
+}
+
+}  // namespace ehtm

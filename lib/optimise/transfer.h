@@ -1,0 +1,40 @@
+#pragma once
+// Transfer of equilibrium points between arms (paper section 4.4, appendix
+// D.2), with no optimiser on the target arm:
+//  1. each lambda target is scaled by the ratio of that muscle's
+//     l_MTU,opt = l_CEopt + l_SEE0 in the two models (the paper's rule; the
+//     same rule the paper used to derive Table 6 from Table 5);
+//  2. the hybrid controller (Kistemaker's, Eq. 5) runs on the target arm from
+//     rest at the target angle, open-loop stimulation = the current estimate
+//     (first: the source's), for t1; each muscle's final total stimulation
+//     becomes the next estimate. Repeated `iterations` times.
+// The angle error |phi(t1) - target| is recorded per iteration.
+
+#include <vector>
+
+#include "arm/arm_model.h"
+#include "optimise/eps_file.h"
+#include "sim/integrator_settings.h"
+
+namespace ehtm {
+
+struct TransferSettings {
+  int iterations{3};
+  double kp{3.0};
+  double kd_s{1.0};
+  double delay_s{0.0};
+  IntegratorSettings integrator{};
+};
+
+struct TransferResult {
+  EpsFile eps;  ///< on the target arm: final stimulations, scaled lambdas, achieved angles
+  std::vector<std::vector<double>> angle_error_deg;  ///< [iteration][equilibrium]
+};
+
+/// l_MTU,opt(to) / l_MTU,opt(from) of one muscle.
+double lambdaScale(const ArmMuscle& from, const ArmMuscle& to);
+
+TransferResult transferEquilibria(const ArmModel& from, const EpsFile& eps, const ArmModel& to,
+                                  const TransferSettings& settings);
+
+}  // namespace ehtm
