@@ -3,10 +3,11 @@ add_executable(ehtm
   ehtm/muscle_command.cpp
   ehtm/arm_commands.cpp
   ehtm/optimise_commands.cpp
+  ehtm/kistemaker_command.cpp
   ehtm/csv_writer.cpp
 )
 target_include_directories(ehtm PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ehtm PRIVATE ehtm_optimise CLI11::CLI11 ehtm_warnings)
+target_link_libraries(ehtm PRIVATE ehtm_experiment CLI11::CLI11 ehtm_warnings)
 
 add_executable(ehtm_bench ehtm_bench/main.cpp)
 target_link_libraries(ehtm_bench PRIVATE ehtm_arm ehtm_warnings)

@@ -60,3 +60,12 @@ add_library(ehtm_optimise
 )
 target_include_directories(ehtm_optimise PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ehtm_optimise PUBLIC ehtm_arm NLopt::nlopt Threads::Threads PRIVATE ehtm_warnings)
+
+# lib/experiment: the Kistemaker (2006) study, its reference and its scores.
+add_library(ehtm_experiment
+  experiment/kistemaker_study.cpp
+  experiment/minimum_jerk.cpp
+  experiment/scores.cpp
+)
+target_include_directories(ehtm_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ehtm_experiment PUBLIC ehtm_optimise PRIVATE ehtm_warnings)

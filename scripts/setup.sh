@@ -12,6 +12,7 @@ packages=(
   libcli11-dev          # command line
   nlohmann-json3-dev    # model and result files
   libboost-dev          # Boost.Math root finders (header only)
+  python3 python3-matplotlib  # plots (scripts/plot_*.py)
 )
 
 missing=()

@@ -39,3 +39,7 @@ ehtm_test(control_tests
   LIBS ehtm_control)
 
 ehtm_test(optimise_tests SOURCES optimise/equilibrium_search_test.cpp LIBS ehtm_optimise)
+
+ehtm_test(experiment_tests
+  SOURCES experiment/minimum_jerk_test.cpp experiment/scores_test.cpp
+  LIBS ehtm_experiment)

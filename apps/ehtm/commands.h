@@ -24,5 +24,6 @@ void reportRun(const char* command, const SimulationStats& stats, const std::str
 void addMuscleCommand(CLI::App& app);
 void addArmCommands(CLI::App& app);
 void addOptimiseCommands(CLI::App& app);
+void addKistemakerCommand(CLI::App& app);
 
 }  // namespace ehtm::cli

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   ehtm::cli::addMuscleCommand(app);
   ehtm::cli::addArmCommands(app);
   ehtm::cli::addOptimiseCommands(app);
+  ehtm::cli::addKistemakerCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

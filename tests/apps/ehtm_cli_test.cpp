@@ -125,6 +125,43 @@ TEST(EhtmCli, SimulateRunsEachControllerTypeOnBothArms) {
   }
 }
 
+// A short Kistemaker study (one step, 0.5 s): the first run optimises and
+// caches the equilibria, the second reuses them; both write the table and the
+// time series with the documented columns.
+TEST(EhtmCli, ShortKistemakerStudyWritesTableAndTimeSeries) {
+  const std::string dir = tempPath("kistemaker_short");
+  const std::string protocol = tempPath("kistemaker_short.json");
+  std::ofstream(protocol) << R"({"start_angle_deg": 45, "target_angles_deg": [95],
+      "switch_times_s": [0.0], "end_time_s": 0.5, "optimisation": {"starts": 1}})";
+  const std::string args = "kistemaker --protocol " + protocol + " --out " + dir +
+                           " --female-model " + EHTM_SOURCE_DIR + "/models/viva_female_arm.json" +
+                           " --male-model " + EHTM_SOURCE_DIR + "/models/thums_v3_male_arm.json";
+  Result r = runEhtm(args + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = runEhtm(args);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("equilibria of viva_female_arm from"), std::string::npos) << r.output;
+  std::ifstream table(dir + "/table.csv");
+  std::string header, line;
+  std::getline(table, header);
+  EXPECT_EQ(header, "arm,controller,mse_deg2,paper_mse_deg2,peak_velocity_step1_deg_s,"
+                    "peak_velocity_step2_deg_s,settling_time_step1_s,settling_time_step2_s");
+  int rows = 0;
+  while (std::getline(table, line)) ++rows;
+  EXPECT_EQ(rows, 8);  // two arms, four controllers
+  for (const char* run : {"viva_female_alpha", "thums_v3_male_hybrid_kistemaker"}) {
+    std::ifstream csv(dir + "/" + run + ".csv");
+    std::getline(csv, header);
+    EXPECT_EQ(header.rfind("t,angle_deg,omega_deg_s,reference_deg,BILH_stim,BILH_q,BILH_l_CE,BILH_F_MTU,", 0), 0u)
+        << header;
+    int n = 0;
+    while (std::getline(csv, line)) ++n;
+    EXPECT_EQ(n, 501);
+    EXPECT_TRUE(std::ifstream(dir + "/" + run + ".sto").good());
+  }
+  EXPECT_TRUE(std::ifstream(dir + "/table.md").good());
+}
+
 TEST(EhtmCli, TorqueAnglePrintsPeaks) {
   const Result r = runEhtm("torque-angle --model " + std::string(EHTM_SOURCE_DIR) +
                            "/models/thums_v3_male_arm.json --out " + tempPath("ta.csv"));
