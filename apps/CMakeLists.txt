@@ -4,6 +4,7 @@ add_executable(ehtm
   ehtm/arm_commands.cpp
   ehtm/optimise_commands.cpp
   ehtm/kistemaker_command.cpp
+  ehtm/stability_commands.cpp
   ehtm/csv_writer.cpp
 )
 target_include_directories(ehtm PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -2,6 +2,7 @@
 add_library(ehtm_muscle
   muscle/activation_dynamics.cpp
   muscle/contraction_dynamics.cpp
+  muscle/hill3_muscle.cpp
   muscle/initial_equilibrium.cpp
   muscle/muscle_file.cpp
   muscle/muscle_model.cpp
@@ -63,8 +64,10 @@ target_link_libraries(ehtm_optimise PUBLIC ehtm_arm NLopt::nlopt Threads::Thread
 
 # lib/experiment: the Kistemaker (2006) study, its reference and its scores.
 add_library(ehtm_experiment
+  experiment/isometric_study.cpp
   experiment/kistemaker_study.cpp
   experiment/minimum_jerk.cpp
+  experiment/reflex_study.cpp
   experiment/scores.cpp
 )
 target_include_directories(ehtm_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -18,6 +18,7 @@ ehtm_test(muscle_tests
     muscle/activation_dynamics_test.cpp
     muscle/contraction_dynamics_test.cpp
     muscle/force_elements_test.cpp
+    muscle/hill3_muscle_test.cpp
     muscle/initial_equilibrium_test.cpp
     muscle/muscle_file_test.cpp
   LIBS ehtm_muscle)
@@ -42,4 +43,5 @@ ehtm_test(optimise_tests SOURCES optimise/equilibrium_search_test.cpp LIBS ehtm_
 
 ehtm_test(experiment_tests
   SOURCES experiment/minimum_jerk_test.cpp experiment/scores_test.cpp
+          experiment/stability_test.cpp
   LIBS ehtm_experiment)

@@ -25,5 +25,6 @@ void addMuscleCommand(CLI::App& app);
 void addArmCommands(CLI::App& app);
 void addOptimiseCommands(CLI::App& app);
 void addKistemakerCommand(CLI::App& app);
+void addStabilityCommands(CLI::App& app);
 
 }  // namespace ehtm::cli

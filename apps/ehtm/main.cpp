@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   ehtm::cli::addArmCommands(app);
   ehtm::cli::addOptimiseCommands(app);
   ehtm::cli::addKistemakerCommand(app);
+  ehtm::cli::addStabilityCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -80,10 +80,14 @@ ForearmSegment readForearm(const nlohmann::json& j, const std::string& ctx) {
 }
 
 ArmMuscle readMuscle(const nlohmann::json& j, const std::string& ctx) {
-  checkFields(j, {"id", "name", "function", "group", "path_length_offset_m", "params", "path",
-                  "wrap_cylinder"},
+  checkFields(j, {"id", "name", "type", "function", "group", "path_length_offset_m", "params",
+                  "path", "wrap_cylinder"},
               ctx);
   ArmMuscle m;
+  if (j.contains("type")) m.type = stringField(j, "type", ctx);
+  if (m.type != "ehtm" && m.type != "hill3") {
+    throw InputError(ctx + ": field 'type' = \"" + m.type + "\" is not one of ehtm, hill3");
+  }
   m.id = stringField(j, "id", ctx);
   m.name = j.contains("name") ? stringField(j, "name", ctx) : m.id;
   const std::string function = stringField(j, "function", ctx);

@@ -35,6 +35,8 @@ struct CylinderSpec {
 enum class MuscleFunction { kFlexor, kExtensor };
 
 struct ArmMuscle {
+  /// "ehtm" (default) or "hill3" (the three-element baseline, muscle/hill3_muscle.h).
+  std::string type{"ehtm"};
   std::string id;     ///< the paper's id: BILH, BISH, BRAC, BRAD, TRLO, TRLA, TRME, PRTE, ECRL
   std::string name;
   MuscleFunction function{MuscleFunction::kFlexor};

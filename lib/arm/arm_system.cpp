@@ -55,6 +55,40 @@ class ScheduledLoads : public SimTK::Force::Custom::Implementation {
   const ScheduleClock& clock_;
 };
 
+// The joint lock and the forearm support (see arm_system.h).
+class JointRestraints : public SimTK::Force::Custom::Implementation {
+ public:
+  JointRestraints(const SimTK::MobilizedBody& forearm, const JointLock& lock,
+                  const ForearmSupport& support, const ScheduleClock& clock)
+      : forearm_(forearm), lock_(lock), support_(support), clock_(clock) {}
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
+                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobility_forces) const override {
+    forearm_.applyOneMobilityForce(s, 0, torque(s), mobility_forces);
+  }
+  double lockTorque(const SimTK::State& s) const {
+    if (!lock_.enabled) return 0.0;
+    return -lock_.stiffness_N_m_per_rad * (forearm_.getOneQ(s, 0) - lock_.angle_rad) -
+           lock_.damping_N_m_s_per_rad * forearm_.getOneU(s, 0);
+  }
+  double supportTorque(const SimTK::State& s) const {
+    // In force while the clock has not passed the release (so that no
+    // integrator stage sees the support vanish mid-step).
+    if (!support_.enabled || clock_.activeTime(s) >= support_.release_s) return 0.0;
+    const double penetration = support_.angle_rad - forearm_.getOneQ(s, 0);
+    if (penetration <= 0) return 0.0;
+    return std::max(0.0, support_.stiffness_N_m_per_rad * penetration -
+                             support_.damping_N_m_s_per_rad * forearm_.getOneU(s, 0));
+  }
+  double torque(const SimTK::State& s) const { return lockTorque(s) + supportTorque(s); }
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+
+ private:
+  const SimTK::MobilizedBody& forearm_;
+  JointLock lock_;
+  ForearmSupport support_;
+  const ScheduleClock& clock_;
+};
+
 }  // namespace
 
 ArmSystem::ArmSystem(const ArmModel& model, const ArmSetup& setup)
@@ -85,13 +119,19 @@ ArmSystem::ArmSystem(const ArmModel& model, const ArmSetup& setup)
         forces_, m.id, MuscleModel(m.params, model.name + ": " + m.id),
         std::make_unique<ViaPointPath>(matter_.Ground(), forearm_, m.path, m.path_length_offset_m,
                                        m.wrap_cylinder),
-        setup.controllers[i], clock_));
+        setup.controllers[i], clock_, m.type == "hill3" ? MuscleType::kHill3 : MuscleType::kEhtm));
   }
   for (const ExternalLoad& load : setup.loads) clock_.addBreakpoints(load.schedule.breakpoints());
   if (!setup.loads.empty()) {
     SimTK::Force::Custom(forces_, new ScheduledLoads(forearm_, setup.loads, clock_));
   }
   if (setup.hold_until_s > 0) clock_.addBreakpoints({setup.hold_until_s});
+  if (setup.joint_lock.enabled || setup.support.enabled) {
+    auto* restraints = new JointRestraints(forearm_, setup.joint_lock, setup.support, clock_);
+    SimTK::Force::Custom(forces_, restraints);  // the subsystem takes ownership
+    restraints_ = restraints;
+    if (setup.support.enabled) clock_.addBreakpoints({setup.support.release_s});
+  }
   system_.realizeTopology();
 }
 
@@ -166,6 +206,10 @@ double ArmSystem::momentArm(const SimTK::State& s, int i) const {
   SimTK::Vector generalized;
   matter_.multiplyBySystemJacobianTranspose(s, body_forces, generalized);
   return generalized[forearm_.getFirstUIndex(s)];
+}
+
+double ArmSystem::lockTorque(const SimTK::State& s) const {
+  return restraints_ == nullptr ? 0.0 : static_cast<const JointRestraints*>(restraints_)->lockTorque(s);
 }
 
 double ArmSystem::muscleTorque(const SimTK::State& s) const {

@@ -32,12 +32,34 @@ struct ExternalLoad {
   Vec3d direction{0, 0, 1};  ///< force: direction in the upper-arm frame (unit)
 };
 
+/// A stiff rotational spring-damper that holds the elbow at an angle (the
+/// "locked" elbow of an isometric test, with a finite stiffness so that the
+/// forearm's dynamics stay in the loop).
+struct JointLock {
+  bool enabled{false};
+  double angle_rad{M_PI / 2};
+  double stiffness_N_m_per_rad{2000.0};
+  double damping_N_m_s_per_rad{0.5};
+};
+
+/// A support under the forearm: a unilateral stiff spring-damper that stops
+/// extension below `angle_rad` until it is removed at `release_s`.
+struct ForearmSupport {
+  bool enabled{false};
+  double angle_rad{M_PI / 2};
+  double release_s{0.5};
+  double stiffness_N_m_per_rad{500.0};
+  double damping_N_m_s_per_rad{2.0};
+};
+
 /// What drives the arm in one simulation.
 struct ArmSetup {
   std::vector<ControllerParameters> controllers;  ///< per muscle, in the model's order
   std::vector<ExternalLoad> loads;
   bool gravity{true};
   double hold_until_s{0.0};  ///< the elbow is locked until then (settling)
+  JointLock joint_lock{};
+  ForearmSupport support{};
 };
 
 class ArmSystem {
@@ -67,6 +89,9 @@ class ArmSystem {
   double momentArm(const SimTK::State& s, int i) const;
   /// The elbow torque of all muscles [N m]; needs Stage::Dynamics.
   double muscleTorque(const SimTK::State& s) const;
+  /// The torque the joint lock exerts on the forearm [N m] (+ flexion): the
+  /// joint reaction of an isometric test. 0 without a lock.
+  double lockTorque(const SimTK::State& s) const;
 
   const SimTK::MultibodySystem& system() const { return system_; }
   const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
@@ -84,6 +109,7 @@ class ArmSystem {
   ScheduleClock clock_;
   SimTK::MobilizedBody::Pin forearm_;
   std::vector<const EhtmMuscleForce*> muscles_;
+  const SimTK::Force::Custom::Implementation* restraints_{nullptr};  // owned by forces_
 };
 
 }  // namespace ehtm

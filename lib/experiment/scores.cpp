@@ -48,4 +48,50 @@ double settlingTime(const Signal& s, double target, double band, double t0, doub
   return settled_since < 0 ? -1.0 : settled_since - t0;
 }
 
+CalmMeasures calmMeasures(const Signal& s, double t0, double t_ripple, double tail_s) {
+  CalmMeasures m{0, 0, 0, 0, 0};
+  const double t_end = s.t.back();
+  const double dt = (s.t.back() - s.t.front()) / (s.t.size() - 1);
+  const long half = std::max(1L, std::lround(0.010 / dt));  // 20 ms window
+  int n_tail = 0;
+  double lo = INFINITY, hi = -INFINITY, largest = -INFINITY, rlo = INFINITY, rhi = -INFINITY;
+  std::vector<double> window_t, residual;
+  for (std::size_t i = 0; i < s.t.size(); ++i) {
+    if (s.t[i] >= t_end - tail_s) {
+      m.plateau += s.value[i];
+      ++n_tail;
+    }
+    if (s.t[i] >= t0) largest = std::max(largest, s.value[i]);
+    if (s.t[i] < t_ripple) continue;
+    lo = std::min(lo, s.value[i]);
+    hi = std::max(hi, s.value[i]);
+    const long k = static_cast<long>(i);
+    if (k - half < 0 || k + half >= static_cast<long>(s.t.size())) continue;
+    double mean = 0;
+    for (long j = k - half; j <= k + half; ++j) mean += s.value[j];
+    const double r = s.value[i] - mean / (2 * half + 1);
+    rlo = std::min(rlo, r);
+    rhi = std::max(rhi, r);
+    window_t.push_back(s.t[i]);
+    residual.push_back(r);
+  }
+  m.plateau /= n_tail;
+  m.overshoot = largest - m.plateau;
+  m.ripple_peak_to_peak = hi - lo;
+  if (residual.size() < 4) return m;
+  m.ringing_peak_to_peak = rhi - rlo;
+  if (m.ringing_peak_to_peak == 0.0) return m;
+  double best = 0;
+  for (double f = 1.0; f < 0.5 / dt; f += 1.0) {
+    double re = 0, im = 0;
+    for (std::size_t i = 0; i < residual.size(); ++i) {
+      re += residual[i] * std::cos(2 * M_PI * f * window_t[i]);
+      im += residual[i] * std::sin(2 * M_PI * f * window_t[i]);
+    }
+    const double amp = re * re + im * im;
+    if (amp > best) best = amp, m.dominant_frequency_Hz = f;
+  }
+  return m;
+}
+
 }  // namespace ehtm

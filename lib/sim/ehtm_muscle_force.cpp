@@ -3,41 +3,45 @@
 #include <stdexcept>
 
 #include "muscle/activation_dynamics.h"
+#include "muscle/hill3_muscle.h"
 #include "muscle/initial_equilibrium.h"
 
 namespace ehtm {
 
 EhtmMuscleForce::EhtmMuscleForce(const SimTK::GeneralForceSubsystem& forces, std::string name,
                                  MuscleModel muscle, std::unique_ptr<MusclePath> path,
-                                 ControllerParameters controller, const ScheduleClock& clock)
+                                 ControllerParameters controller, const ScheduleClock& clock,
+                                 MuscleType type)
     : forces_(forces),
       name_(std::move(name)),
       muscle_(std::move(muscle)),
       path_(std::move(path)),
       controller_(std::move(controller)),
       clock_(clock),
+      type_(type),
       has_activation_state_(activationStateCount(muscle_.params().activation.model) > 0),
+      activation_offset_(type == MuscleType::kEhtm ? 1 : 0),
       has_history_(needsHistory(controller_)) {}
 
 const EhtmMuscleForce& EhtmMuscleForce::add(SimTK::GeneralForceSubsystem& forces,
                                             std::string name, MuscleModel muscle,
                                             std::unique_ptr<MusclePath> path,
                                             ControllerParameters controller,
-                                            ScheduleClock& clock) {
+                                            ScheduleClock& clock, MuscleType type) {
   validate(controller, "muscle " + name);
   clock.addBreakpoints(controllerBreakpoints(controller));
   auto* impl = new EhtmMuscleForce(forces, std::move(name), std::move(muscle), std::move(path),
-                                   std::move(controller), clock);
+                                   std::move(controller), clock, type);
   SimTK::Force::Custom(forces, impl);  // the subsystem takes ownership
   return *impl;
 }
 
 void EhtmMuscleForce::realizeTopology(SimTK::State& s) const {
   const MuscleParameters& p = muscle_.params();
-  SimTK::Vector z_init(has_activation_state_ ? 2 : 1);
-  z_init[0] = 1.0;  // l_CE = l_CEopt until equilibrateFibre or setFibreLength
-  if (has_activation_state_) z_init[1] = restingActivationState(p.activation);
-  z_ = forces_.allocateZ(s, z_init);
+  SimTK::Vector z_init(activation_offset_ + (has_activation_state_ ? 1 : 0));
+  if (type_ == MuscleType::kEhtm) z_init[0] = 1.0;  // l_CE = l_CEopt until equilibrated
+  if (has_activation_state_) z_init[activation_offset_] = restingActivationState(p.activation);
+  if (z_init.size() > 0) z_ = forces_.allocateZ(s, z_init);
   outputs_index_ = forces_.allocateCacheEntry(s, SimTK::Stage::Dynamics,
                                               new SimTK::Value<MuscleOutputs>());
   if (has_history_) {
@@ -47,19 +51,21 @@ void EhtmMuscleForce::realizeTopology(SimTK::State& s) const {
 }
 
 double EhtmMuscleForce::fibreLength(const SimTK::State& s) const {
+  if (type_ == MuscleType::kHill3) return path_->length(s) - muscle_.params().l_SEE0;
   return forces_.getZ(s)[z_] * muscle_.params().l_CEopt;
 }
 
 void EhtmMuscleForce::setFibreLength(SimTK::State& s, double l_CE) const {
-  forces_.updZ(s)[z_] = l_CE / muscle_.params().l_CEopt;
+  if (type_ == MuscleType::kEhtm) forces_.updZ(s)[z_] = l_CE / muscle_.params().l_CEopt;
 }
 
 double EhtmMuscleForce::activationState(const SimTK::State& s) const {
-  return has_activation_state_ ? forces_.getZ(s)[z_ + 1] : muscle_.params().activation.q;
+  return has_activation_state_ ? forces_.getZ(s)[z_ + activation_offset_]
+                               : muscle_.params().activation.q;
 }
 
 void EhtmMuscleForce::setActivationState(SimTK::State& s, double value) const {
-  if (has_activation_state_) forces_.updZ(s)[z_ + 1] = value;
+  if (has_activation_state_) forces_.updZ(s)[z_ + activation_offset_] = value;
 }
 
 const MuscleHistory& EhtmMuscleForce::history(const SimTK::State& s) const {
@@ -76,13 +82,15 @@ void EhtmMuscleForce::copyHistory(const SimTK::State& from, SimTK::State& to) co
 
 void EhtmMuscleForce::equilibrateFibre(SimTK::State& s) const {
   const double l_MTU = path_->length(s);
-  double l_CE = 0.0;
-  try {
-    l_CE = solveFibreEquilibrium(muscle_, l_MTU, activationState(s)).l_CE;
-  } catch (const std::runtime_error& e) {
-    throw std::runtime_error("muscle " + name_ + ": " + e.what());
+  double l_CE = l_MTU - muscle_.params().l_SEE0;  // the three-element muscle's rigid tendon
+  if (type_ == MuscleType::kEhtm) {
+    try {
+      l_CE = solveFibreEquilibrium(muscle_, l_MTU, activationState(s)).l_CE;
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error("muscle " + name_ + ": " + e.what());
+    }
+    setFibreLength(s, l_CE);
   }
-  setFibreLength(s, l_CE);
   if (has_history_) {
     MuscleHistory h;
     recordSample(controller_, {s.getTime(), l_CE, 0.0}, &h);
@@ -97,10 +105,22 @@ MuscleOutputs EhtmMuscleForce::evaluate(const SimTK::State& s) const {
   const PathKinematics path = path_->kinematics(s);
   o.l_MTU = path.length;
   o.v_MTU = path.speed;
-  o.l_CE = fibreLength(s);
+  o.l_CE = type_ == MuscleType::kEhtm ? forces_.getZ(s)[z_] * p.l_CEopt : o.l_MTU - p.l_SEE0;
   o.activation_state = activationState(s);
   o.q = activity(p.activation, o.activation_state, o.l_CE / p.l_CEopt);
-  o.forces = contractionDynamics(muscle_, {o.l_CE, o.l_MTU, o.v_MTU, o.q});
+  if (type_ == MuscleType::kEhtm) {
+    o.forces = contractionDynamics(muscle_, {o.l_CE, o.l_MTU, o.v_MTU, o.q});
+  } else {
+    // Rigid tendon: it carries CE + PEE (reported as F_SEE), the damper as F_SDE.
+    const Hill3Result h = hill3Forces(muscle_, o.l_CE, o.v_MTU, o.q);
+    o.forces.v_CE = o.v_MTU;
+    o.forces.F_isom = h.F_isom;
+    o.forces.F_CE = h.F_CE;
+    o.forces.F_PEE = h.F_PEE;
+    o.forces.F_SEE = h.F_CE + h.F_PEE;
+    o.forces.F_SDE = h.F_damp;
+    o.forces.F_MTU = h.F_MTU;
+  }
   o.stim = computeStimulation(controller_, s.getTime(), clock_.activeTime(s), history(s),
                               {s.getTime(), o.l_CE, o.forces.v_CE}, p.l_CEopt);
   return o;
@@ -112,11 +132,13 @@ void EhtmMuscleForce::calcForce(const SimTK::State& s,
   MuscleOutputs& o =
       SimTK::Value<MuscleOutputs>::updDowncast(forces_.updCacheEntry(s, outputs_index_)).upd();
   o = evaluate(s);
-  SimTK::Vector& zdot = forces_.updZDot(s);
-  zdot[z_] = o.forces.v_CE / muscle_.params().l_CEopt;
-  if (has_activation_state_) {
-    zdot[z_ + 1] = activationStateDerivative(muscle_.params().activation, o.activation_state,
-                                             o.stim.total);
+  if (type_ == MuscleType::kEhtm || has_activation_state_) {
+    SimTK::Vector& zdot = forces_.updZDot(s);
+    if (type_ == MuscleType::kEhtm) zdot[z_] = o.forces.v_CE / muscle_.params().l_CEopt;
+    if (has_activation_state_) {
+      zdot[z_ + activation_offset_] =
+          activationStateDerivative(muscle_.params().activation, o.activation_state, o.stim.total);
+    }
   }
   path_->applyTension(s, o.forces.F_MTU, body_forces);
 }

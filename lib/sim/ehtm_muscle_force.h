@@ -35,6 +35,11 @@
 
 namespace ehtm {
 
+/// The contraction model of a muscle element: the four-element EHTM, or the
+/// three-element Hill baseline on a rigid tendon (muscle/hill3_muscle.h),
+/// which has no fibre state: l_CE = l_MTU - l_SEE0.
+enum class MuscleType { kEhtm, kHill3 };
+
 struct MuscleOutputs {
   StimulationParts stim{};    ///< each source and the total STIM [-]
   double activation_state{};  ///< q (Zajac) or gamma (Hatze); q for constant
@@ -52,7 +57,8 @@ class EhtmMuscleForce : public SimTK::Force::Custom::Implementation {
   /// the muscle) and registers its breakpoints with the clock.
   static const EhtmMuscleForce& add(SimTK::GeneralForceSubsystem& forces, std::string name,
                                     MuscleModel muscle, std::unique_ptr<MusclePath> path,
-                                    ControllerParameters controller, ScheduleClock& clock);
+                                    ControllerParameters controller, ScheduleClock& clock,
+                                    MuscleType type = MuscleType::kEhtm);
 
   const std::string& name() const { return name_; }
   const MuscleModel& muscle() const { return muscle_; }
@@ -62,8 +68,11 @@ class EhtmMuscleForce : public SimTK::Force::Custom::Implementation {
   /// All muscle quantities at the state; needs Stage::Dynamics.
   const MuscleOutputs& outputs(const SimTK::State& s) const;
 
+  /// The fibre length: a state of the EHTM; l_MTU - l_SEE0 for the
+  /// three-element muscle (needs Stage::Position).
   double fibreLength(const SimTK::State& s) const;
-  void setFibreLength(SimTK::State& s, double l_CE) const;
+  void setFibreLength(SimTK::State& s, double l_CE) const;  ///< EHTM only
+  MuscleType type() const { return type_; }
   double activationState(const SimTK::State& s) const;
   void setActivationState(SimTK::State& s, double value) const;
 
@@ -90,7 +99,7 @@ class EhtmMuscleForce : public SimTK::Force::Custom::Implementation {
  private:
   EhtmMuscleForce(const SimTK::GeneralForceSubsystem& forces, std::string name,
                   MuscleModel muscle, std::unique_ptr<MusclePath> path,
-                  ControllerParameters controller, const ScheduleClock& clock);
+                  ControllerParameters controller, const ScheduleClock& clock, MuscleType type);
   MuscleOutputs evaluate(const SimTK::State& s) const;
 
   const SimTK::GeneralForceSubsystem& forces_;
@@ -99,7 +108,9 @@ class EhtmMuscleForce : public SimTK::Force::Custom::Implementation {
   std::unique_ptr<MusclePath> path_;
   ControllerParameters controller_;
   const ScheduleClock& clock_;
+  MuscleType type_;
   bool has_activation_state_;
+  int activation_offset_;  ///< index of the activation state among this muscle's z
   bool has_history_;
   MuscleHistory empty_history_;
   mutable SimTK::ZIndex z_;

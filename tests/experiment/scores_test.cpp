@@ -45,5 +45,24 @@ TEST(Scores, SettlingTimeOfAnExponentialApproach) {
   EXPECT_LT(settlingTime(x, 50.0, 1.0, 0.0, 2.0), 0.0);
 }
 
+TEST(Scores, CalmMeasuresFindARingingsFrequencyOnASlowRise) {
+  // A plateau approached slowly, plus a 40 Hz ringing of amplitude 0.01.
+  const Signal x = sampled(
+      [](double t) { return 10.0 * (1 - std::exp(-t / 0.3)) + 0.01 * std::sin(2 * M_PI * 40 * t); }, 0,
+      1, 5e-4);
+  const CalmMeasures m = calmMeasures(x, 0.3, 0.7, 0.1);
+  EXPECT_NEAR(m.dominant_frequency_Hz, 40.0, 0.5);
+  // The 20 ms moving average of a 40 Hz sine is nearly zero (0.8 periods,
+  // |sinc| = 0.23): the residual keeps about 1 - ... of it; the slow rise
+  // leaves almost nothing.
+  EXPECT_GT(m.ringing_peak_to_peak, 0.015);
+  EXPECT_LT(m.ringing_peak_to_peak, 0.03);
+  EXPECT_GT(m.ripple_peak_to_peak, 0.3);  // the slow rise is in the plain ripple
+  const CalmMeasures flat = calmMeasures(sampled([](double) { return 5.0; }, 0, 1, 5e-4), 0.3, 0.7, 0.1);
+  EXPECT_EQ(flat.ringing_peak_to_peak, 0.0);
+  EXPECT_EQ(flat.dominant_frequency_Hz, 0.0);
+  EXPECT_DOUBLE_EQ(flat.plateau, 5.0);
+}
+
 }  // namespace
 }  // namespace ehtm
