@@ -52,9 +52,9 @@ TEST(Scores, CalmMeasuresFindARingingsFrequencyOnASlowRise) {
       1, 5e-4);
   const CalmMeasures m = calmMeasures(x, 0.3, 0.7, 0.1);
   EXPECT_NEAR(m.dominant_frequency_Hz, 40.0, 0.5);
-  // The 20 ms moving average of a 40 Hz sine is nearly zero (0.8 periods,
-  // |sinc| = 0.23): the residual keeps about 1 - ... of it; the slow rise
-  // leaves almost nothing.
+  // A 20 ms moving average keeps sin(pi f T)/(pi f T) = -0.19 of a 40 Hz sine
+  // (T = 20 ms), so the residual is 1.19 of it: peak to peak about 0.024; the
+  // slow rise leaves almost nothing.
   EXPECT_GT(m.ringing_peak_to_peak, 0.015);
   EXPECT_LT(m.ringing_peak_to_peak, 0.03);
   EXPECT_GT(m.ripple_peak_to_peak, 0.3);  // the slow rise is in the plain ripple
