@@ -52,11 +52,10 @@ TEST(Scores, CalmMeasuresFindARingingsFrequencyOnASlowRise) {
       1, 5e-4);
   const CalmMeasures m = calmMeasures(x, 0.3, 0.7, 0.1);
   EXPECT_NEAR(m.dominant_frequency_Hz, 40.0, 0.5);
-  // A 20 ms moving average keeps sin(pi f T)/(pi f T) = -0.19 of a 40 Hz sine
-  // (T = 20 ms), so the residual is 1.19 of it: peak to peak about 0.024; the
-  // slow rise leaves almost nothing.
-  EXPECT_GT(m.ringing_peak_to_peak, 0.015);
-  EXPECT_LT(m.ringing_peak_to_peak, 0.03);
+  // A moving average over T = 41 samples (20.5 ms) keeps sin(pi f T)/(pi f T)
+  // = 0.208 of a 40 Hz sine, so the residual's peak to peak is 0.02 (1 - 0.208)
+  // = 0.0158; the slow rise adds almost nothing.
+  EXPECT_NEAR(m.ringing_peak_to_peak, 0.02 * (1 - 0.208), 5e-4);
   EXPECT_GT(m.ripple_peak_to_peak, 0.3);  // the slow rise is in the plain ripple
   const CalmMeasures flat = calmMeasures(sampled([](double) { return 5.0; }, 0, 1, 5e-4), 0.3, 0.7, 0.1);
   EXPECT_EQ(flat.ringing_peak_to_peak, 0.0);
