@@ -1,104 +1,239 @@
-// ehtm_bench: speed figures of ehtm-arm, printed as a table. A program, not a
-// test: it measures, it does not judge.
+// ehtm_bench: speed figures of ehtm-arm, printed as tables. A program, not a
+// test: it measures, it does not judge. Run from the repository root
+// (scripts/bench.sh builds it optimised and runs it).
 //
-// Cases: one EHTM contraction-dynamics evaluation (ns), a single-muscle
-// isometric contraction integrated in Simbody, and the nine-muscle arms under
-// the example protocols (real-time factor). Run from the repository root.
+// Cases: one EHTM contraction-dynamics evaluation; a single-muscle
+// isometric contraction; the 3 s Kistemaker protocol with the hybrid
+// controller on the female arm (without and with a 25 ms delay); the same
+// with 1, 9, 36 and 90 muscles; each Simbody integrator at a few accuracies
+// with its largest angle error against a tight reference; the optimisation
+// of the three equilibria on 1 and 2 threads.
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "arm/arm_protocol.h"
 #include "arm/arm_system.h"
+#include "experiment/kistemaker_study.h"
 #include "muscle/contraction_dynamics.h"
-#include "muscle/initial_equilibrium.h"
+#include "optimise/equilibrium_search.h"
 #include "sim/single_muscle.h"
 
 namespace {
+
+using namespace ehtm;  // no Eigen in this file
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
 }
 
+void header(const char* title) {
+  std::printf("\n%s\n\n| case | median wall time | real-time factor | steps | realizations |\n"
+              "|---|---|---|---|---|\n",
+              title);
+}
+
+void row(const std::string& label, double wall_s, double simulated_s, const SimulationStats& s) {
+  std::printf("| %s | %.2f ms | %.0fx | %ld | %ld |\n", label.c_str(), 1e3 * wall_s,
+              simulated_s / wall_s, s.steps, s.realizations);
+}
+
 void benchContractionDynamics() {
-  const ehtm::MuscleModel m(ehtm::withTable1Defaults(283.0, 0.10918, 0.19362));
+  const MuscleModel m(withTable1Defaults(283.0, 0.10918, 0.19362));
   std::vector<double> ns;
   double sink = 0.0;
   const int n = 2000000;
   for (int rep = 0; rep < 7; ++rep) {
     const auto t0 = std::chrono::steady_clock::now();
     for (int i = 0; i < n; ++i) {
-      // Spread over both branches: v_MTU from -0.5 to 0.5 m/s.
-      const double v_MTU = -0.5 + (i % 1000) * 1e-3;
-      sink += ehtm::contractionDynamics(m, {0.105, 0.305, v_MTU, 0.6}).v_CE;
+      const double v_MTU = -0.5 + (i % 1000) * 1e-3;  // both branches
+      sink += contractionDynamics(m, {0.105, 0.305, v_MTU, 0.6}).v_CE;
     }
-    const auto t1 = std::chrono::steady_clock::now();
-    ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / n);
+    ns.push_back(std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / n);
   }
   std::printf("| EHTM contraction dynamics, one evaluation | %.1f ns | | | |\n", median(ns));
-  if (sink == 12345.678) std::printf("%g\n", sink);  // keep the loop
+  if (sink == 12345.678) std::printf("%g\n", sink);
 }
 
 void benchSingleMuscle() {
-  ehtm::MuscleParameters p = ehtm::withTable1Defaults(283.0, 0.10918, 0.19362);
-  ehtm::SingleMuscleProtocol protocol;
-  protocol.l_MTU_m = ehtm::PiecewiseLinear::constant(0.31);
-  protocol.stim = ehtm::PiecewiseLinear::parse("0:0,0.1:0,0.1:1,1.1:1,1.1:0", "bench");
+  SingleMuscleProtocol protocol;
+  protocol.l_MTU_m = PiecewiseLinear::constant(0.31);
+  protocol.stim = PiecewiseLinear::parse("0:0,0.1:0,0.1:1,1.1:1,1.1:0", "bench");
   protocol.duration_s = 1.5;
   protocol.dt_out_s = 0.01;
   std::vector<double> wall;
-  ehtm::SimulationStats stats;
+  SimulationStats stats;
   for (int rep = 0; rep < 7; ++rep) {
-    stats = ehtm::runSingleMuscle(p, protocol, [](const ehtm::SingleMuscleRow&) {});
+    stats = runSingleMuscle(withTable1Defaults(283.0, 0.10918, 0.19362), protocol,
+                            [](const SingleMuscleRow&) {});
     wall.push_back(stats.wall_time_s);
   }
-  const double w = median(wall);
-  std::printf("| single muscle, 1.5 s isometric, rk_merson 1e-5 | %.3f ms | %.0fx | %ld | %ld |\n",
-              1e3 * w, protocol.duration_s / w, stats.steps, stats.realizations);
+  row("single muscle, 1.5 s isometric, rk_merson 1e-5, 10 ms output", median(wall), 1.5, stats);
 }
 
-void benchArm(const char* model_file, const char* protocol_file, const char* label,
-              double delay_s = -1.0) {
-  const ehtm::ArmModel model = ehtm::readArmModel(model_file);
-  ehtm::ArmProtocol protocol = ehtm::readArmProtocol(protocol_file, model);
-  if (delay_s >= 0) {
-    for (auto& c : protocol.setup.controllers) c.delay_s = delay_s;
+// The nine muscles replicated n/9 times, each copy with F_max / (n/9): the
+// same dynamics, n muscles' cost.
+ArmModel replicated(const ArmModel& model, int copies) {
+  ArmModel m = model;
+  m.muscles.clear();
+  for (int c = 0; c < copies; ++c) {
+    for (ArmMuscle mu : model.muscles) {
+      mu.params.F_max /= copies;
+      mu.params.dF_SEE0 /= copies;
+      if (c > 0) mu.id += "_" + std::to_string(c);
+      m.muscles.push_back(mu);
+    }
   }
-  std::vector<double> wall;
-  ehtm::SimulationStats stats;
-  for (int rep = 0; rep < 5; ++rep) {
-    const ehtm::ArmSystem arm(model, protocol.setup);
-    const SimTK::State s0 =
-        arm.initialState(protocol.start_angle_rad, ehtm::initialActivationStates(model, protocol));
-    stats = arm.run(s0, protocol.integrator, protocol.duration_s, protocol.dt_out_s,
-                    [](const SimTK::State&) {});
-    wall.push_back(stats.wall_time_s);
+  return m;
+}
+
+EpsFile replicatedEps(const EpsFile& eps, const ArmModel& model, int copies) {
+  EpsFile out = eps;
+  for (EquilibriumPoint& p : out.equilibria) {
+    for (int c = 1; c < copies; ++c) {
+      for (const ArmMuscle& m : model.muscles) {
+        p.stimulation[m.id + "_" + std::to_string(c)] = p.stimulation.at(m.id);
+        p.lambda_m[m.id + "_" + std::to_string(c)] = p.lambda_m.at(m.id);
+      }
+    }
   }
-  const double w = median(wall);
-  std::printf("| %s | %.2f ms | %.0fx | %ld | %ld |\n", label, 1e3 * w, protocol.duration_s / w,
-              stats.steps, stats.realizations);
+  return out;
+}
+
+KistemakerRun timedKistemaker(const ArmModel& model, const EpsFile& eps, KistemakerProtocol p,
+                              double* wall, int reps = 5) {
+  std::vector<double> w;
+  KistemakerRun run;
+  for (int r = 0; r < reps; ++r) {
+    run = runKistemaker(model, eps, ControllerType::kHybridKistemaker, p, {});
+    w.push_back(run.stats.wall_time_s);
+  }
+  *wall = median(w);
+  return run;
 }
 
 }  // namespace
 
 int main() {
-  std::printf("| case | median wall time | real-time factor | steps | realizations |\n");
-  std::printf("|---|---|---|---|---|\n");
+  header("Muscle");
   benchContractionDynamics();
   benchSingleMuscle();
-  benchArm("models/viva_female_arm.json", "experiments/examples/relaxed_3s.json",
-           "female arm, 9 muscles, relaxed_3s (3 s, gravity), rk_merson 1e-5");
-  benchArm("models/viva_female_arm.json", "experiments/examples/flexion_step.json",
-           "female arm, 9 muscles, flexion_step (2 s), rk_merson 1e-5");
-  benchArm("models/thums_v3_male_arm.json", "experiments/examples/relaxed_3s.json",
-           "male arm, 9 muscles, relaxed_3s (3 s, gravity), rk_merson 1e-5");
-  // The cost of the delay line: the same closed-loop hold without and with it.
-  benchArm("models/viva_female_arm.json", "experiments/examples/hybrid_standard_hold_90deg_viva.json",
-           "female arm, standard hybrid hold (2 s), no delay", 0.0);
-  benchArm("models/viva_female_arm.json", "experiments/examples/hybrid_standard_hold_90deg_viva.json",
-           "female arm, standard hybrid hold (2 s), 25 ms delay", 0.025);
+
+  const ArmModel female = readArmModel("models/viva_female_arm.json");
+  KistemakerProtocol p = readKistemakerProtocol("experiments/kistemaker2006/protocol.json");
+  SearchOptions search;
+  search.quiet = true;
+  search.criterion = p.criterion;
+  search.seed = p.seed;
+  search.starts = p.starts;
+  const EpsFile eps = findEquilibria(female, p.equilibriumAngles(), search).eps;
+
+  header("Kistemaker protocol (3 s), hybrid (Kistemaker) controller, female arm, rk_merson 1e-5");
+  for (double dt_out : {0.001, 0.01}) {
+    for (double delay : {0.0, 0.025}) {
+      p.dt_out_s = dt_out;
+      p.delay_s = delay;
+      double wall = 0;
+      const KistemakerRun run = timedKistemaker(female, eps, p, &wall);
+      row("delay " + std::to_string(static_cast<int>(1000 * delay)) + " ms, output every " +
+              std::to_string(static_cast<int>(1000 * dt_out)) + " ms",
+          wall, 3.0, run.stats);
+    }
+  }
+
+  header("Cost against the muscle count (3 s hybrid, 25 ms delay, 10 ms output)");
+  p.dt_out_s = 0.01;
+  p.delay_s = 0.025;
+  {
+    ArmModel one = female;
+    one.muscles = {female.muscles[female.muscleIndex("BRAC")]};
+    EpsFile e = eps;
+    for (EquilibriumPoint& q : e.equilibria) {
+      q.stimulation = {{"BRAC", q.stimulation.at("BRAC")}};
+      q.lambda_m = {{"BRAC", q.lambda_m.at("BRAC")}};
+    }
+    double wall = 0;
+    const KistemakerRun run = timedKistemaker(one, e, p, &wall);
+    row("1 muscle (brachialis alone)", wall, 3.0, run.stats);
+  }
+  for (int copies : {1, 4, 10}) {
+    double wall = 0;
+    const KistemakerRun run =
+        timedKistemaker(replicated(female, copies), replicatedEps(eps, female, copies), p, &wall, 3);
+    row(std::to_string(9 * copies) + " muscles", wall, 3.0, run.stats);
+  }
+
+  std::printf("\nIntegrators (3 s hybrid, no delay, female arm; error: largest |angle - reference| "
+              "on the 1 ms grid, reference rk_merson 1e-9)\n\n"
+              "| integrator | accuracy / step | median wall time | real-time factor | steps | "
+              "realizations | max angle error (deg) |\n|---|---|---|---|---|---|---|\n");
+  p.delay_s = 0.0;
+  p.dt_out_s = 0.001;
+  KistemakerProtocol tight = p;
+  tight.integrator.accuracy = 1e-9;
+  double wall = 0;
+  const KistemakerRun reference = timedKistemaker(female, eps, tight, &wall, 1);
+  struct Case {
+    IntegratorKind kind;
+    double accuracy, fixed_step;
+  };
+  for (const Case& c : std::vector<Case>{{IntegratorKind::kRungeKuttaMerson, 1e-3, 0},
+                                         {IntegratorKind::kRungeKuttaMerson, 1e-4, 0},
+                                         {IntegratorKind::kRungeKuttaMerson, 1e-5, 0},
+                                         {IntegratorKind::kRungeKuttaMerson, 1e-6, 0},
+                                         {IntegratorKind::kRungeKutta3, 1e-4, 0},
+                                         {IntegratorKind::kRungeKutta3, 1e-5, 0},
+                                         {IntegratorKind::kRungeKuttaFeldberg, 1e-5, 0},
+                                         {IntegratorKind::kCPodes, 1e-4, 0},
+                                         {IntegratorKind::kCPodes, 1e-5, 0},
+                                         {IntegratorKind::kSemiExplicitEuler2, 1e-4, 0},
+                                         {IntegratorKind::kExplicitEuler, 1e-3, 1e-4}}) {
+    KistemakerProtocol q = p;
+    q.integrator.kind = c.kind;
+    q.integrator.accuracy = c.accuracy;
+    q.integrator.fixed_step_s = c.fixed_step;
+    double w = 0;
+    KistemakerRun run;
+    try {
+      run = timedKistemaker(female, eps, q, &w, 3);
+    } catch (const std::exception& e) {
+      std::printf("| %s | %g | failed: %s | | | | |\n", integratorName(c.kind), c.accuracy, e.what());
+      continue;
+    }
+    double err = 0;
+    for (std::size_t i = 0; i < run.angle_deg.t.size() && i < reference.angle_deg.t.size(); ++i) {
+      err = std::max(err, std::fabs(run.angle_deg.value[i] - reference.angle_deg.value[i]));
+    }
+    if (run.stats.failed) err = NAN;
+    char acc[32];
+    if (c.fixed_step > 0) {
+      std::snprintf(acc, sizeof acc, "fixed %g s", c.fixed_step);
+    } else {
+      std::snprintf(acc, sizeof acc, "%g", c.accuracy);
+    }
+    std::printf("| %s | %s | %.2f ms | %.0fx | %ld | %ld | %.2e |\n", integratorName(c.kind), acc,
+                1e3 * w, 3.0 / w, run.stats.steps, run.stats.realizations, err);
+  }
+
+  std::printf("\nOptimising the three equilibria of the female arm (stiffness, %d starts per "
+              "angle)\n\n| threads | wall time | static evaluations | evaluations per second | "
+              "verification simulations |\n|---|---|---|---|---|\n",
+              search.starts + 1);
+  for (int threads : {1, 2}) {
+    search.threads = threads;
+    std::vector<double> w;
+    SearchReport r;
+    for (int rep = 0; rep < 3; ++rep) {
+      r = findEquilibria(female, p.equilibriumAngles(), search);
+      w.push_back(r.wall_time_s);
+    }
+    std::printf("| %d | %.2f s | %ld | %.0f | %ld |\n", threads, median(w), r.evaluations,
+                r.evaluations / median(w), r.simulations);
+  }
   return 0;
 }

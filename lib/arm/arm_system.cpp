@@ -202,7 +202,7 @@ SimulationStats ArmSystem::run(const SimTK::State& initial, const IntegratorSett
 double ArmSystem::momentArm(const SimTK::State& s, int i) const {
   SimTK::Vector_<SimTK::SpatialVec> body_forces(matter_.getNumBodies(),
                                                 SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
-  muscles_[i]->path().applyTension(s, 1.0, body_forces);
+  muscles_[i]->path().geometry(s).applyTension(1.0, body_forces);
   SimTK::Vector generalized;
   matter_.multiplyBySystemJacobianTranspose(s, body_forces, generalized);
   return generalized[forearm_.getFirstUIndex(s)];

@@ -6,7 +6,10 @@ ViaPointPath::ViaPointPath(const SimTK::MobilizedBody& upper_arm,
                            const SimTK::MobilizedBody& forearm,
                            const std::vector<PathPoint>& points, double offset_m,
                            const std::optional<CylinderSpec>& wrap)
-    : constant_length_m_(offset_m) {
+    : upper_arm_(&upper_arm),
+      forearm_(&forearm),
+      forearm_index_(forearm.getMobilizedBodyIndex()),
+      constant_length_m_(offset_m) {
   if (wrap) {
     const auto e = [](const Vec3d& v) { return Eigen::Vector3d(v[0], v[1], v[2]); };
     const WrapSense sense = wrap->sense == "positive"   ? WrapSense::kPositive
@@ -27,45 +30,45 @@ ViaPointPath::ViaPointPath(const SimTK::MobilizedBody& upper_arm,
   }
 }
 
-ViaPointPath::SegmentGeometry ViaPointPath::geometry(const SimTK::State& s,
-                                                    const CrossingSegment& c) const {
-  const SimTK::Vec3 a = c.from->findStationLocationInGround(s, c.p_from);
-  const SimTK::Vec3 b = c.to->findStationLocationInGround(s, c.p_to);
-  if (!wrap_) {
-    const SimTK::Vec3 d = b - a;
-    const double len = d.norm();
-    return {len, d / len, d / len};
-  }
-  const WrappedSegment w =
-      wrapSegment(*wrap_, Eigen::Vector3d(a[0], a[1], a[2]), Eigen::Vector3d(b[0], b[1], b[2]));
-  return {w.length_m, SimTK::Vec3(w.u_start[0], w.u_start[1], w.u_start[2]),
-          SimTK::Vec3(w.u_end[0], w.u_end[1], w.u_end[2])};
-}
-
-double ViaPointPath::length(const SimTK::State& s) const {
-  double l = constant_length_m_;
-  for (const CrossingSegment& c : crossings_) l += geometry(s, c).length;
-  return l;
-}
-
-PathKinematics ViaPointPath::kinematics(const SimTK::State& s) const {
-  PathKinematics k{constant_length_m_, 0.0};
+PathGeometry ViaPointPath::geometry(const SimTK::State& s) const {
+  PathGeometry g;
+  g.length = constant_length_m_;
   for (const CrossingSegment& c : crossings_) {
-    const SegmentGeometry g = geometry(s, c);
-    k.length += g.length;
-    k.speed += SimTK::dot(g.u_end, c.to->findStationVelocityInGround(s, c.p_to)) -
-               SimTK::dot(g.u_start, c.from->findStationVelocityInGround(s, c.p_from));
+    const SimTK::Transform& X_GA = c.from->getBodyTransform(s);
+    const SimTK::Transform& X_GB = c.to->getBodyTransform(s);
+    const SimTK::Vec3 r_A = X_GA.R() * c.p_from, r_B = X_GB.R() * c.p_to;
+    const SimTK::Vec3 a = X_GA.p() + r_A, b = X_GB.p() + r_B;
+    SimTK::Vec3 u_start, u_end;
+    if (!wrap_) {
+      const SimTK::Vec3 d = b - a;
+      const double len = d.norm();
+      g.length += len;
+      u_start = u_end = d / len;
+    } else {
+      const WrappedSegment w = wrapSegment(*wrap_, Eigen::Vector3d(a[0], a[1], a[2]),
+                                           Eigen::Vector3d(b[0], b[1], b[2]));
+      g.length += w.length_m;
+      u_start = SimTK::Vec3(w.u_start[0], w.u_start[1], w.u_start[2]);
+      u_end = SimTK::Vec3(w.u_end[0], w.u_end[1], w.u_end[2]);
+    }
+    // The tension pulls the proximal end along u_start and the distal end back along u_end.
+    if (!c.from->isGround()) g.addForce(c.from->getMobilizedBodyIndex(), r_A, u_start);
+    if (!c.to->isGround()) g.addForce(c.to->getMobilizedBodyIndex(), r_B, -u_end);
   }
-  return k;
+  return g;
 }
 
-void ViaPointPath::applyTension(const SimTK::State& s, double tension,
-                                SimTK::Vector_<SimTK::SpatialVec>& body_forces) const {
-  for (const CrossingSegment& c : crossings_) {
-    const SegmentGeometry g = geometry(s, c);
-    c.from->applyForceToBodyPoint(s, c.p_from, tension * g.u_start, body_forces);
-    c.to->applyForceToBodyPoint(s, c.p_to, -tension * g.u_end, body_forces);
+double ViaPointPath::speed(const SimTK::State& s, const PathGeometry& g) const {
+  // d l / dt = sum over the path's ends of (unit force) . (station velocity) with
+  // a minus sign: each unit force points along the path away from its end.
+  double v = 0.0;
+  for (int i = 0; i < g.n_forces; ++i) {
+    const SimTK::MobilizedBody& body = g.body[i] == forearm_index_ ? *forearm_ : *upper_arm_;
+    const SimTK::SpatialVec& V_GB = body.getBodyVelocity(s);
+    const SimTK::Vec3 v_station = V_GB[1] + V_GB[0] % g.r_G[i];
+    v -= SimTK::dot(g.unit_force[i], v_station);
   }
+  return v;
 }
 
 }  // namespace ehtm

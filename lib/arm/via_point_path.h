@@ -10,7 +10,9 @@
 // segment is the geodesic over it (cylinder_wrap.h): its length changes at
 // rate u_end . v_end - u_start . v_start, and the tension acts along u_start
 // and u_end at the two ends; the contact force on the cylinder goes to
-// Ground.
+// Ground. Each body's transform is read once per evaluation: every station
+// and force follows from it (Simbody's per-station queries cost a cache
+// lookup each).
 
 #include <Simbody.h>
 
@@ -30,10 +32,8 @@ class ViaPointPath : public MusclePath {
                const std::vector<PathPoint>& points, double offset_m,
                const std::optional<CylinderSpec>& wrap = std::nullopt);
 
-  PathKinematics kinematics(const SimTK::State& s) const override;
-  double length(const SimTK::State& s) const override;
-  void applyTension(const SimTK::State& s, double tension,
-                    SimTK::Vector_<SimTK::SpatialVec>& body_forces) const override;
+  PathGeometry geometry(const SimTK::State& s) const override;
+  double speed(const SimTK::State& s, const PathGeometry& g) const override;
 
  private:
   struct CrossingSegment {
@@ -42,12 +42,9 @@ class ViaPointPath : public MusclePath {
     const SimTK::MobilizedBody* to;
     SimTK::Vec3 p_to;
   };
-  struct SegmentGeometry {
-    double length;
-    SimTK::Vec3 u_start, u_end;  ///< unit directions at the two ends (Ground)
-  };
-  SegmentGeometry geometry(const SimTK::State& s, const CrossingSegment& c) const;
-
+  const SimTK::MobilizedBody* upper_arm_;
+  const SimTK::MobilizedBody* forearm_;
+  SimTK::MobilizedBodyIndex forearm_index_;
   std::vector<CrossingSegment> crossings_;
   std::optional<WrapCylinder> wrap_;  ///< in Ground (the upper-arm frame)
   double constant_length_m_{0.0};

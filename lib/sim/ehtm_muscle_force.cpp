@@ -102,9 +102,9 @@ void EhtmMuscleForce::equilibrateFibre(SimTK::State& s) const {
 MuscleOutputs EhtmMuscleForce::evaluate(const SimTK::State& s) const {
   const MuscleParameters& p = muscle_.params();
   MuscleOutputs o;
-  const PathKinematics path = path_->kinematics(s);
-  o.l_MTU = path.length;
-  o.v_MTU = path.speed;
+  o.path = path_->geometry(s);
+  o.l_MTU = o.path.length;
+  o.v_MTU = path_->speed(s, o.path);
   o.l_CE = type_ == MuscleType::kEhtm ? forces_.getZ(s)[z_] * p.l_CEopt : o.l_MTU - p.l_SEE0;
   o.activation_state = activationState(s);
   o.q = activity(p.activation, o.activation_state, o.l_CE / p.l_CEopt);
@@ -140,7 +140,7 @@ void EhtmMuscleForce::calcForce(const SimTK::State& s,
           activationStateDerivative(muscle_.params().activation, o.activation_state, o.stim.total);
     }
   }
-  path_->applyTension(s, o.forces.F_MTU, body_forces);
+  o.path.applyTension(o.forces.F_MTU, body_forces);
 }
 
 void EhtmMuscleForce::realizeAcceleration(const SimTK::State& s) const {

@@ -48,6 +48,7 @@ struct MuscleOutputs {
   double l_MTU{};             ///< [m]
   double v_MTU{};             ///< [m/s]
   ContractionResult forces{};  ///< v_CE and the element forces
+  PathGeometry path{};         ///< the path's geometry, for applying F_MTU
 };
 
 class EhtmMuscleForce : public SimTK::Force::Custom::Implementation {

@@ -2,26 +2,50 @@
 // Where a muscle-tendon unit runs: its length l_MTU, lengthening speed v_MTU,
 // and how its tension T acts on the bodies. Implementations: a prescribed
 // length over time (single-muscle experiments) and a via-point path on bodies.
+//
+// The geometry is evaluated once per realization: geometry() returns the
+// length and, per body force the path applies, the body, the station's offset
+// from the body origin and the force per unit tension (all in Ground), so
+// that applying the tension needs no further kinematics.
 
 #include <Simbody.h>
 
+#include <array>
+
 namespace ehtm {
 
-struct PathKinematics {
-  double length;  ///< l_MTU [m]
-  double speed;   ///< v_MTU = d l_MTU / dt [m/s]
+struct PathGeometry {
+  static constexpr int kMaxForces = 8;
+  double length{0.0};  ///< l_MTU [m]
+  int n_forces{0};
+  std::array<SimTK::MobilizedBodyIndex, kMaxForces> body{};
+  std::array<SimTK::Vec3, kMaxForces> r_G{};         ///< station - body origin, in Ground [m]
+  std::array<SimTK::Vec3, kMaxForces> unit_force{};  ///< force per newton of tension, in Ground
+
+  void addForce(SimTK::MobilizedBodyIndex b, const SimTK::Vec3& r, const SimTK::Vec3& f) {
+    body[n_forces] = b;
+    r_G[n_forces] = r;
+    unit_force[n_forces] = f;
+    ++n_forces;
+  }
+  /// Adds tension times each unit force to the body forces (torques about
+  /// the body origins).
+  void applyTension(double tension, SimTK::Vector_<SimTK::SpatialVec>& body_forces) const {
+    for (int i = 0; i < n_forces; ++i) {
+      const SimTK::Vec3 f = tension * unit_force[i];
+      body_forces[body[i]] += SimTK::SpatialVec(r_G[i] % f, f);
+    }
+  }
 };
 
 class MusclePath {
  public:
   virtual ~MusclePath() = default;
-  /// Needs the matter subsystem realized to Stage::Velocity.
-  virtual PathKinematics kinematics(const SimTK::State& s) const = 0;
-  /// Length alone; needs Stage::Position.
-  virtual double length(const SimTK::State& s) const = 0;
-  /// Adds the body forces of a tension T >= 0 pulling the path's ends together.
-  virtual void applyTension(const SimTK::State& s, double tension,
-                            SimTK::Vector_<SimTK::SpatialVec>& body_forces) const = 0;
+  /// Length and force directions; needs Stage::Position.
+  virtual PathGeometry geometry(const SimTK::State& s) const = 0;
+  /// v_MTU = d l_MTU / dt [m/s] for that geometry; needs Stage::Velocity.
+  virtual double speed(const SimTK::State& s, const PathGeometry& g) const = 0;
+  double length(const SimTK::State& s) const { return geometry(s).length; }
 };
 
 }  // namespace ehtm

@@ -16,16 +16,14 @@ class PrescribedLengthPath : public MusclePath {
     clock.addBreakpoints(length_.breakpoints());
   }
 
-  PathKinematics kinematics(const SimTK::State& s) const override {
-    const double t_active = clock_.activeTime(s);
-    return {length_.valueOnPiece(t_active, s.getTime()),
-            length_.slopeOnPiece(t_active, s.getTime())};
+  PathGeometry geometry(const SimTK::State& s) const override {
+    PathGeometry g;
+    g.length = length_.valueOnPiece(clock_.activeTime(s), s.getTime());
+    return g;  // no body forces
   }
-  double length(const SimTK::State& s) const override {
-    return length_.valueOnPiece(clock_.activeTime(s), s.getTime());
+  double speed(const SimTK::State& s, const PathGeometry&) const override {
+    return length_.slopeOnPiece(clock_.activeTime(s), s.getTime());
   }
-  void applyTension(const SimTK::State&, double,
-                    SimTK::Vector_<SimTK::SpatialVec>&) const override {}
 
  private:
   PiecewiseLinear length_;
