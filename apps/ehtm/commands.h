@@ -21,6 +21,9 @@ class SimulationFailed : public std::runtime_error {
 /// run stopped early (naming `out`, which keeps the rows written until then).
 void reportRun(const char* command, const SimulationStats& stats, const std::string& out);
 
+/// Creates an output folder (one level) if missing; InputError if it cannot.
+void makeFolder(const std::string& dir);
+
 void addMuscleCommand(CLI::App& app);
 void addArmCommands(CLI::App& app);
 void addOptimiseCommands(CLI::App& app);

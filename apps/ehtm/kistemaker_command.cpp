@@ -1,7 +1,5 @@
 // `ehtm kistemaker`: the whole study of the paper's section 3.2.
 
-#include <sys/stat.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -106,8 +104,7 @@ void runKistemakerStudy(const KistemakerOptions& o) {
   const auto progress = [&](const std::string& what) {
     if (!o.quiet) std::fprintf(stderr, "[%6.2f s] %s\n", elapsed(), what.c_str());
   };
-  ::mkdir(o.out.c_str(), 0755);
-  if (!exists(o.out + "/.")) throw InputError(o.out + ": cannot create the output folder");
+  makeFolder(o.out);
   const ArmModel female = readArmModel(o.female_model);
   const ArmModel male = readArmModel(o.male_model);
   const std::vector<double> angles = p.equilibriumAngles();

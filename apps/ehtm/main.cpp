@@ -1,6 +1,9 @@
 // ehtm: the command line of ehtm-arm. One binary, one subcommand per task.
 
+#include <sys/stat.h>
+
 #include <CLI/CLI.hpp>
+#include <fstream>
 #include <algorithm>
 #include <cstdio>
 #include <exception>
@@ -18,6 +21,11 @@ void reportRun(const char* command, const SimulationStats& stats, const std::str
                stats.simulated_time_s / std::max(stats.wall_time_s, 1e-9), stats.steps,
                stats.realizations, out.c_str());
   if (stats.failed) throw SimulationFailed(stats.failure + " (rows up to then are in " + out + ")");
+}
+
+void makeFolder(const std::string& dir) {
+  ::mkdir(dir.c_str(), 0755);
+  if (!std::ifstream(dir + "/.").good()) throw InputError(dir + ": cannot create the output folder");
 }
 
 }  // namespace ehtm::cli

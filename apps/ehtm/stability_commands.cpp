@@ -1,7 +1,5 @@
 // `ehtm isometric` and `ehtm reflex`: the paper's sections 3.3 and 4.2 on the arm.
 
-#include <sys/stat.h>
-
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -16,11 +14,6 @@
 namespace ehtm::cli {
 
 namespace {
-
-void makeFolder(const std::string& dir) {
-  ::mkdir(dir.c_str(), 0755);
-  if (!std::ifstream(dir + "/.").good()) throw InputError(dir + ": cannot create the output folder");
-}
 
 struct IsometricOptions {
   std::string model, out{"results/isometric"};
