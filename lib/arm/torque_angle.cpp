@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "arm/arm_system.h"
+#include "muscle/hill3_muscle.h"
 #include "muscle/initial_equilibrium.h"
 #include "muscle/serial_elastic_element.h"
 
@@ -30,8 +31,13 @@ std::vector<TorqueAngleRow> torqueAngle(const ArmModel& model, double from_deg, 
     arm.system().realize(s, SimTK::Stage::Position);
     for (int i = 0; i < arm.muscleCount(); ++i) {
       const double l_MTU = arm.muscle(i).path().length(s);
-      const FibreEquilibrium eq = solveFibreEquilibrium(active[i], l_MTU, 1.0);
-      const double F = serialElasticForce(active[i], l_MTU - eq.l_CE);
+      double F = 0.0;
+      if (model.muscles[i].type == "hill3") {  // rigid tendon: the fibre follows the MTU
+        F = hill3Forces(active[i], l_MTU - active[i].params().l_SEE0, 0.0, 1.0).F_MTU;
+      } else {
+        const FibreEquilibrium eq = solveFibreEquilibrium(active[i], l_MTU, 1.0);
+        F = serialElasticForce(active[i], l_MTU - eq.l_CE);
+      }
       const double r = arm.momentArm(s, i);
       row.force_N.push_back(F);
       row.moment_arm_m.push_back(r);

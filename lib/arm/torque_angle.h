@@ -1,7 +1,8 @@
 #pragma once
 // The isometric torque-angle relation of an arm: at each elbow angle, every
 // muscle fully active (q = 1) with its fibre in force equilibrium
-// (initial_equilibrium.h), its MTU force, its moment arm from the forces its
+// (initial_equilibrium.h; a three-element muscle's fibre follows its rigid
+// tendon), its MTU force, its moment arm from the forces its
 // path applies, and its elbow torque; summed over flexors and extensors
 // (extensor torque reported as a positive magnitude).
 
