@@ -5,6 +5,7 @@
 #include "muscle/activation_dynamics.h"
 #include "muscle/hill3_muscle.h"
 #include "muscle/initial_equilibrium.h"
+#include "sim/value_cast.h"
 
 namespace ehtm {
 
@@ -70,8 +71,7 @@ void EhtmMuscleForce::setActivationState(SimTK::State& s, double value) const {
 
 const MuscleHistory& EhtmMuscleForce::history(const SimTK::State& s) const {
   if (!has_history_) return empty_history_;
-  return SimTK::Value<MuscleHistory>::downcast(forces_.getDiscreteVariable(s, history_index_))
-      .get();
+  return valueOf<MuscleHistory>(forces_.getDiscreteVariable(s, history_index_));
 }
 
 void EhtmMuscleForce::copyHistory(const SimTK::State& from, SimTK::State& to) const {
@@ -129,8 +129,7 @@ MuscleOutputs EhtmMuscleForce::evaluate(const SimTK::State& s) const {
 void EhtmMuscleForce::calcForce(const SimTK::State& s,
                                 SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
-  MuscleOutputs& o =
-      SimTK::Value<MuscleOutputs>::updDowncast(forces_.updCacheEntry(s, outputs_index_)).upd();
+  MuscleOutputs& o = updValueOf<MuscleOutputs>(forces_.updCacheEntry(s, outputs_index_));
   o = evaluate(s);
   if (type_ == MuscleType::kEhtm || has_activation_state_) {
     SimTK::Vector& zdot = forces_.updZDot(s);
@@ -147,15 +146,14 @@ void EhtmMuscleForce::realizeAcceleration(const SimTK::State& s) const {
   if (!has_history_) return;
   const MuscleOutputs& o = outputs(s);
   MuscleHistory& update =
-      SimTK::Value<MuscleHistory>::updDowncast(forces_.updDiscreteVarUpdateValue(s, history_index_))
-          .upd();
+      updValueOf<MuscleHistory>(forces_.updDiscreteVarUpdateValue(s, history_index_));
   update = history(s);  // reuses the update's capacity: no allocation once warm
   recordSample(controller_, {s.getTime(), o.l_CE, o.forces.v_CE}, &update);
   forces_.markDiscreteVarUpdateValueRealized(s, history_index_);
 }
 
 const MuscleOutputs& EhtmMuscleForce::outputs(const SimTK::State& s) const {
-  return SimTK::Value<MuscleOutputs>::downcast(forces_.getCacheEntry(s, outputs_index_)).get();
+  return valueOf<MuscleOutputs>(forces_.getCacheEntry(s, outputs_index_));
 }
 
 }  // namespace ehtm

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "sim/value_cast.h"
+
 namespace ehtm {
 
 class ScheduleClock::Impl : public SimTK::Force::Custom::Implementation {
@@ -31,7 +33,7 @@ class ScheduleClock::Impl : public SimTK::Force::Custom::Implementation {
   }
 
   double activeTime(const SimTK::State& s) const {
-    return SimTK::Value<double>::downcast(forces_.getDiscreteVariable(s, index_)).get();
+    return valueOf<double>(forces_.getDiscreteVariable(s, index_));
   }
   void setActiveTime(SimTK::State& s, double t) const {
     SimTK::Value<double>::updDowncast(forces_.updDiscreteVariable(s, index_)).upd() = t;
