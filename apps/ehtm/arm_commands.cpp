@@ -9,13 +9,13 @@
 #include <nlohmann/json.hpp>
 
 #include "arm/arm_protocol.h"
-#include "arm/calibration.h"
-#include "common/input_error.h"
-#include "muscle/muscle_file.h"
 #include "arm/arm_system.h"
+#include "arm/calibration.h"
 #include "arm/torque_angle.h"
+#include "common/input_error.h"
 #include "ehtm/commands.h"
 #include "ehtm/csv_writer.h"
+#include "muscle/muscle_file.h"
 
 namespace ehtm::cli {
 
@@ -31,32 +31,34 @@ void runSimulate(const SimulateOptions& o) {
   const ArmModel model = readArmModel(o.model);
   const ArmProtocol protocol = readArmProtocol(o.protocol, model);
   const ArmSystem arm(model, protocol.setup);
-  const SimTK::State s0 =
-      arm.initialState(protocol.start_angle_rad, initialActivationStates(model, protocol));
+  const SimTK::State s0 = arm.initialState(protocol.start_angle_rad,
+                                           initialActivationStates(model, protocol));
 
   std::string header = "t,angle_deg,omega_deg_s";
   for (const ArmMuscle& m : model.muscles) {
-    for (const char* c : {"stim", "stim_open", "stim_feedback", "stim_reflex", "stim_external",
-                          "q", "l_CE", "v_CE", "l_MTU", "F_MTU"}) {
+    for (const char* c : {"stim", "stim_open", "stim_feedback", "stim_reflex",
+                          "stim_external", "q", "l_CE", "v_CE", "l_MTU", "F_MTU"}) {
       header += "," + m.id + "_" + c;
     }
   }
   CsvWriter csv(o.out, header);
   std::vector<double> row;
-  const SimulationStats stats = arm.run(
-      s0, protocol.integrator, protocol.duration_s, protocol.dt_out_s, [&](const SimTK::State& s) {
-        row = {s.getTime(), arm.angle(s) * kDeg, arm.angularSpeed(s) * kDeg};
-        for (int i = 0; i < arm.muscleCount(); ++i) {
-          const MuscleOutputs& m = arm.muscle(i).outputs(s);
-          row.insert(row.end(), {m.stim.total, m.stim.open_loop, m.stim.feedback, m.stim.reflex,
-                                 m.stim.external, m.q, m.l_CE, m.forces.v_CE, m.l_MTU,
-                                 m.forces.F_MTU});
-        }
-        for (double v : row) {
-          if (!std::isfinite(v)) throw std::runtime_error("an output is not finite");
-        }
-        csv.row(row);
-      });
+  const SimulationStats stats =
+      arm.run(s0, protocol.integrator, protocol.duration_s, protocol.dt_out_s,
+              [&](const SimTK::State& s) {
+                row = {s.getTime(), arm.angle(s) * kDeg, arm.angularSpeed(s) * kDeg};
+                for (int i = 0; i < arm.muscleCount(); ++i) {
+                  const MuscleOutputs& m = arm.muscle(i).outputs(s);
+                  row.insert(row.end(), {m.stim.total, m.stim.open_loop, m.stim.feedback,
+                                         m.stim.reflex, m.stim.external, m.q, m.l_CE,
+                                         m.forces.v_CE, m.l_MTU, m.forces.F_MTU});
+                }
+                for (double v : row) {
+                  if (!std::isfinite(v))
+                    throw std::runtime_error("an output is not finite");
+                }
+                csv.row(row);
+              });
   reportRun("ehtm simulate", stats, o.out);
 }
 
@@ -85,9 +87,11 @@ void runTorqueAngle(const TorqueAngleOptions& o) {
     if (r.flexor_torque_N_m > flex_peak->flexor_torque_N_m) flex_peak = &r;
     if (r.extensor_torque_N_m > ext_peak->extensor_torque_N_m) ext_peak = &r;
   }
-  std::printf("%s: peak flexor torque %.1f N m at %.0f deg, peak extensor torque %.1f N m at %.0f deg (%s)\n",
-              model.name.c_str(), flex_peak->flexor_torque_N_m, flex_peak->angle_deg,
-              ext_peak->extensor_torque_N_m, ext_peak->angle_deg, o.out.c_str());
+  std::printf(
+      "%s: peak flexor torque %.1f N m at %.0f deg, peak extensor torque %.1f N m at "
+      "%.0f deg (%s)\n",
+      model.name.c_str(), flex_peak->flexor_torque_N_m, flex_peak->angle_deg,
+      ext_peak->extensor_torque_N_m, ext_peak->angle_deg, o.out.c_str());
 }
 
 struct CalibrateOptions {
@@ -109,9 +113,11 @@ void runCalibrate(const CalibrateOptions& o) {
   std::ofstream out(o.out);
   if (!out) throw InputError(o.out + ": cannot open the file for writing");
   out << file.dump(1) << "\n";
-  std::printf("%s: theta_c flexors %.0f deg (torque peak %.0f deg), extensors %.0f deg (peak %.0f deg); wrote %s\n",
-              model.name.c_str(), r.theta_c_flexor_deg, r.peak_flexor_deg, r.theta_c_extensor_deg,
-              r.peak_extensor_deg, o.out.c_str());
+  std::printf(
+      "%s: theta_c flexors %.0f deg (torque peak %.0f deg), extensors %.0f deg (peak "
+      "%.0f deg); wrote %s\n",
+      model.name.c_str(), r.theta_c_flexor_deg, r.peak_flexor_deg, r.theta_c_extensor_deg,
+      r.peak_extensor_deg, o.out.c_str());
 }
 
 }  // namespace
@@ -120,14 +126,19 @@ void addArmCommands(CLI::App& app) {
   auto sim = std::make_shared<SimulateOptions>();
   CLI::App* cmd = app.add_subcommand(
       "simulate",
-      "Simulate the arm under a protocol. Writes a CSV with t [s], angle_deg, omega_deg_s and, "
-      "per muscle (prefixed with its id), stim (the total STIM) and its sources stim_open, "
-      "stim_feedback (the lambda term as it enters), stim_reflex, stim_external [-], q [-], "
+      "Simulate the arm under a protocol. Writes a CSV with t [s], angle_deg, "
+      "omega_deg_s and, "
+      "per muscle (prefixed with its id), stim (the total STIM) and its sources "
+      "stim_open, "
+      "stim_feedback (the lambda term as it enters), stim_reflex, stim_external [-], q "
+      "[-], "
       "l_CE [m], v_CE [m/s], l_MTU [m], F_MTU [N]; a summary line on stderr.");
-  cmd->add_option("--model", sim->model, "arm model file (JSON), e.g. models/viva_female_arm.json")
+  cmd->add_option("--model", sim->model,
+                  "arm model file (JSON), e.g. models/viva_female_arm.json")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--protocol", sim->protocol, "protocol file (JSON), e.g. experiments/examples/*.json")
+  cmd->add_option("--protocol", sim->protocol,
+                  "protocol file (JSON), e.g. experiments/examples/*.json")
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", sim->out, "output CSV file")->required();
@@ -136,21 +147,30 @@ void addArmCommands(CLI::App& app) {
   auto ta = std::make_shared<TorqueAngleOptions>();
   CLI::App* tcmd = app.add_subcommand(
       "torque-angle",
-      "Isometric elbow torque at full activation for 0..150 deg in 5 deg steps: per muscle the "
-      "MTU force [N], moment arm [m] and torque [N m] with the fibre in equilibrium, and the "
+      "Isometric elbow torque at full activation for 0..150 deg in 5 deg steps: per "
+      "muscle the "
+      "MTU force [N], moment arm [m] and torque [N m] with the fibre in equilibrium, and "
+      "the "
       "summed flexor and extensor torques [N m]; prints the peaks' angles.");
-  tcmd->add_option("--model", ta->model, "arm model file (JSON)")->required()->check(CLI::ExistingFile);
+  tcmd->add_option("--model", ta->model, "arm model file (JSON)")
+      ->required()
+      ->check(CLI::ExistingFile);
   tcmd->add_option("--out", ta->out, "output CSV file")->required();
   tcmd->callback([ta]() { runTorqueAngle(*ta); });
 
   auto cal = std::make_shared<CalibrateOptions>();
   CLI::App* ccmd = app.add_subcommand(
       "calibrate",
-      "Set each muscle's path_length_offset_m by the calibration rule (lib/arm/calibration.h): "
-      "per functional group, fully active fibres at l_CEopt at an angle theta_c chosen so "
+      "Set each muscle's path_length_offset_m by the calibration rule "
+      "(lib/arm/calibration.h): "
+      "per functional group, fully active fibres at l_CEopt at an angle theta_c chosen "
+      "so "
       "that the group's isometric torque peaks closest to the target angle.");
-  ccmd->add_option("--model", cal->model, "arm model file (JSON)")->required()->check(CLI::ExistingFile);
-  ccmd->add_option("--out", cal->out, "output model file (may be the same file)")->required();
+  ccmd->add_option("--model", cal->model, "arm model file (JSON)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  ccmd->add_option("--out", cal->out, "output model file (may be the same file)")
+      ->required();
   ccmd->add_option("--target-deg", cal->target_deg, "angle of the torque peaks [deg]")
       ->capture_default_str();
   ccmd->callback([cal]() { runCalibrate(*cal); });

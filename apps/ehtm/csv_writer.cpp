@@ -10,7 +10,9 @@ CsvWriter::CsvWriter(const std::string& path, const std::string& header)
   std::fprintf(file_, "%s\n", header.c_str());
 }
 
-CsvWriter::~CsvWriter() { std::fclose(file_); }
+CsvWriter::~CsvWriter() {
+  std::fclose(file_);
+}
 
 void CsvWriter::row(const std::vector<double>& values) {
   for (std::size_t i = 0; i < values.size(); ++i) {

@@ -1,6 +1,7 @@
 #pragma once
 // A CSV file written row by row; a run that fails part way ends by an
-// exception, and the destructor closes the file with every row written. Numbers carry 10 significant digits.
+// exception, and the destructor closes the file with every row written. Numbers carry 10
+// significant digits.
 
 #include <cstdio>
 #include <string>

@@ -41,13 +41,16 @@ double paperMse(const std::string& arm, ControllerType c) {
 bool hasAngles(const EpsFile& eps, const std::vector<double>& angles) {
   for (double a : angles) {
     bool found = false;
-    for (const auto& p : eps.equilibria) found = found || std::fabs(p.target_deg - a) < 1e-9;
+    for (const auto& p : eps.equilibria)
+      found = found || std::fabs(p.target_deg - a) < 1e-9;
     if (!found) return false;
   }
   return true;
 }
 
-bool exists(const std::string& path) { return std::ifstream(path).good(); }
+bool exists(const std::string& path) {
+  return std::ifstream(path).good();
+}
 
 struct Table {
   std::FILE* csv;
@@ -93,7 +96,8 @@ void writeTimeSeries(const std::string& base, const ArmModel& model,
 void runKistemakerStudy(const KistemakerOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+        .count();
   };
   const KistemakerProtocol p = readKistemakerProtocol(o.protocol);
   if (!o.write_reference.empty()) {
@@ -118,8 +122,8 @@ void runKistemakerStudy(const KistemakerOptions& o) {
     fresh = !hasAngles(female_eps, angles);
   }
   if (fresh) {
-    progress("optimising the equilibria of " + female.name + " (" + criterionName(p.criterion) +
-             ", seed " + std::to_string(p.seed) + ")");
+    progress("optimising the equilibria of " + female.name + " (" +
+             criterionName(p.criterion) + ", seed " + std::to_string(p.seed) + ")");
     SearchOptions s;
     s.criterion = p.criterion;
     s.seed = p.seed;
@@ -128,13 +132,16 @@ void runKistemakerStudy(const KistemakerOptions& o) {
     s.threads = o.threads;
     s.quiet = o.quiet;
     const SearchReport r = findEquilibria(female, angles, s);
-    if (!r.all_verified) throw SimulationFailed("an equilibrium of " + female.name + " did not hold");
+    if (!r.all_verified)
+      throw SimulationFailed("an equilibrium of " + female.name + " did not hold");
     female_eps = r.eps;
     writeEpsFile(female_eps, female_eps_path);
     progress("  " + std::to_string(r.evaluations) + " static evaluations, " +
-             std::to_string(r.simulations) + " simulations, " + cell(r.wall_time_s, "%.2f") + " s");
+             std::to_string(r.simulations) + " simulations, " +
+             cell(r.wall_time_s, "%.2f") + " s");
   } else {
-    progress("equilibria of " + female.name + " from " + female_eps_path + " (--reoptimise to redo)");
+    progress("equilibria of " + female.name + " from " + female_eps_path +
+             " (--reoptimise to redo)");
   }
 
   // 2. Transfer to the male arm (cached with the female file).
@@ -144,8 +151,8 @@ void runKistemakerStudy(const KistemakerOptions& o) {
     male_eps = readEpsFile(male_eps_path, male);
     progress("transferred equilibria of " + male.name + " from " + male_eps_path);
   } else {
-    progress("transferring to " + male.name + " (" + std::to_string(p.transfer_iterations) +
-             " hybrid iterations)");
+    progress("transferring to " + male.name + " (" +
+             std::to_string(p.transfer_iterations) + " hybrid iterations)");
     TransferSettings t;
     t.iterations = p.transfer_iterations;
     t.kp = p.kp;
@@ -161,41 +168,51 @@ void runKistemakerStudy(const KistemakerOptions& o) {
   }
 
   // 3. The reference.
-  const Signal reference = o.reference.empty() ? referenceSignal(p) : readReferenceCsv(o.reference);
+  const Signal reference =
+      o.reference.empty() ? referenceSignal(p) : readReferenceCsv(o.reference);
   writeReferenceCsv(reference, o.out + "/reference.csv");
 
   // 4. Every arm and controller.
   std::FILE* csv = std::fopen((o.out + "/table.csv").c_str(), "w");
   if (csv == nullptr) throw InputError(o.out + "/table.csv: cannot open for writing");
-  std::fprintf(csv, "arm,controller,mse_deg2,paper_mse_deg2,peak_velocity_step1_deg_s,"
-                    "peak_velocity_step2_deg_s,settling_time_step1_s,settling_time_step2_s\n");
+  std::fprintf(csv,
+               "arm,controller,mse_deg2,paper_mse_deg2,peak_velocity_step1_deg_s,"
+               "peak_velocity_step2_deg_s,settling_time_step1_s,settling_time_step2_s\n");
   std::string md =
       "# Kistemaker et al. (2006) fast elbow movements: scores\n\n"
-      "MSE of the elbow angle over 0-" + cell(p.end_time_s, "%g") + " s on a " +
-      cell(1000 * p.score_dt_s, "%g") + " ms grid, in deg^2. **Ours are measured against " +
-      (o.reference.empty() ? std::string("the reconstructed minimum-jerk reference "
-                                         "(experiments/kistemaker2006/README.md), not against "
-                                         "Kistemaker's measured trajectories")
-                           : "the reference " + o.reference) +
+      "MSE of the elbow angle over 0-" +
+      cell(p.end_time_s, "%g") + " s on a " + cell(1000 * p.score_dt_s, "%g") +
+      " ms grid, in deg^2. **Ours are measured against " +
+      (o.reference.empty()
+           ? std::string("the reconstructed minimum-jerk reference "
+                         "(experiments/kistemaker2006/README.md), not against "
+                         "Kistemaker's measured trajectories")
+           : "the reference " + o.reference) +
       "**; the paper's values (its section 3.2) were measured against the experiment. "
-      "Peak angular velocity per step; settling time into a " + cell(p.settling_band_deg, "%g") +
+      "Peak angular velocity per step; settling time into a " +
+      cell(p.settling_band_deg, "%g") +
       " deg band around the step's target, held until the next switch (empty: never).\n\n"
-      "| arm | controller | MSE (deg^2) | paper MSE (deg^2) | peak velocity step 1 (deg/s) | "
+      "| arm | controller | MSE (deg^2) | paper MSE (deg^2) | peak velocity step 1 "
+      "(deg/s) | "
       "peak velocity step 2 (deg/s) | settling step 1 (s) | settling step 2 (s) |\n"
       "|---|---|---|---|---|---|---|---|\n";
   std::string ratios;
   for (const auto& [arm_name, model, eps] :
-       {std::tuple<std::string, const ArmModel&, const EpsFile&>{"viva_female", female, female_eps},
-        std::tuple<std::string, const ArmModel&, const EpsFile&>{"thums_v3_male", male, male_eps}}) {
+       {std::tuple<std::string, const ArmModel&, const EpsFile&>{"viva_female", female,
+                                                                 female_eps},
+        std::tuple<std::string, const ArmModel&, const EpsFile&>{"thums_v3_male", male,
+                                                                 male_eps}}) {
     double alpha_peak2 = NAN, hybrid_peak2 = NAN;
-    for (ControllerType type : {ControllerType::kAlpha, ControllerType::kLambda,
-                                ControllerType::kHybridKistemaker, ControllerType::kHybridStandard}) {
+    for (ControllerType type :
+         {ControllerType::kAlpha, ControllerType::kLambda,
+          ControllerType::kHybridKistemaker, ControllerType::kHybridStandard}) {
       progress("simulating " + arm_name + " with " + controllerTypeName(type));
       std::vector<std::vector<double>> rows;
       const KistemakerRun run = runKistemaker(
           model, eps, type, p, [&](const ArmSystem& arm, const SimTK::State& s) {
             std::vector<double> r{s.getTime(), arm.angle(s) * 180 / M_PI,
-                                  arm.angularSpeed(s) * 180 / M_PI, sampleAt(reference, s.getTime())};
+                                  arm.angularSpeed(s) * 180 / M_PI,
+                                  sampleAt(reference, s.getTime())};
             for (int i = 0; i < arm.muscleCount(); ++i) {
               const MuscleOutputs& m = arm.muscle(i).outputs(s);
               r.insert(r.end(), {m.stim.total, m.q, m.l_CE, m.forces.F_MTU});
@@ -208,25 +225,31 @@ void runKistemakerStudy(const KistemakerOptions& o) {
       const std::string base = o.out + "/" + arm_name + "_" + controllerTypeName(type);
       writeTimeSeries(base, model, rows);
       if (run.stats.failed) {
-        throw SimulationFailed(arm_name + " " + controllerTypeName(type) + ": " + run.stats.failure +
-                               " (rows up to then are in " + base + ".csv)");
+        throw SimulationFailed(arm_name + " " + controllerTypeName(type) + ": " +
+                               run.stats.failure + " (rows up to then are in " + base +
+                               ".csv)");
       }
       const KistemakerScore sc = scoreRun(run, reference, p);
       const double paper = paperMse(arm_name, type);
       const auto settle = [](double t) { return t < 0 ? NAN : t; };
-      std::fprintf(csv, "%s,%s,%.4f,%s,%.2f,%.2f,%s,%s\n", arm_name.c_str(), controllerTypeName(type),
-                   sc.mse_deg2, cell(paper, "%.2f").c_str(), sc.peak_velocity_deg_s[0],
-                   sc.peak_velocity_deg_s[1], cell(settle(sc.settling_time_s[0]), "%.3f").c_str(),
+      std::fprintf(csv, "%s,%s,%.4f,%s,%.2f,%.2f,%s,%s\n", arm_name.c_str(),
+                   controllerTypeName(type), sc.mse_deg2, cell(paper, "%.2f").c_str(),
+                   sc.peak_velocity_deg_s[0], sc.peak_velocity_deg_s[1],
+                   cell(settle(sc.settling_time_s[0]), "%.3f").c_str(),
                    cell(settle(sc.settling_time_s[1]), "%.3f").c_str());
-      md += "| " + arm_name + " | " + controllerTypeName(type) + " | " + cell(sc.mse_deg2, "%.2f") +
-            " | " + cell(paper, "%.2f") + " | " + cell(sc.peak_velocity_deg_s[0], "%.1f") + " | " +
-            cell(sc.peak_velocity_deg_s[1], "%.1f") + " | " + cell(settle(sc.settling_time_s[0]), "%.3f") +
-            " | " + cell(settle(sc.settling_time_s[1]), "%.3f") + " |\n";
+      md += "| " + arm_name + " | " + controllerTypeName(type) + " | " +
+            cell(sc.mse_deg2, "%.2f") + " | " + cell(paper, "%.2f") + " | " +
+            cell(sc.peak_velocity_deg_s[0], "%.1f") + " | " +
+            cell(sc.peak_velocity_deg_s[1], "%.1f") + " | " +
+            cell(settle(sc.settling_time_s[0]), "%.3f") + " | " +
+            cell(settle(sc.settling_time_s[1]), "%.3f") + " |\n";
       if (type == ControllerType::kAlpha) alpha_peak2 = sc.peak_velocity_deg_s[1];
-      if (type == ControllerType::kHybridKistemaker) hybrid_peak2 = sc.peak_velocity_deg_s[1];
+      if (type == ControllerType::kHybridKistemaker)
+        hybrid_peak2 = sc.peak_velocity_deg_s[1];
     }
-    ratios += "- " + arm_name + ": hybrid (Kistemaker) / alpha peak velocity on step 2 = " +
-              cell(hybrid_peak2 / alpha_peak2, "%.2f") + " (the paper reports more than 2.5)\n";
+    ratios +=
+        "- " + arm_name + ": hybrid (Kistemaker) / alpha peak velocity on step 2 = " +
+        cell(hybrid_peak2 / alpha_peak2, "%.2f") + " (the paper reports more than 2.5)\n";
   }
   std::fclose(csv);
   md += "\n" + ratios;
@@ -241,23 +264,32 @@ void addKistemakerCommand(CLI::App& app) {
   auto opt = std::make_shared<KistemakerOptions>();
   CLI::App* cmd = app.add_subcommand(
       "kistemaker",
-      "The fast elbow movements of Kistemaker et al. (2006), end to end: optimise the female "
-      "arm's equilibria (45, 95, 145 deg), derive the lambda targets, transfer them to the male "
+      "The fast elbow movements of Kistemaker et al. (2006), end to end: optimise the "
+      "female "
+      "arm's equilibria (45, 95, 145 deg), derive the lambda targets, transfer them to "
+      "the male "
       "arm, simulate alpha, lambda and both hybrids on both arms, score them against the "
       "reference (MSE, peak velocity, settling time) beside the paper's values. Writes "
-      "table.md, table.csv, <arm>_<controller>.csv/.sto, the equilibrium files (reused by the "
+      "table.md, table.csv, <arm>_<controller>.csv/.sto, the equilibrium files (reused "
+      "by the "
       "next run) and reference.csv into --out.");
   cmd->add_option("--out", opt->out, "output folder")->capture_default_str();
-  cmd->add_option("--protocol", opt->protocol, "study protocol (JSON)")->capture_default_str();
-  cmd->add_option("--female-model", opt->female_model, "source arm")->capture_default_str();
+  cmd->add_option("--protocol", opt->protocol, "study protocol (JSON)")
+      ->capture_default_str();
+  cmd->add_option("--female-model", opt->female_model, "source arm")
+      ->capture_default_str();
   cmd->add_option("--male-model", opt->male_model, "target arm")->capture_default_str();
-  cmd->add_option("--reference", opt->reference,
-                  "measured reference trajectory, CSV with t [s], angle_deg (replaces the "
-                  "reconstruction)");
-  cmd->add_option("--write-reference", opt->write_reference,
-                  "only write the protocol's reconstructed reference to this CSV and stop");
-  cmd->add_flag("--reoptimise", opt->reoptimise, "optimise again even if the equilibrium files exist");
-  cmd->add_option("--threads", opt->threads, "threads for the optimisation")->capture_default_str();
+  cmd->add_option(
+      "--reference", opt->reference,
+      "measured reference trajectory, CSV with t [s], angle_deg (replaces the "
+      "reconstruction)");
+  cmd->add_option(
+      "--write-reference", opt->write_reference,
+      "only write the protocol's reconstructed reference to this CSV and stop");
+  cmd->add_flag("--reoptimise", opt->reoptimise,
+                "optimise again even if the equilibrium files exist");
+  cmd->add_option("--threads", opt->threads, "threads for the optimisation")
+      ->capture_default_str();
   cmd->add_flag("--quiet", opt->quiet, "no progress display");
   cmd->callback([opt]() { runKistemakerStudy(*opt); });
 }

@@ -3,29 +3,32 @@
 #include <sys/stat.h>
 
 #include <CLI/CLI.hpp>
-#include <fstream>
 #include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <fstream>
 
 #include "common/input_error.h"
 #include "ehtm/commands.h"
 
 namespace ehtm::cli {
 
-void reportRun(const char* command, const SimulationStats& stats, const std::string& out) {
+void reportRun(const char* command, const SimulationStats& stats,
+               const std::string& out) {
   std::fprintf(stderr,
                "%s: simulated %.4g s in %.4g s wall (%.0fx real time), %ld steps, %ld "
                "realizations, wrote %s\n",
                command, stats.simulated_time_s, stats.wall_time_s,
                stats.simulated_time_s / std::max(stats.wall_time_s, 1e-9), stats.steps,
                stats.realizations, out.c_str());
-  if (stats.failed) throw SimulationFailed(stats.failure + " (rows up to then are in " + out + ")");
+  if (stats.failed)
+    throw SimulationFailed(stats.failure + " (rows up to then are in " + out + ")");
 }
 
 void makeFolder(const std::string& dir) {
   ::mkdir(dir.c_str(), 0755);
-  if (!std::ifstream(dir + "/.").good()) throw InputError(dir + ": cannot create the output folder");
+  if (!std::ifstream(dir + "/.").good())
+    throw InputError(dir + ": cannot create the output folder");
 }
 
 }  // namespace ehtm::cli

@@ -42,10 +42,11 @@ void runMuscle(const MuscleOptions& o) {
   protocol.integrator.accuracy = o.accuracy;
 
   CsvWriter csv(o.out, singleMuscleCsvHeader());
-  const SimulationStats stats = runSingleMuscle(params, protocol, [&](const SingleMuscleRow& r) {
-    csv.row({r.t, r.stim, r.q, r.l_CE, r.v_CE, r.l_MTU, r.v_MTU, r.F_MTU, r.F_CE, r.F_PEE,
-             r.F_SEE, r.F_SDE});
-  });
+  const SimulationStats stats =
+      runSingleMuscle(params, protocol, [&](const SingleMuscleRow& r) {
+        csv.row({r.t, r.stim, r.q, r.l_CE, r.v_CE, r.l_MTU, r.v_MTU, r.F_MTU, r.F_CE,
+                 r.F_PEE, r.F_SEE, r.F_SDE});
+      });
   reportRun("ehtm muscle", stats, o.out);
 }
 
@@ -56,21 +57,27 @@ void addMuscleCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "muscle",
       "One muscle-tendon unit (MTU) with a prescribed length, integrated in time with a "
-      "Simbody integrator. Writes a CSV with the columns t [s], stim [-], q [-], l_CE [m], "
-      "v_CE [m/s], l_MTU [m], v_MTU [m/s], F_MTU, F_CE, F_PEE, F_SEE, F_SDE [N]; row 0 is "
+      "Simbody integrator. Writes a CSV with the columns t [s], stim [-], q [-], l_CE "
+      "[m], "
+      "v_CE [m/s], l_MTU [m], v_MTU [m/s], F_MTU, F_CE, F_PEE, F_SEE, F_SDE [N]; row 0 "
+      "is "
       "the initial force equilibrium at t = 0.");
   cmd->add_option("--params", opts->params, "muscle parameter file (JSON, SI units)")
       ->required()
       ->check(CLI::ExistingFile);
-  auto* lmtu = cmd->add_option("--lmtu", opts->lmtu, "constant (isometric) MTU length [m]");
-  auto* curve = cmd->add_option("--lmtu-curve", opts->lmtu_curve,
-                                "piecewise-linear MTU length over time, \"t:L,...\" [s:m]; "
-                                "two pairs at one time make a step");
+  auto* lmtu =
+      cmd->add_option("--lmtu", opts->lmtu, "constant (isometric) MTU length [m]");
+  auto* curve =
+      cmd->add_option("--lmtu-curve", opts->lmtu_curve,
+                      "piecewise-linear MTU length over time, \"t:L,...\" [s:m]; "
+                      "two pairs at one time make a step");
   lmtu->excludes(curve);
-  cmd->add_option("--duration", opts->duration, "simulated time [s]")->capture_default_str();
-  cmd->add_option("--stim", opts->stim,
-                  "piecewise-linear stimulation in [0, 1], \"t:value,...\" [s:-]; two pairs "
-                  "at one time make a step, e.g. \"0:0,0.1:0,0.1:1,1.1:1,1.1:0\"")
+  cmd->add_option("--duration", opts->duration, "simulated time [s]")
+      ->capture_default_str();
+  cmd->add_option(
+         "--stim", opts->stim,
+         "piecewise-linear stimulation in [0, 1], \"t:value,...\" [s:-]; two pairs "
+         "at one time make a step, e.g. \"0:0,0.1:0,0.1:1,1.1:1,1.1:0\"")
       ->capture_default_str();
   cmd->add_option("--out", opts->out, "output CSV file")->required();
   cmd->add_option("--dt-out", opts->dt_out, "output interval [s]")->capture_default_str();

@@ -33,12 +33,14 @@ double median(std::vector<double> v) {
 }
 
 void header(const char* title) {
-  std::printf("\n%s\n\n| case | median wall time | real-time factor | steps | realizations |\n"
-              "|---|---|---|---|---|\n",
-              title);
+  std::printf(
+      "\n%s\n\n| case | median wall time | real-time factor | steps | realizations |\n"
+      "|---|---|---|---|---|\n",
+      title);
 }
 
-void row(const std::string& label, double wall_s, double simulated_s, const SimulationStats& s) {
+void row(const std::string& label, double wall_s, double simulated_s,
+         const SimulationStats& s) {
   std::printf("| %s | %.2f ms | %.0fx | %ld | %ld |\n", label.c_str(), 1e3 * wall_s,
               simulated_s / wall_s, s.steps, s.realizations);
 }
@@ -54,9 +56,13 @@ void benchContractionDynamics() {
       const double v_MTU = -0.5 + (i % 1000) * 1e-3;  // both branches
       sink += contractionDynamics(m, {0.105, 0.305, v_MTU, 0.6}).v_CE;
     }
-    ns.push_back(std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / n);
+    ns.push_back(
+        std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0)
+            .count() /
+        n);
   }
-  std::printf("| EHTM contraction dynamics, one evaluation | %.1f ns | | | |\n", median(ns));
+  std::printf("| EHTM contraction dynamics, one evaluation | %.1f ns | | | |\n",
+              median(ns));
   if (sink == 12345.678) std::printf("%g\n", sink);
 }
 
@@ -73,7 +79,8 @@ void benchSingleMuscle() {
                             [](const SingleMuscleRow&) {});
     wall.push_back(stats.wall_time_s);
   }
-  row("single muscle, 1.5 s isometric, rk_merson 1e-5, 10 ms output", median(wall), 1.5, stats);
+  row("single muscle, 1.5 s isometric, rk_merson 1e-5, 10 ms output", median(wall), 1.5,
+      stats);
 }
 
 // The nine muscles replicated n/9 times, each copy with F_max / (n/9): the
@@ -105,8 +112,8 @@ EpsFile replicatedEps(const EpsFile& eps, const ArmModel& model, int copies) {
   return out;
 }
 
-KistemakerRun timedKistemaker(const ArmModel& model, const EpsFile& eps, KistemakerProtocol p,
-                              double* wall, int reps = 5) {
+KistemakerRun timedKistemaker(const ArmModel& model, const EpsFile& eps,
+                              KistemakerProtocol p, double* wall, int reps = 5) {
   std::vector<double> w;
   KistemakerRun run;
   for (int r = 0; r < reps; ++r) {
@@ -125,7 +132,8 @@ int main() {
   benchSingleMuscle();
 
   const ArmModel female = readArmModel("models/viva_female_arm.json");
-  KistemakerProtocol p = readKistemakerProtocol("experiments/kistemaker2006/protocol.json");
+  KistemakerProtocol p =
+      readKistemakerProtocol("experiments/kistemaker2006/protocol.json");
   SearchOptions search;
   search.quiet = true;
   search.criterion = p.criterion;
@@ -133,15 +141,18 @@ int main() {
   search.starts = p.starts;
   const EpsFile eps = findEquilibria(female, p.equilibriumAngles(), search).eps;
 
-  header("Kistemaker protocol (3 s), hybrid (Kistemaker) controller, female arm, rk_merson 1e-5");
+  header(
+      "Kistemaker protocol (3 s), hybrid (Kistemaker) controller, female arm, rk_merson "
+      "1e-5");
   for (double dt_out : {0.001, 0.01}) {
     for (double delay : {0.0, 0.025}) {
       p.dt_out_s = dt_out;
       p.delay_s = delay;
       double wall = 0;
       const KistemakerRun run = timedKistemaker(female, eps, p, &wall);
-      row("delay " + std::to_string(static_cast<int>(1000 * delay)) + " ms, output every " +
-              std::to_string(static_cast<int>(1000 * dt_out)) + " ms",
+      row("delay " + std::to_string(static_cast<int>(1000 * delay)) +
+              " ms, output every " + std::to_string(static_cast<int>(1000 * dt_out)) +
+              " ms",
           wall, 3.0, run.stats);
     }
   }
@@ -163,15 +174,17 @@ int main() {
   }
   for (int copies : {1, 4, 10}) {
     double wall = 0;
-    const KistemakerRun run =
-        timedKistemaker(replicated(female, copies), replicatedEps(eps, female, copies), p, &wall, 3);
+    const KistemakerRun run = timedKistemaker(
+        replicated(female, copies), replicatedEps(eps, female, copies), p, &wall, 3);
     row(std::to_string(9 * copies) + " muscles", wall, 3.0, run.stats);
   }
 
-  std::printf("\nIntegrators (3 s hybrid, no delay, female arm; error: largest |angle - reference| "
-              "on the 1 ms grid, reference rk_merson 1e-9)\n\n"
-              "| integrator | accuracy / step | median wall time | real-time factor | steps | "
-              "realizations | max angle error (deg) |\n|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "\nIntegrators (3 s hybrid, no delay, female arm; error: largest |angle - "
+      "reference| "
+      "on the 1 ms grid, reference rk_merson 1e-9)\n\n"
+      "| integrator | accuracy / step | median wall time | real-time factor | steps | "
+      "realizations | max angle error (deg) |\n|---|---|---|---|---|---|---|\n");
   p.delay_s = 0.0;
   p.dt_out_s = 0.001;
   KistemakerProtocol tight = p;
@@ -202,12 +215,15 @@ int main() {
     try {
       run = timedKistemaker(female, eps, q, &w, 3);
     } catch (const std::exception& e) {
-      std::printf("| %s | %g | failed: %s | | | | |\n", integratorName(c.kind), c.accuracy, e.what());
+      std::printf("| %s | %g | failed: %s | | | | |\n", integratorName(c.kind),
+                  c.accuracy, e.what());
       continue;
     }
     double err = 0;
-    for (std::size_t i = 0; i < run.angle_deg.t.size() && i < reference.angle_deg.t.size(); ++i) {
-      err = std::max(err, std::fabs(run.angle_deg.value[i] - reference.angle_deg.value[i]));
+    for (std::size_t i = 0;
+         i < run.angle_deg.t.size() && i < reference.angle_deg.t.size(); ++i) {
+      err =
+          std::max(err, std::fabs(run.angle_deg.value[i] - reference.angle_deg.value[i]));
     }
     if (run.stats.failed) err = NAN;
     char acc[32];
@@ -216,14 +232,16 @@ int main() {
     } else {
       std::snprintf(acc, sizeof acc, "%g", c.accuracy);
     }
-    std::printf("| %s | %s | %.2f ms | %.0fx | %ld | %ld | %.2e |\n", integratorName(c.kind), acc,
-                1e3 * w, 3.0 / w, run.stats.steps, run.stats.realizations, err);
+    std::printf("| %s | %s | %.2f ms | %.0fx | %ld | %ld | %.2e |\n",
+                integratorName(c.kind), acc, 1e3 * w, 3.0 / w, run.stats.steps,
+                run.stats.realizations, err);
   }
 
-  std::printf("\nOptimising the three equilibria of the female arm (stiffness, %d starts per "
-              "angle)\n\n| threads | wall time | static evaluations | evaluations per second | "
-              "verification simulations |\n|---|---|---|---|---|\n",
-              search.starts + 1);
+  std::printf(
+      "\nOptimising the three equilibria of the female arm (stiffness, %d starts per "
+      "angle)\n\n| threads | wall time | static evaluations | evaluations per second | "
+      "verification simulations |\n|---|---|---|---|---|\n",
+      search.starts + 1);
   for (int threads : {1, 2}) {
     search.threads = threads;
     std::vector<double> w;

@@ -19,7 +19,7 @@ enum class ArmBody { kUpperArm, kForearm };
 
 struct PathPoint {
   ArmBody body{ArmBody::kUpperArm};
-  Vec3d p_m{};       ///< location in the body's frame [m]
+  Vec3d p_m{};  ///< location in the body's frame [m]
   std::string name;
 };
 
@@ -29,7 +29,8 @@ struct CylinderSpec {
   Vec3d center_m{};      ///< a point on the axis, upper-arm frame [m]
   Vec3d axis{0, 0, 1};   ///< unit, upper-arm frame
   double radius_m{0.0};  ///< [m]
-  std::string sense{"shorter"};  ///< "positive" (counter-clockwise about axis), "negative", "shorter"
+  std::string sense{
+      "shorter"};  ///< "positive" (counter-clockwise about axis), "negative", "shorter"
 };
 
 enum class MuscleFunction { kFlexor, kExtensor };
@@ -37,21 +38,22 @@ enum class MuscleFunction { kFlexor, kExtensor };
 struct ArmMuscle {
   /// "ehtm" (default) or "hill3" (the three-element baseline, muscle/hill3_muscle.h).
   std::string type{"ehtm"};
-  std::string id;     ///< the paper's id: BILH, BISH, BRAC, BRAD, TRLO, TRLA, TRME, PRTE, ECRL
+  std::string
+      id;  ///< the paper's id: BILH, BISH, BRAC, BRAD, TRLO, TRLA, TRME, PRTE, ECRL
   std::string name;
   MuscleFunction function{MuscleFunction::kFlexor};
   std::string group;  ///< optimisation group (BEF, MEE, MEF, or the muscle alone)
   double path_length_offset_m{0.0};  ///< added to the via-point path length [m]
   MuscleParameters params{};
-  std::vector<PathPoint> path;       ///< origin, via points, insertion
+  std::vector<PathPoint> path;                ///< origin, via points, insertion
   std::optional<CylinderSpec> wrap_cylinder;  ///< over the elbow-crossing segment
 };
 
 struct ElbowJoint {
-  Vec3d location_m{};                 ///< joint centre in the upper-arm frame [m]
-  Vec3d axis{0.0, 0.0, 1.0};          ///< flexion axis in the upper-arm frame (unit)
-  double range_min_rad{0.0};          ///< lower joint limit [rad]
-  double range_max_rad{2.618};        ///< upper joint limit [rad]
+  Vec3d location_m{};           ///< joint centre in the upper-arm frame [m]
+  Vec3d axis{0.0, 0.0, 1.0};    ///< flexion axis in the upper-arm frame (unit)
+  double range_min_rad{0.0};    ///< lower joint limit [rad]
+  double range_max_rad{2.618};  ///< upper joint limit [rad]
   double limit_stiffness_N_m_per_rad{200.0};
   double limit_dissipation_s_per_rad{1.0};
   double damping_N_m_s_per_rad{0.0};  ///< passive joint damping

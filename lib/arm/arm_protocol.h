@@ -56,6 +56,7 @@ ArmProtocol armProtocolFromJson(const nlohmann::json& j, const ArmModel& model,
 
 /// The activation states the protocol starts from, one per muscle ("steady":
 /// the state that STIM_open(0) + external(0) settles to).
-std::vector<double> initialActivationStates(const ArmModel& model, const ArmProtocol& protocol);
+std::vector<double> initialActivationStates(const ArmModel& model,
+                                            const ArmProtocol& protocol);
 
 }  // namespace ehtm

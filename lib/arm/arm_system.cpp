@@ -11,7 +11,9 @@ namespace ehtm {
 
 namespace {
 
-SimTK::Vec3 vec(const Vec3d& p) { return {p[0], p[1], p[2]}; }
+SimTK::Vec3 vec(const Vec3d& p) {
+  return {p[0], p[1], p[2]};
+}
 
 SimTK::Body::Rigid forearmBody(const ForearmSegment& f) {
   SimTK::Mat33 I;
@@ -35,7 +37,8 @@ class ScheduledLoads : public SimTK::Force::Custom::Implementation {
                  const ScheduleClock& clock)
       : forearm_(forearm), loads_(std::move(loads)), clock_(clock) {}
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
-                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobility_forces) const override {
+                 SimTK::Vector_<SimTK::Vec3>&,
+                 SimTK::Vector& mobility_forces) const override {
     const double t_active = clock_.activeTime(s);
     for (const ExternalLoad& load : loads_) {
       const double size = load.schedule.valueOnPiece(t_active, s.getTime());
@@ -62,7 +65,8 @@ class JointRestraints : public SimTK::Force::Custom::Implementation {
                   const ForearmSupport& support, const ScheduleClock& clock)
       : forearm_(forearm), lock_(lock), support_(support), clock_(clock) {}
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
-                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobility_forces) const override {
+                 SimTK::Vector_<SimTK::Vec3>&,
+                 SimTK::Vector& mobility_forces) const override {
     forearm_.applyOneMobilityForce(s, 0, torque(s), mobility_forces);
   }
   double lockTorque(const SimTK::State& s) const {
@@ -102,32 +106,37 @@ ArmSystem::ArmSystem(const ArmModel& model, const ArmSetup& setup)
   forces_.setNumberOfThreads(1);
   if (setup.controllers.size() != model.muscles.size()) {
     throw InputError("arm setup: " + std::to_string(setup.controllers.size()) +
-                     " controllers for " + std::to_string(model.muscles.size()) + " muscles");
+                     " controllers for " + std::to_string(model.muscles.size()) +
+                     " muscles");
   }
   const ElbowJoint& e = model.elbow;
-  SimTK::Force::MobilityLinearStop(forces_, forearm_, SimTK::MobilizerQIndex(0),
-                                   e.limit_stiffness_N_m_per_rad, e.limit_dissipation_s_per_rad,
-                                   e.range_min_rad, e.range_max_rad);
+  SimTK::Force::MobilityLinearStop(
+      forces_, forearm_, SimTK::MobilizerQIndex(0), e.limit_stiffness_N_m_per_rad,
+      e.limit_dissipation_s_per_rad, e.range_min_rad, e.range_max_rad);
   if (e.damping_N_m_s_per_rad > 0) {
     SimTK::Force::MobilityLinearDamper(forces_, forearm_, SimTK::MobilizerUIndex(0),
                                        e.damping_N_m_s_per_rad);
   }
-  if (setup.gravity) SimTK::Force::UniformGravity(forces_, matter_, vec(model.gravity_m_s2));
+  if (setup.gravity)
+    SimTK::Force::UniformGravity(forces_, matter_, vec(model.gravity_m_s2));
   for (std::size_t i = 0; i < model.muscles.size(); ++i) {
     const ArmMuscle& m = model.muscles[i];
     muscles_.push_back(&EhtmMuscleForce::add(
         forces_, m.id, MuscleModel(m.params, model.name + ": " + m.id),
-        std::make_unique<ViaPointPath>(matter_.Ground(), forearm_, m.path, m.path_length_offset_m,
-                                       m.wrap_cylinder),
-        setup.controllers[i], clock_, m.type == "hill3" ? MuscleType::kHill3 : MuscleType::kEhtm));
+        std::make_unique<ViaPointPath>(matter_.Ground(), forearm_, m.path,
+                                       m.path_length_offset_m, m.wrap_cylinder),
+        setup.controllers[i], clock_,
+        m.type == "hill3" ? MuscleType::kHill3 : MuscleType::kEhtm));
   }
-  for (const ExternalLoad& load : setup.loads) clock_.addBreakpoints(load.schedule.breakpoints());
+  for (const ExternalLoad& load : setup.loads)
+    clock_.addBreakpoints(load.schedule.breakpoints());
   if (!setup.loads.empty()) {
     SimTK::Force::Custom(forces_, new ScheduledLoads(forearm_, setup.loads, clock_));
   }
   if (setup.hold_until_s > 0) clock_.addBreakpoints({setup.hold_until_s});
   if (setup.joint_lock.enabled || setup.support.enabled) {
-    auto* restraints = new JointRestraints(forearm_, setup.joint_lock, setup.support, clock_);
+    auto* restraints =
+        new JointRestraints(forearm_, setup.joint_lock, setup.support, clock_);
     SimTK::Force::Custom(forces_, restraints);  // the subsystem takes ownership
     restraints_ = restraints;
     if (setup.support.enabled) clock_.addBreakpoints({setup.support.release_s});
@@ -139,7 +148,8 @@ SimTK::State ArmSystem::initialState(double angle_rad,
                                      const std::vector<double>& activation_states) const {
   const ElbowJoint& e = model_.elbow;
   if (!(angle_rad >= e.range_min_rad && angle_rad <= e.range_max_rad)) {
-    throw InputError(model_.name + ": start angle " + formatNumber(angle_rad * 180 / M_PI) +
+    throw InputError(model_.name + ": start angle " +
+                     formatNumber(angle_rad * 180 / M_PI) +
                      " deg is outside the elbow's range [" +
                      formatNumber(e.range_min_rad * 180 / M_PI) + ", " +
                      formatNumber(e.range_max_rad * 180 / M_PI) + "] deg");
@@ -173,15 +183,16 @@ ArmSetup ArmSystem::openLoop(const std::vector<PiecewiseLinear>& stimulation) {
   return setup;
 }
 
-SimulationStats ArmSystem::run(const SimTK::State& initial, const IntegratorSettings& integrator,
-                               double end_time_s, double dt_out_s,
-                               const OutputCallback& out) const {
+SimulationStats ArmSystem::run(const SimTK::State& initial,
+                               const IntegratorSettings& integrator, double end_time_s,
+                               double dt_out_s, const OutputCallback& out) const {
   IntegratorSettings settings = integrator;
   for (const EhtmMuscleForce* m : muscles_) {
     const double delay = historyDelay(m->controller());
     if (delay > 0) {
       const double limit = kMaxStepPerDelay * delay;
-      settings.max_step_s = settings.max_step_s > 0 ? std::min(settings.max_step_s, limit) : limit;
+      settings.max_step_s =
+          settings.max_step_s > 0 ? std::min(settings.max_step_s, limit) : limit;
     }
   }
   const double hold = setup_.hold_until_s;
@@ -196,12 +207,13 @@ SimulationStats ArmSystem::run(const SimTK::State& initial, const IntegratorSett
   hooks.sync_scratch = [this](const SimTK::State& from, SimTK::State& to) {
     for (const EhtmMuscleForce* m : muscles_) m->copyHistory(from, to);
   };
-  return runSimulation(system_, initial, clock_, settings, end_time_s, dt_out_s, out, hooks);
+  return runSimulation(system_, initial, clock_, settings, end_time_s, dt_out_s, out,
+                       hooks);
 }
 
 double ArmSystem::momentArm(const SimTK::State& s, int i) const {
-  SimTK::Vector_<SimTK::SpatialVec> body_forces(matter_.getNumBodies(),
-                                                SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+  SimTK::Vector_<SimTK::SpatialVec> body_forces(
+      matter_.getNumBodies(), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
   muscles_[i]->path().geometry(s).applyTension(1.0, body_forces);
   SimTK::Vector generalized;
   matter_.multiplyBySystemJacobianTranspose(s, body_forces, generalized);
@@ -209,12 +221,15 @@ double ArmSystem::momentArm(const SimTK::State& s, int i) const {
 }
 
 double ArmSystem::lockTorque(const SimTK::State& s) const {
-  return restraints_ == nullptr ? 0.0 : static_cast<const JointRestraints*>(restraints_)->lockTorque(s);
+  return restraints_ == nullptr
+             ? 0.0
+             : static_cast<const JointRestraints*>(restraints_)->lockTorque(s);
 }
 
 double ArmSystem::muscleTorque(const SimTK::State& s) const {
   double torque = 0.0;
-  for (int i = 0; i < muscleCount(); ++i) torque += muscles_[i]->outputs(s).forces.F_MTU * momentArm(s, i);
+  for (int i = 0; i < muscleCount(); ++i)
+    torque += muscles_[i]->outputs(s).forces.F_MTU * momentArm(s, i);
   return torque;
 }
 

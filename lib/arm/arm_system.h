@@ -27,8 +27,9 @@ namespace ehtm {
 struct ExternalLoad {
   enum class Kind { kElbowTorque, kForearmForce };
   Kind kind{Kind::kElbowTorque};
-  PiecewiseLinear schedule = PiecewiseLinear::constant(0.0);  ///< N m (torque) or N (force)
-  Vec3d point_m{};         ///< force: point of application in the forearm frame [m]
+  PiecewiseLinear schedule =
+      PiecewiseLinear::constant(0.0);  ///< N m (torque) or N (force)
+  Vec3d point_m{};           ///< force: point of application in the forearm frame [m]
   Vec3d direction{0, 0, 1};  ///< force: direction in the upper-arm frame (unit)
 };
 
@@ -78,7 +79,8 @@ class ArmSystem {
   /// With delayed feedback the step is limited to kMaxStepPerDelay times the
   /// shortest delay.
   SimulationStats run(const SimTK::State& initial, const IntegratorSettings& integrator,
-                      double end_time_s, double dt_out_s, const OutputCallback& out) const;
+                      double end_time_s, double dt_out_s,
+                      const OutputCallback& out) const;
 
   double angle(const SimTK::State& s) const { return forearm_.getOneQ(s, 0); }
   double angularSpeed(const SimTK::State& s) const { return forearm_.getOneU(s, 0); }

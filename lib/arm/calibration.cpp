@@ -31,13 +31,16 @@ struct Peaks {
 Peaks peaksWith(const ArmModel& model, double theta_c_rad) {
   ArmModel m = model;
   for (std::size_t i = 0; i < m.muscles.size(); ++i) {
-    m.muscles[i].path_length_offset_m = calibrationOffset(model, static_cast<int>(i), theta_c_rad);
+    m.muscles[i].path_length_offset_m =
+        calibrationOffset(model, static_cast<int>(i), theta_c_rad);
   }
   Peaks p{0, 0};
   double best_f = -1, best_e = -1;
   for (const TorqueAngleRow& r : torqueAngle(m, 30, 150, 1)) {
-    if (r.flexor_torque_N_m > best_f) best_f = r.flexor_torque_N_m, p.flexor_deg = r.angle_deg;
-    if (r.extensor_torque_N_m > best_e) best_e = r.extensor_torque_N_m, p.extensor_deg = r.angle_deg;
+    if (r.flexor_torque_N_m > best_f)
+      best_f = r.flexor_torque_N_m, p.flexor_deg = r.angle_deg;
+    if (r.extensor_torque_N_m > best_e)
+      best_e = r.extensor_torque_N_m, p.extensor_deg = r.angle_deg;
   }
   return p;
 }
@@ -48,7 +51,8 @@ double calibrationOffset(const ArmModel& model, int i, double theta_c_rad) {
   const MuscleModel muscle(model.muscles[i].params);
   const MuscleParameters& p = muscle.params();
   const double F = p.F_max + parallelElasticForce(muscle, p.l_CEopt);
-  return p.l_CEopt + serialElasticLengthAtForce(muscle, F) - bareLength(model, i, theta_c_rad);
+  return p.l_CEopt + serialElasticLengthAtForce(muscle, F) -
+         bareLength(model, i, theta_c_rad);
 }
 
 CalibrationResult calibratePathOffsets(const ArmModel& model, double target_peak_deg) {
@@ -60,8 +64,10 @@ CalibrationResult calibratePathOffsets(const ArmModel& model, double target_peak
     const double tie = 1e-3 * std::fabs(theta - target_peak_deg);
     const double sf = std::fabs(p.flexor_deg - target_peak_deg) + tie;
     const double se = std::fabs(p.extensor_deg - target_peak_deg) + tie;
-    if (sf < score_f) score_f = sf, r.theta_c_flexor_deg = theta, r.peak_flexor_deg = p.flexor_deg;
-    if (se < score_e) score_e = se, r.theta_c_extensor_deg = theta, r.peak_extensor_deg = p.extensor_deg;
+    if (sf < score_f)
+      score_f = sf, r.theta_c_flexor_deg = theta, r.peak_flexor_deg = p.flexor_deg;
+    if (se < score_e)
+      score_e = se, r.theta_c_extensor_deg = theta, r.peak_extensor_deg = p.extensor_deg;
   }
   for (std::size_t i = 0; i < model.muscles.size(); ++i) {
     const bool flexor = model.muscles[i].function == MuscleFunction::kFlexor;

@@ -24,6 +24,7 @@ struct CalibrationResult {
 /// The offset that puts muscle i's fully active fibre at l_CEopt at theta_c.
 double calibrationOffset(const ArmModel& model, int i, double theta_c_rad);
 
-CalibrationResult calibratePathOffsets(const ArmModel& model, double target_peak_deg = 90.0);
+CalibrationResult calibratePathOffsets(const ArmModel& model,
+                                       double target_peak_deg = 90.0);
 
 }  // namespace ehtm

@@ -40,7 +40,8 @@ WrappedSegment wrapSegment(const WrapCylinder& c, const Eigen::Vector3d& P,
   // Counter-clockwise (about the axis) and clockwise ways round.
   const double th1_ccw = phi_p + alpha_p, th2_ccw = phi_s - alpha_s;
   const double th1_cw = phi_p - alpha_p, th2_cw = phi_s + alpha_s;
-  const double arc_ccw = wrapTo2Pi(th2_ccw - th1_ccw), arc_cw = wrapTo2Pi(th1_cw - th2_cw);
+  const double arc_ccw = wrapTo2Pi(th2_ccw - th1_ccw),
+               arc_cw = wrapTo2Pi(th1_cw - th2_cw);
   const bool ccw = c.sense == WrapSense::kPositive ||
                    (c.sense == WrapSense::kShorter && arc_ccw <= arc_cw);
   const double th1 = ccw ? th1_ccw : th1_cw, th2 = ccw ? th2_ccw : th2_cw;

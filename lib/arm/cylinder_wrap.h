@@ -32,7 +32,8 @@ struct WrappedSegment {
   bool wrapped;
   Eigen::Vector3d u_start;  ///< unit path direction leaving P
   Eigen::Vector3d u_end;    ///< unit path direction arriving at S
-  Eigen::Vector3d contact_point;  ///< on the axis, between the tangent points (wrapped only)
+  Eigen::Vector3d
+      contact_point;  ///< on the axis, between the tangent points (wrapped only)
 };
 
 /// P, S and the cylinder in one frame. P and S must lie outside the cylinder.

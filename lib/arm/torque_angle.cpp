@@ -9,8 +9,8 @@
 
 namespace ehtm {
 
-std::vector<TorqueAngleRow> torqueAngle(const ArmModel& model, double from_deg, double to_deg,
-                                        double step_deg) {
+std::vector<TorqueAngleRow> torqueAngle(const ArmModel& model, double from_deg,
+                                        double to_deg, double step_deg) {
   ArmSetup setup = ArmSystem::openLoop(
       std::vector<PiecewiseLinear>(model.muscles.size(), PiecewiseLinear::constant(0.0)));
   setup.gravity = false;

@@ -18,7 +18,7 @@ struct TorqueAngleRow {
   double flexor_torque_N_m, extensor_torque_N_m;
 };
 
-std::vector<TorqueAngleRow> torqueAngle(const ArmModel& model, double from_deg, double to_deg,
-                                        double step_deg);
+std::vector<TorqueAngleRow> torqueAngle(const ArmModel& model, double from_deg,
+                                        double to_deg, double step_deg);
 
 }  // namespace ehtm

@@ -17,7 +17,9 @@ ViaPointPath::ViaPointPath(const SimTK::MobilizedBody& upper_arm,
                                                         : WrapSense::kShorter;
     wrap_ = WrapCylinder{e(wrap->center_m), e(wrap->axis), wrap->radius_m, sense};
   }
-  const auto body = [&](ArmBody b) { return b == ArmBody::kUpperArm ? &upper_arm : &forearm; };
+  const auto body = [&](ArmBody b) {
+    return b == ArmBody::kUpperArm ? &upper_arm : &forearm;
+  };
   const auto vec = [](const Vec3d& p) { return SimTK::Vec3(p[0], p[1], p[2]); };
   for (std::size_t i = 0; i + 1 < points.size(); ++i) {
     const PathPoint& a = points[i];
@@ -51,7 +53,8 @@ PathGeometry ViaPointPath::geometry(const SimTK::State& s) const {
       u_start = SimTK::Vec3(w.u_start[0], w.u_start[1], w.u_start[2]);
       u_end = SimTK::Vec3(w.u_end[0], w.u_end[1], w.u_end[2]);
     }
-    // The tension pulls the proximal end along u_start and the distal end back along u_end.
+    // The tension pulls the proximal end along u_start and the distal end back along
+    // u_end.
     if (!c.from->isGround()) g.addForce(c.from->getMobilizedBodyIndex(), r_A, u_start);
     if (!c.to->isGround()) g.addForce(c.to->getMobilizedBodyIndex(), r_B, -u_end);
   }
@@ -63,7 +66,8 @@ double ViaPointPath::speed(const SimTK::State& s, const PathGeometry& g) const {
   // a minus sign: each unit force points along the path away from its end.
   double v = 0.0;
   for (int i = 0; i < g.n_forces; ++i) {
-    const SimTK::MobilizedBody& body = g.body[i] == forearm_index_ ? *forearm_ : *upper_arm_;
+    const SimTK::MobilizedBody& body =
+        g.body[i] == forearm_index_ ? *forearm_ : *upper_arm_;
     const SimTK::SpatialVec& V_GB = body.getBodyVelocity(s);
     const SimTK::Vec3 v_station = V_GB[1] + V_GB[0] % g.r_G[i];
     v -= SimTK::dot(g.unit_force[i], v_station);

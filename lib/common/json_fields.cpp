@@ -27,17 +27,18 @@ const nlohmann::json& requireField(const nlohmann::json& object, const char* key
   return object.at(key);
 }
 
-double numberField(const nlohmann::json& object, const char* key, const std::string& context) {
+double numberField(const nlohmann::json& object, const char* key,
+                   const std::string& context) {
   const nlohmann::json& v = requireField(object, key, context);
   if (!v.is_number() || !std::isfinite(v.get<double>())) {
-    throw InputError(context + ": field '" + std::string(key) + "' must be a number, got " +
-                     v.dump());
+    throw InputError(context + ": field '" + std::string(key) +
+                     "' must be a number, got " + v.dump());
   }
   return v.get<double>();
 }
 
-double numberField(const nlohmann::json& object, const char* key, const std::string& context,
-                   double fallback) {
+double numberField(const nlohmann::json& object, const char* key,
+                   const std::string& context, double fallback) {
   return object.contains(key) ? numberField(object, key, context) : fallback;
 }
 
@@ -45,8 +46,8 @@ std::string stringField(const nlohmann::json& object, const char* key,
                         const std::string& context) {
   const nlohmann::json& v = requireField(object, key, context);
   if (!v.is_string()) {
-    throw InputError(context + ": field '" + std::string(key) + "' must be a string, got " +
-                     v.dump());
+    throw InputError(context + ": field '" + std::string(key) +
+                     "' must be a string, got " + v.dump());
   }
   return v.get<std::string>();
 }
@@ -61,7 +62,8 @@ std::array<double, 3> vec3Field(const nlohmann::json& object, const char* key,
   std::array<double, 3> out{};
   for (int i = 0; i < 3; ++i) {
     if (!v[i].is_number()) {
-      throw InputError(context + ": field '" + std::string(key) + "' must be an array of 3 numbers, got " + v.dump());
+      throw InputError(context + ": field '" + std::string(key) +
+                       "' must be an array of 3 numbers, got " + v.dump());
     }
     out[i] = v[i].get<double>();
   }
@@ -72,7 +74,8 @@ std::array<double, 3> unitVec3Field(const nlohmann::json& object, const char* ke
                                     const std::string& context) {
   std::array<double, 3> v = vec3Field(object, key, context);
   const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  if (!(norm > 1e-9)) throw InputError(context + ": field '" + std::string(key) + "' must not be zero");
+  if (!(norm > 1e-9))
+    throw InputError(context + ": field '" + std::string(key) + "' must not be zero");
   for (double& c : v) c /= norm;
   return v;
 }

@@ -14,9 +14,10 @@ void checkFields(const nlohmann::json& object, std::initializer_list<const char*
                  const std::string& context);
 const nlohmann::json& requireField(const nlohmann::json& object, const char* key,
                                    const std::string& context);
-double numberField(const nlohmann::json& object, const char* key, const std::string& context);
-double numberField(const nlohmann::json& object, const char* key, const std::string& context,
-                   double fallback);
+double numberField(const nlohmann::json& object, const char* key,
+                   const std::string& context);
+double numberField(const nlohmann::json& object, const char* key,
+                   const std::string& context, double fallback);
 std::string stringField(const nlohmann::json& object, const char* key,
                         const std::string& context);
 std::array<double, 3> vec3Field(const nlohmann::json& object, const char* key,

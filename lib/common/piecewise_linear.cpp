@@ -18,11 +18,12 @@ PiecewiseLinear::PiecewiseLinear(std::vector<Point> points, const std::string& c
     }
     if (i > 0 && p.t < points_[i - 1].t) {
       throw InputError(context + ": times must not decrease (point " + std::to_string(i) +
-                       " at t = " + formatNumber(p.t) + " s follows t = " +
-                       formatNumber(points_[i - 1].t) + " s)");
+                       " at t = " + formatNumber(p.t) +
+                       " s follows t = " + formatNumber(points_[i - 1].t) + " s)");
     }
     if (i > 1 && p.t == points_[i - 2].t) {
-      throw InputError(context + ": more than two points at t = " + formatNumber(p.t) + " s");
+      throw InputError(context + ": more than two points at t = " + formatNumber(p.t) +
+                       " s");
     }
   }
 }
@@ -31,7 +32,8 @@ PiecewiseLinear PiecewiseLinear::constant(double value) {
   return PiecewiseLinear({{0.0, value}}, "constant curve");
 }
 
-PiecewiseLinear PiecewiseLinear::parse(const std::string& text, const std::string& context) {
+PiecewiseLinear PiecewiseLinear::parse(const std::string& text,
+                                       const std::string& context) {
   std::vector<Point> points;
   std::stringstream all(text);
   std::string pair;
@@ -52,8 +54,9 @@ PiecewiseLinear PiecewiseLinear::parse(const std::string& text, const std::strin
       }
     }
     if (!ok) {
-      throw InputError(context + ": '" + pair + "' is not a time:value pair (expected e.g. "
-                                               "\"0:0,0.1:1\")");
+      throw InputError(context + ": '" + pair +
+                       "' is not a time:value pair (expected e.g. "
+                       "\"0:0,0.1:1\")");
     }
     points.push_back(p);
   }
@@ -94,14 +97,16 @@ std::vector<double> PiecewiseLinear::breakpoints() const {
 }
 
 double PiecewiseLinear::minValue() const {
-  return std::min_element(points_.begin(), points_.end(),
-                          [](const Point& a, const Point& b) { return a.value < b.value; })
+  return std::min_element(
+             points_.begin(), points_.end(),
+             [](const Point& a, const Point& b) { return a.value < b.value; })
       ->value;
 }
 
 double PiecewiseLinear::maxValue() const {
-  return std::max_element(points_.begin(), points_.end(),
-                          [](const Point& a, const Point& b) { return a.value < b.value; })
+  return std::max_element(
+             points_.begin(), points_.end(),
+             [](const Point& a, const Point& b) { return a.value < b.value; })
       ->value;
 }
 

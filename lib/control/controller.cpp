@@ -9,16 +9,23 @@ namespace ehtm {
 
 const char* controllerTypeName(ControllerType type) {
   switch (type) {
-    case ControllerType::kAlpha: return "alpha";
-    case ControllerType::kLambda: return "lambda";
-    case ControllerType::kHybridKistemaker: return "hybrid_kistemaker";
-    case ControllerType::kHybridStandard: return "hybrid_standard";
-    case ControllerType::kReflex: return "reflex";
+    case ControllerType::kAlpha:
+      return "alpha";
+    case ControllerType::kLambda:
+      return "lambda";
+    case ControllerType::kHybridKistemaker:
+      return "hybrid_kistemaker";
+    case ControllerType::kHybridStandard:
+      return "hybrid_standard";
+    case ControllerType::kReflex:
+      return "reflex";
   }
   return "unknown";
 }
 
-double clamp01(double x) { return std::clamp(x, 0.0, 1.0); }
+double clamp01(double x) {
+  return std::clamp(x, 0.0, 1.0);
+}
 
 namespace {
 
@@ -31,10 +38,12 @@ bool usesLambda(ControllerType t) {
          t == ControllerType::kHybridStandard;
 }
 
-void checkUnitRange(const PiecewiseLinear& curve, const std::string& context, const char* field) {
+void checkUnitRange(const PiecewiseLinear& curve, const std::string& context,
+                    const char* field) {
   if (curve.minValue() < 0.0 || curve.maxValue() > 1.0) {
     throw InputError(context + ": field '" + field + "' has values in [" +
-                     formatNumber(curve.minValue()) + ", " + formatNumber(curve.maxValue()) +
+                     formatNumber(curve.minValue()) + ", " +
+                     formatNumber(curve.maxValue()) +
                      "], outside the allowed range [0, 1]");
   }
 }
@@ -50,9 +59,12 @@ void validate(const ControllerParameters& c, const std::string& context) {
   if (!(c.delay_s >= 0.0 && std::isfinite(c.delay_s))) {
     throw outOfRange(ctx, "delay_s", c.delay_s, "[0, inf) s");
   }
-  if (!(c.omega >= 0.0 && std::isfinite(c.omega))) throw outOfRange(ctx, "omega", c.omega, "[0, inf)");
-  if (!(c.tau_s >= 0.0 && std::isfinite(c.tau_s))) throw outOfRange(ctx, "tau_s", c.tau_s, "[0, inf) s");
-  if (!std::isfinite(c.t_contr_s)) throw outOfRange(ctx, "t_contr_s", c.t_contr_s, "(-inf, inf) s");
+  if (!(c.omega >= 0.0 && std::isfinite(c.omega)))
+    throw outOfRange(ctx, "omega", c.omega, "[0, inf)");
+  if (!(c.tau_s >= 0.0 && std::isfinite(c.tau_s)))
+    throw outOfRange(ctx, "tau_s", c.tau_s, "[0, inf) s");
+  if (!std::isfinite(c.t_contr_s))
+    throw outOfRange(ctx, "t_contr_s", c.t_contr_s, "(-inf, inf) s");
   if (usesLambda(c.type) && !(c.lambda_m.minValue() > 0.0)) {
     throw outOfRange(ctx, "lambda_m", c.lambda_m.minValue(), "(0, inf) m");
   }
@@ -102,7 +114,8 @@ bool reflexFires(const ControllerParameters& c, double eps, bool was_on) {
 
 }  // namespace
 
-void recordSample(const ControllerParameters& c, const FibreSample& now, MuscleHistory* h) {
+void recordSample(const ControllerParameters& c, const FibreSample& now,
+                  MuscleHistory* h) {
   h->line.add(now);
   if (c.type == ControllerType::kReflex) {
     if (!h->reference_set && now.t >= c.t_contr_s) {
@@ -117,9 +130,9 @@ void recordSample(const ControllerParameters& c, const FibreSample& now, MuscleH
   h->line.dropBefore(now.t - (1.0 + kMaxStepPerDelay) * historyDelay(c));
 }
 
-StimulationParts computeStimulation(const ControllerParameters& c, double t, double t_active,
-                                    const MuscleHistory& h, const FibreSample& now,
-                                    double l_CEopt) {
+StimulationParts computeStimulation(const ControllerParameters& c, double t,
+                                    double t_active, const MuscleHistory& h,
+                                    const FibreSample& now, double l_CEopt) {
   StimulationParts s;
   double internal = 0.0;
   if (usesOpenLoop(c.type)) s.open_loop = clamp01(c.stim_open.valueOnPiece(t_active, t));
@@ -128,12 +141,20 @@ StimulationParts computeStimulation(const ControllerParameters& c, double t, dou
     const double lambda = c.lambda_m.valueOnPiece(t_active, t);
     const double dlambda = c.lambda_m.slopeOnPiece(t_active, t);
     const bool gated = c.feedback_only_when_stretched && !(del.l_CE > lambda);
-    s.feedback = gated ? 0.0 : lambdaTerm(c.kp, c.kd_s, del.l_CE, del.v_CE, lambda, dlambda, l_CEopt);
+    s.feedback =
+        gated ? 0.0
+              : lambdaTerm(c.kp, c.kd_s, del.l_CE, del.v_CE, lambda, dlambda, l_CEopt);
   }
   switch (c.type) {
-    case ControllerType::kAlpha: internal = s.open_loop; break;
-    case ControllerType::kLambda: internal = clamp01(s.feedback); break;
-    case ControllerType::kHybridKistemaker: internal = clamp01(s.open_loop + s.feedback); break;
+    case ControllerType::kAlpha:
+      internal = s.open_loop;
+      break;
+    case ControllerType::kLambda:
+      internal = clamp01(s.feedback);
+      break;
+    case ControllerType::kHybridKistemaker:
+      internal = clamp01(s.open_loop + s.feedback);
+      break;
     case ControllerType::kHybridStandard:
       internal = clamp01(s.open_loop + clamp01(s.feedback));
       break;

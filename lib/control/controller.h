@@ -25,23 +25,32 @@
 
 namespace ehtm {
 
-enum class ControllerType { kAlpha, kLambda, kHybridKistemaker, kHybridStandard, kReflex };
+enum class ControllerType {
+  kAlpha,
+  kLambda,
+  kHybridKistemaker,
+  kHybridStandard,
+  kReflex
+};
 
 const char* controllerTypeName(ControllerType type);  ///< "alpha", "lambda", ...
 
 struct ControllerParameters {
   ControllerType type{ControllerType::kAlpha};
-  PiecewiseLinear stim_open = PiecewiseLinear::constant(0.0);  ///< STIM_open(t) [-], in [0, 1]
-  PiecewiseLinear lambda_m = PiecewiseLinear::constant(0.0);   ///< target fibre length [m]; its slope is dlambda/dt
-  double kp{3.0};          ///< position gain [-]
-  double kd_s{1.0};        ///< speed gain [s]
-  double delay_s{0.0};     ///< neural delay of the length feedback [s]
+  PiecewiseLinear stim_open =
+      PiecewiseLinear::constant(0.0);  ///< STIM_open(t) [-], in [0, 1]
+  PiecewiseLinear lambda_m = PiecewiseLinear::constant(
+      0.0);             ///< target fibre length [m]; its slope is dlambda/dt
+  double kp{3.0};       ///< position gain [-]
+  double kd_s{1.0};     ///< speed gain [s]
+  double delay_s{0.0};  ///< neural delay of the length feedback [s]
   bool feedback_only_when_stretched{false};
-  double omega{0.02};      ///< reflex strain threshold [-]
-  double t_contr_s{0.0};   ///< reflex controller start, where l_CEref is taken [s]
-  double tau_s{0.0};       ///< reflex delay [s]
+  double omega{0.02};     ///< reflex strain threshold [-]
+  double t_contr_s{0.0};  ///< reflex controller start, where l_CEref is taken [s]
+  double tau_s{0.0};      ///< reflex delay [s]
   bool reflex_hold_while_stretched{false};
-  PiecewiseLinear external = PiecewiseLinear::constant(0.0);   ///< parallel input [-], in [0, 1]
+  PiecewiseLinear external =
+      PiecewiseLinear::constant(0.0);  ///< parallel input [-], in [0, 1]
 };
 
 /// InputError naming `context` and the field (gains not finite, delays < 0,
@@ -64,13 +73,14 @@ std::vector<double> controllerBreakpoints(const ControllerParameters& c);
 struct MuscleHistory {
   DelayLine line;
   bool reference_set{false};
-  double l_CEref{0.0};   ///< reflex reference length [m]
-  bool reflex_on{false}; ///< reflex output at the last accepted step (hold option)
+  double l_CEref{0.0};    ///< reflex reference length [m]
+  bool reflex_on{false};  ///< reflex output at the last accepted step (hold option)
 };
 
 /// Adds the accepted-step sample at `now` and updates the reflex reference and
 /// latch; drops samples older than any future query can need.
-void recordSample(const ControllerParameters& c, const FibreSample& now, MuscleHistory* history);
+void recordSample(const ControllerParameters& c, const FibreSample& now,
+                  MuscleHistory* history);
 
 /// Each source's contribution, and the STIM fed to the activation dynamics.
 struct StimulationParts {
@@ -78,7 +88,7 @@ struct StimulationParts {
   double feedback{0};   ///< the lambda term L as it enters (after gating)
   double reflex{0};     ///< 0 or 1
   double external{0};
-  double total{0};      ///< in [0, 1]
+  double total{0};  ///< in [0, 1]
 };
 
 /// The lambda term L of Eq. 4 (before gating and clipping).
@@ -88,8 +98,8 @@ double clamp01(double x);
 
 /// STIM at time t (schedules on the piece in force at t_active), from the
 /// history (for delayed values) and the muscle's current sample.
-StimulationParts computeStimulation(const ControllerParameters& c, double t, double t_active,
-                                    const MuscleHistory& history, const FibreSample& now,
-                                    double l_CEopt);
+StimulationParts computeStimulation(const ControllerParameters& c, double t,
+                                    double t_active, const MuscleHistory& history,
+                                    const FibreSample& now, double l_CEopt);
 
 }  // namespace ehtm

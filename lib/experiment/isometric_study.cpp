@@ -12,9 +12,10 @@ IsometricRun runIsometric(const ArmModel& model_in, const std::string& muscle_ty
   std::vector<PiecewiseLinear> stim;
   for (ArmMuscle& m : model.muscles) {
     m.type = muscle_type;
-    stim.push_back(m.function == MuscleFunction::kExtensor
-                       ? PiecewiseLinear({{0, 0}, {st.ramp_start_s, 0}, {st.ramp_end_s, 1}}, "ramp")
-                       : PiecewiseLinear::constant(0.0));
+    stim.push_back(
+        m.function == MuscleFunction::kExtensor
+            ? PiecewiseLinear({{0, 0}, {st.ramp_start_s, 0}, {st.ramp_end_s, 1}}, "ramp")
+            : PiecewiseLinear::constant(0.0));
   }
   ArmSetup setup = ArmSystem::openLoop(stim);
   setup.gravity = false;
@@ -22,8 +23,8 @@ IsometricRun runIsometric(const ArmModel& model_in, const std::string& muscle_ty
   setup.joint_lock.angle_rad = st.angle_deg * M_PI / 180;
   const ArmSystem arm(model, setup);
   IsometricRun run;
-  run.stats = arm.run(arm.initialState(st.angle_deg * M_PI / 180), st.integrator, st.end_s,
-                      st.dt_out_s, [&](const SimTK::State& s) {
+  run.stats = arm.run(arm.initialState(st.angle_deg * M_PI / 180), st.integrator,
+                      st.end_s, st.dt_out_s, [&](const SimTK::State& s) {
                         run.reaction_torque_N_m.t.push_back(s.getTime());
                         run.reaction_torque_N_m.value.push_back(arm.lockTorque(s));
                       });

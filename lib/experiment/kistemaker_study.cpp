@@ -16,12 +16,15 @@ namespace ehtm {
 namespace {
 constexpr double kDeg = M_PI / 180.0;
 
-std::vector<double> numberArray(const nlohmann::json& j, const char* key, const std::string& ctx) {
+std::vector<double> numberArray(const nlohmann::json& j, const char* key,
+                                const std::string& ctx) {
   const nlohmann::json& a = requireField(j, key, ctx);
-  if (!a.is_array() || a.empty()) throw InputError(ctx + ": field '" + key + "' must be a non-empty array of numbers");
+  if (!a.is_array() || a.empty())
+    throw InputError(ctx + ": field '" + key + "' must be a non-empty array of numbers");
   std::vector<double> out;
   for (const auto& v : a) {
-    if (!v.is_number()) throw InputError(ctx + ": field '" + key + "' must hold numbers, got " + v.dump());
+    if (!v.is_number())
+      throw InputError(ctx + ": field '" + key + "' must hold numbers, got " + v.dump());
     out.push_back(v.get<double>());
   }
   return out;
@@ -36,7 +39,8 @@ const EquilibriumPoint& equilibriumAt(const EpsFile& eps, double angle_deg) {
 }
 
 // Piecewise constant: value[0] before the first switch, value[k] from switch k-1.
-PiecewiseLinear switching(const std::vector<double>& values, const std::vector<double>& switches) {
+PiecewiseLinear switching(const std::vector<double>& values,
+                          const std::vector<double>& switches) {
   std::vector<PiecewiseLinear::Point> points{{switches.front(), values[0]}};
   for (std::size_t k = 0; k < switches.size(); ++k) {
     if (k > 0) points.push_back({switches[k], values[k]});
@@ -55,16 +59,20 @@ std::vector<double> KistemakerProtocol::equilibriumAngles() const {
 
 KistemakerProtocol readKistemakerProtocol(const std::string& path) {
   const nlohmann::json j = readJsonFile(path);
-  checkFields(j, {"description", "start_angle_deg", "target_angles_deg", "switch_times_s", "end_time_s",
-                  "dt_out_s", "kp", "kd_s", "delay_s", "movement_duration_s", "movement_duration_source",
-                  "settling_band_deg", "score_dt_s", "optimisation", "transfer_iterations", "integrator"},
+  checkFields(j,
+              {"description", "start_angle_deg", "target_angles_deg", "switch_times_s",
+               "end_time_s", "dt_out_s", "kp", "kd_s", "delay_s", "movement_duration_s",
+               "movement_duration_source", "settling_band_deg", "score_dt_s",
+               "optimisation", "transfer_iterations", "integrator"},
               path);
   KistemakerProtocol p;
   p.start_angle_deg = numberField(j, "start_angle_deg", path);
   p.target_angles_deg = numberArray(j, "target_angles_deg", path);
   p.switch_times_s = numberArray(j, "switch_times_s", path);
   if (p.switch_times_s.size() != p.target_angles_deg.size()) {
-    throw InputError(path + ": fields 'switch_times_s' and 'target_angles_deg' must have the same length");
+    throw InputError(
+        path +
+        ": fields 'switch_times_s' and 'target_angles_deg' must have the same length");
   }
   p.end_time_s = numberField(j, "end_time_s", path);
   for (std::size_t k = 0; k < p.switch_times_s.size(); ++k) {
@@ -79,18 +87,21 @@ KistemakerProtocol readKistemakerProtocol(const std::string& path) {
   p.kd_s = numberField(j, "kd_s", path, p.kd_s);
   p.delay_s = numberField(j, "delay_s", path, p.delay_s);
   if (!(p.delay_s >= 0)) throw outOfRange(path, "delay_s", p.delay_s, "[0, inf) s");
-  p.movement_duration_s = numberField(j, "movement_duration_s", path, p.movement_duration_s);
+  p.movement_duration_s =
+      numberField(j, "movement_duration_s", path, p.movement_duration_s);
   if (!(p.movement_duration_s > 0)) {
     throw outOfRange(path, "movement_duration_s", p.movement_duration_s, "(0, inf) s");
   }
   p.settling_band_deg = numberField(j, "settling_band_deg", path, p.settling_band_deg);
   p.score_dt_s = numberField(j, "score_dt_s", path, p.score_dt_s);
-  p.transfer_iterations = static_cast<int>(numberField(j, "transfer_iterations", path, 3));
+  p.transfer_iterations =
+      static_cast<int>(numberField(j, "transfer_iterations", path, 3));
   if (j.contains("optimisation")) {
     const std::string ctx = path + ": optimisation";
     const nlohmann::json& o = j["optimisation"];
     checkFields(o, {"criterion", "seed", "starts", "t1_s"}, ctx);
-    if (o.contains("criterion")) p.criterion = criterionFromName(stringField(o, "criterion", ctx), ctx);
+    if (o.contains("criterion"))
+      p.criterion = criterionFromName(stringField(o, "criterion", ctx), ctx);
     p.seed = static_cast<unsigned>(numberField(o, "seed", ctx, p.seed));
     p.starts = static_cast<int>(numberField(o, "starts", ctx, p.starts));
     p.t1_s = numberField(o, "t1_s", ctx, p.t1_s);
@@ -99,7 +110,8 @@ KistemakerProtocol readKistemakerProtocol(const std::string& path) {
     const nlohmann::json& in = j["integrator"];
     const std::string ctx = path + ": integrator";
     checkFields(in, {"name", "accuracy", "max_step_s"}, ctx);
-    if (in.contains("name")) p.integrator.kind = integratorFromName(stringField(in, "name", ctx), ctx);
+    if (in.contains("name"))
+      p.integrator.kind = integratorFromName(stringField(in, "name", ctx), ctx);
     p.integrator.accuracy = numberField(in, "accuracy", ctx, p.integrator.accuracy);
     p.integrator.max_step_s = numberField(in, "max_step_s", ctx, p.integrator.max_step_s);
     validate(p.integrator, ctx);
@@ -111,7 +123,8 @@ MinimumJerkTrajectory referenceTrajectory(const KistemakerProtocol& p) {
   std::vector<MinimumJerkStep> steps;
   double from = p.start_angle_deg;
   for (std::size_t k = 0; k < p.target_angles_deg.size(); ++k) {
-    steps.push_back({p.switch_times_s[k], p.movement_duration_s, from, p.target_angles_deg[k]});
+    steps.push_back(
+        {p.switch_times_s[k], p.movement_duration_s, from, p.target_angles_deg[k]});
     from = p.target_angles_deg[k];
   }
   return MinimumJerkTrajectory(p.start_angle_deg, steps);
@@ -146,7 +159,8 @@ Signal readReferenceCsv(const std::string& path) {
       s.t.push_back(std::stod(a));
       s.value.push_back(std::stod(b));
     } catch (const std::exception&) {
-      throw InputError(path + ": row " + std::to_string(row) + " is not 't,angle_deg' numbers: " + line);
+      throw InputError(path + ": row " + std::to_string(row) +
+                       " is not 't,angle_deg' numbers: " + line);
     }
     if (s.t.size() > 1 && !(s.t.back() > s.t[s.t.size() - 2])) {
       throw InputError(path + ": row " + std::to_string(row) + ": times must increase");
@@ -161,7 +175,8 @@ void writeReferenceCsv(const Signal& reference, const std::string& path) {
   if (!out) throw InputError(path + ": cannot open the file for writing");
   out << "t,angle_deg\n";
   out.precision(10);
-  for (std::size_t i = 0; i < reference.t.size(); ++i) out << reference.t[i] << "," << reference.value[i] << "\n";
+  for (std::size_t i = 0; i < reference.t.size(); ++i)
+    out << reference.t[i] << "," << reference.value[i] << "\n";
 }
 
 ArmSetup kistemakerSetup(const ArmModel& model, const EpsFile& eps, ControllerType type,
@@ -193,19 +208,21 @@ ArmSetup kistemakerSetup(const ArmModel& model, const EpsFile& eps, ControllerTy
   return setup;
 }
 
-KistemakerRun runKistemaker(const ArmModel& model, const EpsFile& eps, ControllerType type,
-                            const KistemakerProtocol& p,
-                            const std::function<void(const ArmSystem&, const SimTK::State&)>& row) {
+KistemakerRun runKistemaker(
+    const ArmModel& model, const EpsFile& eps, ControllerType type,
+    const KistemakerProtocol& p,
+    const std::function<void(const ArmSystem&, const SimTK::State&)>& row) {
   const ArmSystem arm(model, kistemakerSetup(model, eps, type, p));
   // At rest in the first equilibrium: its steady activations, fibres in equilibrium.
   const EquilibriumPoint& first = equilibriumAt(eps, p.start_angle_deg);
   std::vector<double> activation;
   for (const ArmMuscle& m : model.muscles) {
-    activation.push_back(steadyActivationState(m.params.activation, first.stimulation.at(m.id)));
+    activation.push_back(
+        steadyActivationState(m.params.activation, first.stimulation.at(m.id)));
   }
   KistemakerRun run;
-  run.stats = arm.run(arm.initialState(p.start_angle_deg * kDeg, activation), p.integrator,
-                      p.end_time_s, p.dt_out_s, [&](const SimTK::State& s) {
+  run.stats = arm.run(arm.initialState(p.start_angle_deg * kDeg, activation),
+                      p.integrator, p.end_time_s, p.dt_out_s, [&](const SimTK::State& s) {
                         run.angle_deg.t.push_back(s.getTime());
                         run.angle_deg.value.push_back(arm.angle(s) / kDeg);
                         run.omega_deg_s.t.push_back(s.getTime());
@@ -218,10 +235,12 @@ KistemakerRun runKistemaker(const ArmModel& model, const EpsFile& eps, Controlle
 KistemakerScore scoreRun(const KistemakerRun& run, const Signal& reference,
                          const KistemakerProtocol& p) {
   KistemakerScore s;
-  s.mse_deg2 = meanSquaredError(run.angle_deg, reference, 0.0, p.end_time_s, p.score_dt_s);
+  s.mse_deg2 =
+      meanSquaredError(run.angle_deg, reference, 0.0, p.end_time_s, p.score_dt_s);
   for (std::size_t k = 0; k < p.switch_times_s.size(); ++k) {
     const double t0 = p.switch_times_s[k];
-    const double t1 = k + 1 < p.switch_times_s.size() ? p.switch_times_s[k + 1] : p.end_time_s;
+    const double t1 =
+        k + 1 < p.switch_times_s.size() ? p.switch_times_s[k + 1] : p.end_time_s;
     s.peak_velocity_deg_s.push_back(peakAbs(run.omega_deg_s, t0, t1));
     s.settling_time_s.push_back(
         settlingTime(run.angle_deg, p.target_angles_deg[k], p.settling_band_deg, t0, t1));

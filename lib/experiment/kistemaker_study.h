@@ -33,7 +33,7 @@ struct KistemakerProtocol {
   double delay_s{0.0};
   double movement_duration_s{0.25};  ///< of each reference step
   double settling_band_deg{2.0};
-  double score_dt_s{0.001};          ///< MSE grid
+  double score_dt_s{0.001};  ///< MSE grid
   Criterion criterion{Criterion::kStiffness};
   unsigned seed{1};
   int starts{6};
@@ -65,9 +65,10 @@ struct KistemakerRun {
 };
 
 /// Runs one arm under one controller; `row` gets every output state.
-KistemakerRun runKistemaker(const ArmModel& model, const EpsFile& eps, ControllerType type,
-                            const KistemakerProtocol& p,
-                            const std::function<void(const ArmSystem&, const SimTK::State&)>& row);
+KistemakerRun runKistemaker(
+    const ArmModel& model, const EpsFile& eps, ControllerType type,
+    const KistemakerProtocol& p,
+    const std::function<void(const ArmSystem&, const SimTK::State&)>& row);
 
 struct KistemakerScore {
   double mse_deg2;

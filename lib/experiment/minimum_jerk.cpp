@@ -16,7 +16,8 @@ double minimumJerkVelocity(const MinimumJerkStep& step, double t) {
   return (step.to - step.from) / step.duration_s * 30 * s * s * (1 - s) * (1 - s);
 }
 
-MinimumJerkTrajectory::MinimumJerkTrajectory(double initial, std::vector<MinimumJerkStep> steps)
+MinimumJerkTrajectory::MinimumJerkTrajectory(double initial,
+                                             std::vector<MinimumJerkStep> steps)
     : initial_(initial), steps_(std::move(steps)) {
   for (std::size_t i = 1; i < steps_.size(); ++i) {
     if (steps_[i].start_s < steps_[i - 1].start_s + steps_[i - 1].duration_s) {

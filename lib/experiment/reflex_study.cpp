@@ -26,8 +26,8 @@ ReflexRun runReflex(const ArmModel& model, double omega, const ReflexSettings& s
   ReflexRun run;
   run.omega = omega;
   bool falling = false;
-  run.stats = arm.run(arm.initialState(st.support_angle_deg * M_PI / 180), st.integrator, st.end_s,
-                      st.dt_out_s, [&](const SimTK::State& s) {
+  run.stats = arm.run(arm.initialState(st.support_angle_deg * M_PI / 180), st.integrator,
+                      st.end_s, st.dt_out_s, [&](const SimTK::State& s) {
                         const double angle = arm.angle(s) * 180 / M_PI;
                         run.angle_deg.t.push_back(s.getTime());
                         run.angle_deg.value.push_back(angle);
@@ -36,7 +36,8 @@ ReflexRun runReflex(const ArmModel& model, double omega, const ReflexSettings& s
                           const MuscleOutputs& o = arm.muscle(i).outputs(s);
                           stim.push_back(o.stim.total);
                           q.push_back(o.q);
-                          if (o.stim.reflex > 0 && run.first_fire_s < 0) run.first_fire_s = s.getTime();
+                          if (o.stim.reflex > 0 && run.first_fire_s < 0)
+                            run.first_fire_s = s.getTime();
                         }
                         run.stim.push_back(stim);
                         run.q.push_back(q);

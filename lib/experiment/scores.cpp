@@ -16,7 +16,8 @@ double sampleAt(const Signal& s, double t) {
   return s.value[i - 1] + w * (s.value[i] - s.value[i - 1]);
 }
 
-double meanSquaredError(const Signal& a, const Signal& b, double t0, double t1, double dt) {
+double meanSquaredError(const Signal& a, const Signal& b, double t0, double t1,
+                        double dt) {
   const long n = std::lround((t1 - t0) / dt);
   double sum = 0.0;
   for (long k = 0; k <= n; ++k) {
@@ -54,7 +55,8 @@ CalmMeasures calmMeasures(const Signal& s, double t0, double t_ripple, double ta
   const double dt = (s.t.back() - s.t.front()) / (s.t.size() - 1);
   const long half = std::max(1L, std::lround(0.010 / dt));  // 20 ms window
   int n_tail = 0;
-  double lo = INFINITY, hi = -INFINITY, largest = -INFINITY, rlo = INFINITY, rhi = -INFINITY;
+  double lo = INFINITY, hi = -INFINITY, largest = -INFINITY, rlo = INFINITY,
+         rhi = -INFINITY;
   std::vector<double> window_t, residual;
   for (std::size_t i = 0; i < s.t.size(); ++i) {
     if (s.t[i] >= t_end - tail_s) {

@@ -17,7 +17,8 @@ struct Signal {
 double sampleAt(const Signal& s, double t);
 
 /// Mean of (a - b)^2 over the grid t0, t0 + dt, ..., t1 (both interpolated).
-double meanSquaredError(const Signal& a, const Signal& b, double t0, double t1, double dt);
+double meanSquaredError(const Signal& a, const Signal& b, double t0, double t1,
+                        double dt);
 
 /// The largest |value| in [t0, t1].
 double peakAbs(const Signal& s, double t0, double t1);
@@ -34,7 +35,8 @@ double settlingTime(const Signal& s, double target, double band, double t0, doub
 /// the frequency with the largest discrete-Fourier amplitude of that residual
 /// (1 Hz steps up to the Nyquist frequency; 0 if it is flat).
 struct CalmMeasures {
-  double plateau, overshoot, ripple_peak_to_peak, ringing_peak_to_peak, dominant_frequency_Hz;
+  double plateau, overshoot, ripple_peak_to_peak, ringing_peak_to_peak,
+      dominant_frequency_Hz;
 };
 CalmMeasures calmMeasures(const Signal& s, double t0, double t_ripple, double tail_s);
 

@@ -12,53 +12,65 @@ int activationStateCount(ActivationModel model) {
 
 double restingActivationState(const ActivationParameters& a) {
   switch (a.model) {
-    case ActivationModel::kZajac: return a.q0;
+    case ActivationModel::kZajac:
+      return a.q0;
     case ActivationModel::kHatze:
-    case ActivationModel::kHatzeSimplified: return 0.0;
-    case ActivationModel::kConstant: return a.q;
+    case ActivationModel::kHatzeSimplified:
+      return 0.0;
+    case ActivationModel::kConstant:
+      return a.q;
   }
   return 0.0;
 }
 
 double steadyActivationState(const ActivationParameters& a, double stim) {
   switch (a.model) {
-    case ActivationModel::kZajac: return a.q0 + stim / (stim * (1.0 - a.beta_q) + a.beta_q);
+    case ActivationModel::kZajac:
+      return a.q0 + stim / (stim * (1.0 - a.beta_q) + a.beta_q);
     case ActivationModel::kHatze:
-    case ActivationModel::kHatzeSimplified: return stim;
-    case ActivationModel::kConstant: return a.q;
+    case ActivationModel::kHatzeSimplified:
+      return stim;
+    case ActivationModel::kConstant:
+      return a.q;
   }
   return 0.0;
 }
 
 double hatzeSensitivity(const ActivationParameters& a, double l_CE_rel) {
   const double l = std::min(l_CE_rel, kFibreLengthMaxRel);
-  if (a.model == ActivationModel::kHatze) return a.c * a.eta * (a.k - 1.0) / (a.k - l) * l;
+  if (a.model == ActivationModel::kHatze)
+    return a.c * a.eta * (a.k - 1.0) / (a.k - l) * l;
   return a.c * a.eta * l;
 }
 
 double activity(const ActivationParameters& a, double state, double l_CE_rel) {
   switch (a.model) {
-    case ActivationModel::kZajac: return std::clamp(state, a.q0, 1.0);
+    case ActivationModel::kZajac:
+      return std::clamp(state, a.q0, 1.0);
     case ActivationModel::kHatze:
     case ActivationModel::kHatzeSimplified: {
       const double x = hatzeSensitivity(a, l_CE_rel) * std::max(state, 0.0);
       const double x3 = x * x * x;
       return (a.q0 + x3) / (1.0 + x3);
     }
-    case ActivationModel::kConstant: return a.q;
+    case ActivationModel::kConstant:
+      return a.q;
   }
   return a.q0;
 }
 
-double activationStateDerivative(const ActivationParameters& a, double state, double stim) {
+double activationStateDerivative(const ActivationParameters& a, double state,
+                                 double stim) {
   switch (a.model) {
     case ActivationModel::kZajac: {
       const double dq = state - a.q0;
       return (stim - stim * (1.0 - a.beta_q) * dq - a.beta_q * dq) / a.tau_q;
     }
     case ActivationModel::kHatze:
-    case ActivationModel::kHatzeSimplified: return a.m * (stim - state);
-    case ActivationModel::kConstant: return 0.0;
+    case ActivationModel::kHatzeSimplified:
+      return a.m * (stim - state);
+    case ActivationModel::kConstant:
+      return 0.0;
   }
   return 0.0;
 }

@@ -36,6 +36,7 @@ double hatzeSensitivity(const ActivationParameters& a, double l_CE_rel);
 double activity(const ActivationParameters& a, double state, double l_CE_rel);
 
 /// d(state)/dt for a stimulation in [0, 1]; 0 for the constant model.
-double activationStateDerivative(const ActivationParameters& a, double state, double stim);
+double activationStateDerivative(const ActivationParameters& a, double state,
+                                 double stim);
 
 }  // namespace ehtm

@@ -23,8 +23,8 @@ inline HillConstants concentricHillConstants(const MuscleParameters& p, double l
 }
 
 inline HillConstants eccentricHillConstants(const MuscleParameters& p,
-                                            const HillConstants& concentric, double F_isom,
-                                            double q) {
+                                            const HillConstants& concentric,
+                                            double F_isom, double q) {
   const double qF = q * F_isom;
   return {-p.F_ecc * qF,
           concentric.B_rel * qF * (1.0 - p.F_ecc) / (p.S_ecc * (qF + concentric.A_rel))};
@@ -32,8 +32,8 @@ inline HillConstants eccentricHillConstants(const MuscleParameters& p,
 
 inline double contractileForce(const MuscleParameters& p, const HillConstants& hill,
                                double F_isom, double q, double v_CE) {
-  return p.F_max *
-         ((q * F_isom + hill.A_rel) / (1.0 - v_CE / (p.l_CEopt * hill.B_rel)) - hill.A_rel);
+  return p.F_max * ((q * F_isom + hill.A_rel) / (1.0 - v_CE / (p.l_CEopt * hill.B_rel)) -
+                    hill.A_rel);
 }
 
 }  // namespace ehtm

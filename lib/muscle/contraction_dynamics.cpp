@@ -53,7 +53,8 @@ bool solveRoot(const Quadratic& k, double sign, double* v) {
 
 }  // namespace
 
-ContractionResult contractionDynamics(const MuscleModel& muscle, const ContractionState& x) {
+ContractionResult contractionDynamics(const MuscleModel& muscle,
+                                      const ContractionState& x) {
   const MuscleParameters& p = muscle.params();
   ContractionResult r;
   r.F_isom = isometricForceLength(p, x.l_CE);
@@ -62,8 +63,8 @@ ContractionResult contractionDynamics(const MuscleModel& muscle, const Contracti
 
   HillConstants hill = concentricHillConstants(p, x.l_CE, r.F_isom, x.q);
   double v = 0.0;
-  bool real = solveRoot(balanceQuadratic(muscle, hill, x, r.F_isom, r.F_PEE, r.F_SEE),
-                        +1.0, &v);
+  bool real =
+      solveRoot(balanceQuadratic(muscle, hill, x, r.F_isom, r.F_PEE, r.F_SEE), +1.0, &v);
   if (v > 0.0) {
     r.branch = ContractionBranch::kEccentric;
     hill = eccentricHillConstants(p, hill, r.F_isom, x.q);
@@ -73,7 +74,8 @@ ContractionResult contractionDynamics(const MuscleModel& muscle, const Contracti
   r.discriminant_negative = !real;
 
   const double l_rel = x.l_CE / p.l_CEopt;
-  if ((l_rel <= kFibreLengthMinRel && v < 0.0) || (l_rel >= kFibreLengthMaxRel && v > 0.0)) {
+  if ((l_rel <= kFibreLengthMinRel && v < 0.0) ||
+      (l_rel >= kFibreLengthMaxRel && v > 0.0)) {
     v = 0.0;
     r.length_guard = true;
   }

@@ -32,18 +32,19 @@ struct ContractionState {
 };
 
 struct ContractionResult {
-  double v_CE{};   ///< fibre lengthening speed [m/s]
-  double F_isom{}; ///< force-length factor [-]
-  double F_CE{};   ///< [N]
-  double F_PEE{};  ///< [N]
-  double F_SEE{};  ///< [N]
-  double F_SDE{};  ///< [N]
-  double F_MTU{};  ///< force the MTU pulls with, F_SEE + F_SDE [N]
+  double v_CE{};    ///< fibre lengthening speed [m/s]
+  double F_isom{};  ///< force-length factor [-]
+  double F_CE{};    ///< [N]
+  double F_PEE{};   ///< [N]
+  double F_SEE{};   ///< [N]
+  double F_SDE{};   ///< [N]
+  double F_MTU{};   ///< force the MTU pulls with, F_SEE + F_SDE [N]
   ContractionBranch branch{ContractionBranch::kConcentric};
   bool discriminant_negative{false};
   bool length_guard{false};
 };
 
-ContractionResult contractionDynamics(const MuscleModel& muscle, const ContractionState& x);
+ContractionResult contractionDynamics(const MuscleModel& muscle,
+                                      const ContractionState& x);
 
 }  // namespace ehtm

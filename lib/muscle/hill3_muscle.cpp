@@ -16,7 +16,8 @@ Hill3Result hill3Forces(const MuscleModel& muscle, double l_CE, double v_CE, dou
   if (v_CE <= 0.0) {
     r.F_CE = std::max(0.0, contractileForce(p, con, r.F_isom, q, v_CE));
   } else {
-    r.F_CE = contractileForce(p, eccentricHillConstants(p, con, r.F_isom, q), r.F_isom, q, v_CE);
+    r.F_CE = contractileForce(p, eccentricHillConstants(p, con, r.F_isom, q), r.F_isom, q,
+                              v_CE);
   }
   r.F_PEE = parallelElasticForce(muscle, l_CE);
   r.F_damp = kHill3ParallelDamping * p.F_max * p.A_rel0 / (p.l_CEopt * p.B_rel0) * v_CE;

@@ -6,8 +6,10 @@
 // v_CE = v_MTU. With the EHTM's force-length curve F_isom (Eq. A4) and PEE
 // (Eqs. A5, A6), and the classic Hill force-velocity curve with constant
 // (activity-independent) constants A_rel0, B_rel0:
-//   concentric (v <= 0): F_CE = F_max ((q F_isom + A_rel0) / (1 - v/(l_CEopt B_rel0)) - A_rel0),
-//                        0 for shortening faster than v_max = l_CEopt B_rel0 q F_isom / A_rel0;
+//   concentric (v <= 0): F_CE = F_max ((q F_isom + A_rel0) / (1 - v/(l_CEopt B_rel0)) -
+//   A_rel0),
+//                        0 for shortening faster than v_max = l_CEopt B_rel0 q F_isom /
+//                        A_rel0;
 //   eccentric (v > 0):   the EHTM's eccentric hyperbola (asymptote F_ecc q F_isom F_max,
 //                        slope S_ecc times the concentric one at v = 0);
 //   F_MTU = F_CE + F_PEE + d_PE v,   d_PE = D_PE F_max A_rel0 / (l_CEopt B_rel0).

@@ -42,7 +42,8 @@ FibreEquilibrium solveFibreEquilibrium(const MuscleModel& muscle, double l_MTU,
         " N); the MTU is slack (l_SEE0 = " + formatNumber(p.l_SEE0) + " m)");
   }
   std::uintmax_t max_iter = 200;
-  const boost::math::tools::eps_tolerance<double> tol(std::numeric_limits<double>::digits - 2);
+  const boost::math::tools::eps_tolerance<double> tol(
+      std::numeric_limits<double>::digits - 2);
   const auto bracket =
       boost::math::tools::toms748_solve(residual, lo, hi, r_lo, r_hi, tol, max_iter);
   // Of the final bracket, report the end with the smaller residual.

@@ -27,8 +27,9 @@ ActivationParameters activationFromJson(const json& j, const std::string& contex
                      std::string(j.type_name()));
   }
   if (!j.contains("model")) {
-    throw InputError(context + ": field 'model' is required (one of zajac, hatze, "
-                               "hatze_simplified, constant)");
+    throw InputError(context +
+                     ": field 'model' is required (one of zajac, hatze, "
+                     "hatze_simplified, constant)");
   }
   if (!j.at("model").is_string()) {
     throw InputError(context + ": field 'model' must be a string");
@@ -39,12 +40,14 @@ ActivationParameters activationFromJson(const json& j, const std::string& contex
   for (const auto& [key, value] : j.items()) {
     if (key == "model") continue;
     if (!isSpecField(specs, key)) {
-      throw InputError(context + ": field '" + key + "' is not a parameter of activation model '" +
+      throw InputError(context + ": field '" + key +
+                       "' is not a parameter of activation model '" +
                        activationModelName(a.model) + "'");
     }
   }
   if (a.model == ActivationModel::kConstant && !j.contains("q")) {
-    throw InputError(context + ": field 'q' is required for the constant activation model");
+    throw InputError(context +
+                     ": field 'q' is required for the constant activation model");
   }
   for (const auto& spec : specs) {
     if (j.contains(spec.name)) a.*(spec.member) = numberField(j, spec.name, context);
@@ -54,9 +57,11 @@ ActivationParameters activationFromJson(const json& j, const std::string& contex
 
 }  // namespace
 
-ActivationModel activationModelFromName(const std::string& name, const std::string& context) {
-  for (ActivationModel m : {ActivationModel::kZajac, ActivationModel::kHatze,
-                            ActivationModel::kHatzeSimplified, ActivationModel::kConstant}) {
+ActivationModel activationModelFromName(const std::string& name,
+                                        const std::string& context) {
+  for (ActivationModel m :
+       {ActivationModel::kZajac, ActivationModel::kHatze,
+        ActivationModel::kHatzeSimplified, ActivationModel::kConstant}) {
     if (name == activationModelName(m)) return m;
   }
   throw InputError(context + ": field 'model' = \"" + name +
@@ -76,7 +81,8 @@ MuscleParameters muscleParametersFromJson(const json& j, const std::string& cont
   }
   for (const char* required : {"F_max", "l_CEopt", "l_SEE0"}) {
     if (!j.contains(required)) {
-      throw InputError(context + ": required field '" + std::string(required) + "' is missing");
+      throw InputError(context + ": required field '" + std::string(required) +
+                       "' is missing");
     }
   }
   MuscleParameters p;

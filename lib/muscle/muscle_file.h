@@ -19,7 +19,8 @@ namespace ehtm {
 
 /// Reads and validates; `context` (a file name, maybe with a path inside it)
 /// starts every error message.
-MuscleParameters muscleParametersFromJson(const nlohmann::json& j, const std::string& context);
+MuscleParameters muscleParametersFromJson(const nlohmann::json& j,
+                                          const std::string& context);
 
 /// Every field, including the defaulted ones; reads back to the same values.
 nlohmann::json muscleParametersToJson(const MuscleParameters& p);
@@ -29,6 +30,7 @@ nlohmann::json readJsonFile(const std::string& path);
 
 MuscleParameters readMuscleFile(const std::string& path);
 
-ActivationModel activationModelFromName(const std::string& name, const std::string& context);
+ActivationModel activationModelFromName(const std::string& name,
+                                        const std::string& context);
 
 }  // namespace ehtm

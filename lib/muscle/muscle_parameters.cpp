@@ -10,10 +10,14 @@ namespace ehtm {
 
 const char* activationModelName(ActivationModel model) {
   switch (model) {
-    case ActivationModel::kZajac: return "zajac";
-    case ActivationModel::kHatze: return "hatze";
-    case ActivationModel::kHatzeSimplified: return "hatze_simplified";
-    case ActivationModel::kConstant: return "constant";
+    case ActivationModel::kZajac:
+      return "zajac";
+    case ActivationModel::kHatze:
+      return "hatze";
+    case ActivationModel::kHatzeSimplified:
+      return "hatze_simplified";
+    case ActivationModel::kConstant:
+      return "constant";
   }
   return "unknown";
 }
@@ -96,7 +100,8 @@ MuscleParameters withTable1Defaults(double F_max, double l_CEopt, double l_SEE0)
 void validate(const MuscleParameters& params, const std::string& context) {
   for (const auto& spec : muscleFieldSpecs()) {
     const double value = params.*(spec.member);
-    if (!spec.contains(value)) throw outOfRange(context, spec.name, value, spec.rangeText());
+    if (!spec.contains(value))
+      throw outOfRange(context, spec.name, value, spec.rangeText());
   }
   // K_PEE (Eq. A6) needs a positive bracket.
   if (!(params.L_PEE0 < params.dW_des + 1.0)) {
@@ -104,8 +109,8 @@ void validate(const MuscleParameters& params, const std::string& context) {
                      " must be below 1 + dW_des = " + formatNumber(1.0 + params.dW_des) +
                      " (K_PEE, Eq. A6, is undefined otherwise)");
   }
-  const std::string activation_context = context + ": activation (" +
-                                         activationModelName(params.activation.model) + ")";
+  const std::string activation_context =
+      context + ": activation (" + activationModelName(params.activation.model) + ")";
   for (const auto& spec : activationFieldSpecs(params.activation.model)) {
     const double value = params.activation.*(spec.member);
     if (!spec.contains(value)) {

@@ -17,10 +17,10 @@ struct EquilibriumPoint {
   std::map<std::string, double> group_stimulation;  ///< per optimisation group [-]
   std::map<std::string, double> stimulation;        ///< per muscle id [-]
   std::map<std::string, double> lambda_m;           ///< per muscle id [m]
-  double achieved_angle_deg{};      ///< simulated, at t1
-  double achieved_speed_deg_s{};    ///< simulated, at t1
-  double disturbance_displacement_deg{};  ///< simulated, after t1 (Eq. 13)
-  double static_stiffness_N_m_per_rad{};  ///< -d torque / d angle at rest
+  double achieved_angle_deg{};                      ///< simulated, at t1
+  double achieved_speed_deg_s{};                    ///< simulated, at t1
+  double disturbance_displacement_deg{};            ///< simulated, after t1 (Eq. 13)
+  double static_stiffness_N_m_per_rad{};            ///< -d torque / d angle at rest
 };
 
 struct EpsFile {
@@ -38,7 +38,7 @@ EpsFile readEpsFile(const std::string& path, const ArmModel& model);
 
 /// The per-muscle vector of a per-id map, in the model's order (InputError if
 /// an id is missing).
-std::vector<double> perMuscle(const std::map<std::string, double>& values, const ArmModel& model,
-                              const std::string& context);
+std::vector<double> perMuscle(const std::map<std::string, double>& values,
+                              const ArmModel& model, const std::string& context);
 
 }  // namespace ehtm

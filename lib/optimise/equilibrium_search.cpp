@@ -16,12 +16,15 @@
 
 namespace ehtm {
 
-const char* criterionName(Criterion c) { return c == Criterion::kStiffness ? "stiffness" : "effort"; }
+const char* criterionName(Criterion c) {
+  return c == Criterion::kStiffness ? "stiffness" : "effort";
+}
 
 Criterion criterionFromName(const std::string& name, const std::string& context) {
   if (name == "stiffness") return Criterion::kStiffness;
   if (name == "effort") return Criterion::kEffort;
-  throw InputError(context + ": criterion \"" + name + "\" is not one of stiffness, effort");
+  throw InputError(context + ": criterion \"" + name +
+                   "\" is not one of stiffness, effort");
 }
 
 namespace {
@@ -40,7 +43,8 @@ struct Problem {
 
   std::vector<double> groupStim(const double* x) const {
     std::vector<double> u = fixed_value;
-    for (std::size_t k = 0; k < free_groups.size(); ++k) u[free_groups[k]] = std::clamp(x[k], 0.0, 1.0);
+    for (std::size_t k = 0; k < free_groups.size(); ++k)
+      u[free_groups[k]] = std::clamp(x[k], 0.0, 1.0);
     return u;
   }
   std::vector<double> muscleStim(const double* x) const {
@@ -99,8 +103,10 @@ AngleResult searchAngle(const ArmModel& model, double angle_deg, unsigned seed,
   }
   for (std::size_t g = 0; g < groups.size(); ++g) {
     const auto fixed = options.fixed_groups.find(groups[g]);
-    problem.fixed_value.push_back(fixed == options.fixed_groups.end() ? -1.0 : fixed->second);
-    if (fixed == options.fixed_groups.end()) problem.free_groups.push_back(static_cast<int>(g));
+    problem.fixed_value.push_back(fixed == options.fixed_groups.end() ? -1.0
+                                                                      : fixed->second);
+    if (fixed == options.fixed_groups.end())
+      problem.free_groups.push_back(static_cast<int>(g));
   }
   const unsigned n = static_cast<unsigned>(problem.free_groups.size());
   std::mt19937 rng(seed);
@@ -134,17 +140,20 @@ AngleResult searchAngle(const ArmModel& model, double angle_deg, unsigned seed,
     }
     if (!options.quiet) {
       std::lock_guard<std::mutex> lock(print_mutex);
-      std::fprintf(stderr,
-                   "  [%5.1f deg] start %d/%d: objective %.6g, |torque| %.2e N m, best %.6g, "
-                   "%ld evaluations, %.2f s\n",
-                   angle_deg, k + 1, options.starts + 1, v, residual, best, problem.evaluations,
-                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      std::fprintf(
+          stderr,
+          "  [%5.1f deg] start %d/%d: objective %.6g, |torque| %.2e N m, best %.6g, "
+          "%ld evaluations, %.2f s\n",
+          angle_deg, k + 1, options.starts + 1, v, residual, best, problem.evaluations,
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+              .count());
     }
   }
   r.evaluations = problem.evaluations;
   r.failures = problem.failures;
   if (best_u.empty()) {
-    r.error = "no start reached the torque balance at " + formatNumber(angle_deg) + " deg";
+    r.error =
+        "no start reached the torque balance at " + formatNumber(angle_deg) + " deg";
     return r;
   }
   EquilibriumPoint& p = r.point;
@@ -165,13 +174,15 @@ AngleResult searchAngle(const ArmModel& model, double angle_deg, unsigned seed,
 
 }  // namespace
 
-bool verifyEquilibrium(const ArmModel& model, const SearchOptions& options, EquilibriumPoint* p) {
+bool verifyEquilibrium(const ArmModel& model, const SearchOptions& options,
+                       EquilibriumPoint* p) {
   const std::vector<double> stim = perMuscle(p->stimulation, model, "equilibrium");
   std::vector<PiecewiseLinear> curves;
   std::vector<double> activation;
   for (std::size_t i = 0; i < stim.size(); ++i) {
     curves.push_back(PiecewiseLinear::constant(stim[i]));
-    activation.push_back(steadyActivationState(model.muscles[i].params.activation, stim[i]));
+    activation.push_back(
+        steadyActivationState(model.muscles[i].params.activation, stim[i]));
   }
   ArmSetup setup = ArmSystem::openLoop(curves);
   setup.gravity = options.gravity;
@@ -183,8 +194,8 @@ bool verifyEquilibrium(const ArmModel& model, const SearchOptions& options, Equi
   const ArmSystem arm(model, setup);
   double angle_t1 = 0, speed_t1 = 0, angle_t2 = 0;
   const SimulationStats stats =
-      arm.run(arm.initialState(p->target_deg * kDeg, activation), options.integrator, t2, 0.01,
-              [&](const SimTK::State& s) {
+      arm.run(arm.initialState(p->target_deg * kDeg, activation), options.integrator, t2,
+              0.01, [&](const SimTK::State& s) {
                 if (std::fabs(s.getTime() - t1) < 1e-9) {
                   angle_t1 = arm.angle(s);
                   speed_t1 = arm.angularSpeed(s);
@@ -194,7 +205,8 @@ bool verifyEquilibrium(const ArmModel& model, const SearchOptions& options, Equi
   p->achieved_angle_deg = angle_t1 / kDeg;
   p->achieved_speed_deg_s = speed_t1 / kDeg;
   p->disturbance_displacement_deg = (angle_t2 - angle_t1) / kDeg;
-  return !stats.failed && std::fabs(p->achieved_angle_deg - p->target_deg) < options.eps_angle_deg &&
+  return !stats.failed &&
+         std::fabs(p->achieved_angle_deg - p->target_deg) < options.eps_angle_deg &&
          std::fabs(p->achieved_speed_deg_s) < options.eps_speed_deg_s;
 }
 
@@ -202,11 +214,12 @@ SearchReport findEquilibria(const ArmModel& model, const std::vector<double>& an
                             const SearchOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   for (double a : angles_deg) {
-    if (!(a * kDeg >= model.elbow.range_min_rad && a * kDeg <= model.elbow.range_max_rad)) {
+    if (!(a * kDeg >= model.elbow.range_min_rad &&
+          a * kDeg <= model.elbow.range_max_rad)) {
       throw outOfRange("--angles", "angle", a,
                        "[" + formatNumber(model.elbow.range_min_rad / kDeg) + ", " +
-                           formatNumber(model.elbow.range_max_rad / kDeg) + "] deg (" + model.name +
-                           ")");
+                           formatNumber(model.elbow.range_max_rad / kDeg) + "] deg (" +
+                           model.name + ")");
     }
   }
   const std::vector<std::string> groups = model.groups();
@@ -224,7 +237,8 @@ SearchReport findEquilibria(const ArmModel& model, const std::vector<double>& an
   std::vector<std::thread> pool;
   std::size_t next = 0;
   std::mutex next_mutex;
-  const int threads = std::max(1, std::min<int>(options.threads, static_cast<int>(angles_deg.size())));
+  const int threads =
+      std::max(1, std::min<int>(options.threads, static_cast<int>(angles_deg.size())));
   for (int t = 0; t < threads; ++t) {
     pool.emplace_back([&] {
       for (;;) {
@@ -237,8 +251,9 @@ SearchReport findEquilibria(const ArmModel& model, const std::vector<double>& an
         // Each angle's random starts come from seed + i: the result does not
         // depend on the thread count.
         try {
-          results[i] = searchAngle(model, angles_deg[i], options.seed + static_cast<unsigned>(i),
-                                   options, print_mutex, start);
+          results[i] =
+              searchAngle(model, angles_deg[i], options.seed + static_cast<unsigned>(i),
+                          options, print_mutex, start);
         } catch (const std::exception& e) {
           results[i].error = e.what();
         }
@@ -261,7 +276,8 @@ SearchReport findEquilibria(const ArmModel& model, const std::vector<double>& an
     report.all_verified = report.all_verified && r.verified;
     report.eps.equilibria.push_back(r.point);
   }
-  report.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
 }
 

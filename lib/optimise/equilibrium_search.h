@@ -36,17 +36,19 @@ Criterion criterionFromName(const std::string& name, const std::string& context)
 
 struct SearchOptions {
   Criterion criterion{Criterion::kStiffness};
-  double t1_s{1.0};              ///< settling time of Eqs. 10, 11 [s]
+  double t1_s{1.0};  ///< settling time of Eqs. 10, 11 [s]
   double eps_angle_deg{0.5};
   double eps_speed_deg_s{1.0};
-  bool gravity{false};           ///< off: the elbow moves in the horizontal plane (Kistemaker 2006)
+  bool gravity{
+      false};  ///< off: the elbow moves in the horizontal plane (Kistemaker 2006)
   unsigned seed{1};
-  int starts{6};                 ///< random starting points besides the fixed one
+  int starts{6};  ///< random starting points besides the fixed one
   int threads{2};
-  bool quiet{false};             ///< no progress display on stderr
+  bool quiet{false};  ///< no progress display on stderr
   /// Disturbance after t1: by default a constant 1 N m flexing elbow torque
   /// held 0.5 s (a hand force is the other option).
-  ExternalLoad disturbance{ExternalLoad::Kind::kElbowTorque, PiecewiseLinear::constant(1.0), {}, {0, 0, 1}};
+  ExternalLoad disturbance{
+      ExternalLoad::Kind::kElbowTorque, PiecewiseLinear::constant(1.0), {}, {0, 0, 1}};
   double disturbance_duration_s{0.5};
   IntegratorSettings integrator{};
   /// Groups held at a given stimulation instead of optimised (InputError for
@@ -56,9 +58,9 @@ struct SearchOptions {
 
 struct SearchReport {
   EpsFile eps;
-  long evaluations{0};   ///< static evaluations
-  long failures{0};      ///< evaluations that failed (penalised)
-  long simulations{0};   ///< verification runs
+  long evaluations{0};  ///< static evaluations
+  long failures{0};     ///< evaluations that failed (penalised)
+  long simulations{0};  ///< verification runs
   double wall_time_s{0};
   bool all_verified{true};
 };
@@ -70,6 +72,7 @@ SearchReport findEquilibria(const ArmModel& model, const std::vector<double>& an
 /// Simulates the muscles' stimulations (alpha control) at the target: fills
 /// achieved angle and speed at t1 and the disturbance displacement. Returns
 /// whether Eqs. 10 and 11 hold.
-bool verifyEquilibrium(const ArmModel& model, const SearchOptions& options, EquilibriumPoint* p);
+bool verifyEquilibrium(const ArmModel& model, const SearchOptions& options,
+                       EquilibriumPoint* p);
 
 }  // namespace ehtm

@@ -9,11 +9,13 @@
 
 namespace ehtm {
 
-StaticArm::StaticArm(const ArmModel& model, double angle_rad) : model_(model), angle_(angle_rad) {
+StaticArm::StaticArm(const ArmModel& model, double angle_rad)
+    : model_(model), angle_(angle_rad) {
   ArmSetup setup = ArmSystem::openLoop(
       std::vector<PiecewiseLinear>(model.muscles.size(), PiecewiseLinear::constant(0.0)));
   const ArmSystem arm(model, setup);
-  for (const ArmMuscle& m : model.muscles) muscles_.emplace_back(m.params, model.name + ": " + m.id);
+  for (const ArmMuscle& m : model.muscles)
+    muscles_.emplace_back(m.params, model.name + ": " + m.id);
   SimTK::State s = arm.system().getDefaultState();
   for (int k = 0; k < 3; ++k) {
     arm.forearm().setOneQ(s, 0, angle_rad + (k - 1) * kStaticStiffnessStepRad);
@@ -24,10 +26,12 @@ StaticArm::StaticArm(const ArmModel& model, double angle_rad) : model_(model), a
     }
     // Gravity torque: r_com x (m g) about the elbow axis, from Simbody's
     // mobility force of the gravity field on the forearm.
-    const SimTK::Vec3 g(model.gravity_m_s2[0], model.gravity_m_s2[1], model.gravity_m_s2[2]);
-    SimTK::Vector_<SimTK::SpatialVec> body_forces(arm.matter().getNumBodies(),
-                                                  SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
-    const SimTK::Vec3 com(model.forearm.com_m[0], model.forearm.com_m[1], model.forearm.com_m[2]);
+    const SimTK::Vec3 g(model.gravity_m_s2[0], model.gravity_m_s2[1],
+                        model.gravity_m_s2[2]);
+    SimTK::Vector_<SimTK::SpatialVec> body_forces(
+        arm.matter().getNumBodies(), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+    const SimTK::Vec3 com(model.forearm.com_m[0], model.forearm.com_m[1],
+                          model.forearm.com_m[2]);
     arm.forearm().applyForceToBodyPoint(s, com, model.forearm.mass_kg * g, body_forces);
     SimTK::Vector generalized;
     arm.matter().multiplyBySystemJacobianTranspose(s, body_forces, generalized);
@@ -50,7 +54,8 @@ double StaticArm::torque(const std::vector<double>& stim, bool gravity) const {
 }
 
 double StaticArm::stiffness(const std::vector<double>& stim, bool gravity) const {
-  return -(torqueAt(2, stim, gravity) - torqueAt(0, stim, gravity)) / (2 * kStaticStiffnessStepRad);
+  return -(torqueAt(2, stim, gravity) - torqueAt(0, stim, gravity)) /
+         (2 * kStaticStiffnessStepRad);
 }
 
 std::vector<double> StaticArm::fibreLengths(const std::vector<double>& stim) const {

@@ -13,15 +13,18 @@ constexpr double kDeg = M_PI / 180.0;
 }
 
 double lambdaScale(const ArmMuscle& from, const ArmMuscle& to) {
-  return (to.params.l_CEopt + to.params.l_SEE0) / (from.params.l_CEopt + from.params.l_SEE0);
+  return (to.params.l_CEopt + to.params.l_SEE0) /
+         (from.params.l_CEopt + from.params.l_SEE0);
 }
 
-TransferResult transferEquilibria(const ArmModel& from, const EpsFile& eps, const ArmModel& to,
-                                  const TransferSettings& settings) {
-  if (settings.iterations < 1) throw outOfRange("--iterations", "iterations", settings.iterations, "[1, inf)");
+TransferResult transferEquilibria(const ArmModel& from, const EpsFile& eps,
+                                  const ArmModel& to, const TransferSettings& settings) {
+  if (settings.iterations < 1)
+    throw outOfRange("--iterations", "iterations", settings.iterations, "[1, inf)");
   for (const ArmMuscle& m : to.muscles) {
     if (from.muscleIndex(m.id) < 0) {
-      throw InputError(to.name + ": muscle " + m.id + " has no counterpart in " + from.name);
+      throw InputError(to.name + ": muscle " + m.id + " has no counterpart in " +
+                       from.name);
     }
   }
   TransferResult result;
@@ -49,16 +52,18 @@ TransferResult transferEquilibria(const ArmModel& from, const EpsFile& eps, cons
         c.kd_s = settings.kd_s;
         c.delay_s = settings.delay_s;
         setup.controllers.push_back(c);
-        activation.push_back(steadyActivationState(to.muscles[i].params.activation, stim[i]));
+        activation.push_back(
+            steadyActivationState(to.muscles[i].params.activation, stim[i]));
       }
       const ArmSystem arm(to, setup);
       SimTK::State end;
       const SimulationStats stats =
-          arm.run(arm.initialState(p.target_deg * kDeg, activation), settings.integrator, eps.t1_s,
-                  0.01, [&](const SimTK::State& s) { end = s; });
+          arm.run(arm.initialState(p.target_deg * kDeg, activation), settings.integrator,
+                  eps.t1_s, 0.01, [&](const SimTK::State& s) { end = s; });
       if (stats.failed) throw std::runtime_error("transfer: " + stats.failure);
       arm.system().realize(end, SimTK::Stage::Dynamics);
-      for (int i = 0; i < arm.muscleCount(); ++i) stim[i] = arm.muscle(i).outputs(end).stim.total;
+      for (int i = 0; i < arm.muscleCount(); ++i)
+        stim[i] = arm.muscle(i).outputs(end).stim.total;
       p.achieved_angle_deg = arm.angle(end) / kDeg;
       p.achieved_speed_deg_s = arm.angularSpeed(end) / kDeg;
       result.angle_error_deg[k].push_back(std::fabs(p.achieved_angle_deg - p.target_deg));

@@ -27,14 +27,15 @@ struct TransferSettings {
 };
 
 struct TransferResult {
-  EpsFile eps;  ///< on the target arm: final stimulations, scaled lambdas, achieved angles
+  EpsFile
+      eps;  ///< on the target arm: final stimulations, scaled lambdas, achieved angles
   std::vector<std::vector<double>> angle_error_deg;  ///< [iteration][equilibrium]
 };
 
 /// l_MTU,opt(to) / l_MTU,opt(from) of one muscle.
 double lambdaScale(const ArmMuscle& from, const ArmMuscle& to);
 
-TransferResult transferEquilibria(const ArmModel& from, const EpsFile& eps, const ArmModel& to,
-                                  const TransferSettings& settings);
+TransferResult transferEquilibria(const ArmModel& from, const EpsFile& eps,
+                                  const ArmModel& to, const TransferSettings& settings);
 
 }  // namespace ehtm

@@ -9,10 +9,11 @@
 
 namespace ehtm {
 
-EhtmMuscleForce::EhtmMuscleForce(const SimTK::GeneralForceSubsystem& forces, std::string name,
-                                 MuscleModel muscle, std::unique_ptr<MusclePath> path,
-                                 ControllerParameters controller, const ScheduleClock& clock,
-                                 MuscleType type)
+EhtmMuscleForce::EhtmMuscleForce(const SimTK::GeneralForceSubsystem& forces,
+                                 std::string name, MuscleModel muscle,
+                                 std::unique_ptr<MusclePath> path,
+                                 ControllerParameters controller,
+                                 const ScheduleClock& clock, MuscleType type)
     : forces_(forces),
       name_(std::move(name)),
       muscle_(std::move(muscle)),
@@ -31,8 +32,8 @@ const EhtmMuscleForce& EhtmMuscleForce::add(SimTK::GeneralForceSubsystem& forces
                                             ScheduleClock& clock, MuscleType type) {
   validate(controller, "muscle " + name);
   clock.addBreakpoints(controllerBreakpoints(controller));
-  auto* impl = new EhtmMuscleForce(forces, std::move(name), std::move(muscle), std::move(path),
-                                   std::move(controller), clock, type);
+  auto* impl = new EhtmMuscleForce(forces, std::move(name), std::move(muscle),
+                                   std::move(path), std::move(controller), clock, type);
   SimTK::Force::Custom(forces, impl);  // the subsystem takes ownership
   return *impl;
 }
@@ -41,13 +42,15 @@ void EhtmMuscleForce::realizeTopology(SimTK::State& s) const {
   const MuscleParameters& p = muscle_.params();
   SimTK::Vector z_init(activation_offset_ + (has_activation_state_ ? 1 : 0));
   if (type_ == MuscleType::kEhtm) z_init[0] = 1.0;  // l_CE = l_CEopt until equilibrated
-  if (has_activation_state_) z_init[activation_offset_] = restingActivationState(p.activation);
+  if (has_activation_state_)
+    z_init[activation_offset_] = restingActivationState(p.activation);
   if (z_init.size() > 0) z_ = forces_.allocateZ(s, z_init);
   outputs_index_ = forces_.allocateCacheEntry(s, SimTK::Stage::Dynamics,
                                               new SimTK::Value<MuscleOutputs>());
   if (has_history_) {
     history_index_ = forces_.allocateAutoUpdateDiscreteVariable(
-        s, SimTK::Stage::Dynamics, new SimTK::Value<MuscleHistory>(), SimTK::Stage::Dynamics);
+        s, SimTK::Stage::Dynamics, new SimTK::Value<MuscleHistory>(),
+        SimTK::Stage::Dynamics);
   }
 }
 
@@ -76,13 +79,15 @@ const MuscleHistory& EhtmMuscleForce::history(const SimTK::State& s) const {
 
 void EhtmMuscleForce::copyHistory(const SimTK::State& from, SimTK::State& to) const {
   if (!has_history_) return;
-  SimTK::Value<MuscleHistory>::updDowncast(forces_.updDiscreteVariable(to, history_index_))
+  SimTK::Value<MuscleHistory>::updDowncast(
+      forces_.updDiscreteVariable(to, history_index_))
       .upd() = history(from);
 }
 
 void EhtmMuscleForce::equilibrateFibre(SimTK::State& s) const {
   const double l_MTU = path_->length(s);
-  double l_CE = l_MTU - muscle_.params().l_SEE0;  // the three-element muscle's rigid tendon
+  double l_CE =
+      l_MTU - muscle_.params().l_SEE0;  // the three-element muscle's rigid tendon
   if (type_ == MuscleType::kEhtm) {
     try {
       l_CE = solveFibreEquilibrium(muscle_, l_MTU, activationState(s)).l_CE;
@@ -94,7 +99,8 @@ void EhtmMuscleForce::equilibrateFibre(SimTK::State& s) const {
   if (has_history_) {
     MuscleHistory h;
     recordSample(controller_, {s.getTime(), l_CE, 0.0}, &h);
-    SimTK::Value<MuscleHistory>::updDowncast(forces_.updDiscreteVariable(s, history_index_))
+    SimTK::Value<MuscleHistory>::updDowncast(
+        forces_.updDiscreteVariable(s, history_index_))
         .upd() = h;
   }
 }
@@ -105,7 +111,8 @@ MuscleOutputs EhtmMuscleForce::evaluate(const SimTK::State& s) const {
   o.path = path_->geometry(s);
   o.l_MTU = o.path.length;
   o.v_MTU = path_->speed(s, o.path);
-  o.l_CE = type_ == MuscleType::kEhtm ? forces_.getZ(s)[z_] * p.l_CEopt : o.l_MTU - p.l_SEE0;
+  o.l_CE =
+      type_ == MuscleType::kEhtm ? forces_.getZ(s)[z_] * p.l_CEopt : o.l_MTU - p.l_SEE0;
   o.activation_state = activationState(s);
   o.q = activity(p.activation, o.activation_state, o.l_CE / p.l_CEopt);
   if (type_ == MuscleType::kEhtm) {
@@ -135,8 +142,8 @@ void EhtmMuscleForce::calcForce(const SimTK::State& s,
     SimTK::Vector& zdot = forces_.updZDot(s);
     if (type_ == MuscleType::kEhtm) zdot[z_] = o.forces.v_CE / muscle_.params().l_CEopt;
     if (has_activation_state_) {
-      zdot[z_ + activation_offset_] =
-          activationStateDerivative(muscle_.params().activation, o.activation_state, o.stim.total);
+      zdot[z_ + activation_offset_] = activationStateDerivative(
+          muscle_.params().activation, o.activation_state, o.stim.total);
     }
   }
   o.path.applyTension(o.forces.F_MTU, body_forces);

@@ -41,12 +41,12 @@ namespace ehtm {
 enum class MuscleType { kEhtm, kHill3 };
 
 struct MuscleOutputs {
-  StimulationParts stim{};    ///< each source and the total STIM [-]
-  double activation_state{};  ///< q (Zajac) or gamma (Hatze); q for constant
-  double q{};                 ///< activity [-]
-  double l_CE{};              ///< [m]
-  double l_MTU{};             ///< [m]
-  double v_MTU{};             ///< [m/s]
+  StimulationParts stim{};     ///< each source and the total STIM [-]
+  double activation_state{};   ///< q (Zajac) or gamma (Hatze); q for constant
+  double q{};                  ///< activity [-]
+  double l_CE{};               ///< [m]
+  double l_MTU{};              ///< [m]
+  double v_MTU{};              ///< [m/s]
   ContractionResult forces{};  ///< v_CE and the element forces
   PathGeometry path{};         ///< the path's geometry, for applying F_MTU
 };
@@ -56,8 +56,9 @@ class EhtmMuscleForce : public SimTK::Force::Custom::Implementation {
   /// Adds itself to `forces` (which owns it) and returns a handle that stays
   /// valid as long as the system. Validates the controller (InputError naming
   /// the muscle) and registers its breakpoints with the clock.
-  static const EhtmMuscleForce& add(SimTK::GeneralForceSubsystem& forces, std::string name,
-                                    MuscleModel muscle, std::unique_ptr<MusclePath> path,
+  static const EhtmMuscleForce& add(SimTK::GeneralForceSubsystem& forces,
+                                    std::string name, MuscleModel muscle,
+                                    std::unique_ptr<MusclePath> path,
                                     ControllerParameters controller, ScheduleClock& clock,
                                     MuscleType type = MuscleType::kEhtm);
 
@@ -100,7 +101,8 @@ class EhtmMuscleForce : public SimTK::Force::Custom::Implementation {
  private:
   EhtmMuscleForce(const SimTK::GeneralForceSubsystem& forces, std::string name,
                   MuscleModel muscle, std::unique_ptr<MusclePath> path,
-                  ControllerParameters controller, const ScheduleClock& clock, MuscleType type);
+                  ControllerParameters controller, const ScheduleClock& clock,
+                  MuscleType type);
   MuscleOutputs evaluate(const SimTK::State& s) const;
 
   const SimTK::GeneralForceSubsystem& forces_;

@@ -8,19 +8,25 @@ namespace ehtm {
 
 namespace {
 constexpr IntegratorKind kAllKinds[] = {
-    IntegratorKind::kRungeKuttaMerson, IntegratorKind::kRungeKutta3,
+    IntegratorKind::kRungeKuttaMerson,   IntegratorKind::kRungeKutta3,
     IntegratorKind::kRungeKuttaFeldberg, IntegratorKind::kCPodes,
     IntegratorKind::kSemiExplicitEuler2, IntegratorKind::kExplicitEuler};
 }
 
 const char* integratorName(IntegratorKind kind) {
   switch (kind) {
-    case IntegratorKind::kRungeKuttaMerson: return "rk_merson";
-    case IntegratorKind::kRungeKutta3: return "rk3";
-    case IntegratorKind::kRungeKuttaFeldberg: return "rk_feldberg";
-    case IntegratorKind::kCPodes: return "cpodes";
-    case IntegratorKind::kSemiExplicitEuler2: return "semi_explicit_euler2";
-    case IntegratorKind::kExplicitEuler: return "explicit_euler";
+    case IntegratorKind::kRungeKuttaMerson:
+      return "rk_merson";
+    case IntegratorKind::kRungeKutta3:
+      return "rk3";
+    case IntegratorKind::kRungeKuttaFeldberg:
+      return "rk_feldberg";
+    case IntegratorKind::kCPodes:
+      return "cpodes";
+    case IntegratorKind::kSemiExplicitEuler2:
+      return "semi_explicit_euler2";
+    case IntegratorKind::kExplicitEuler:
+      return "explicit_euler";
   }
   return "unknown";
 }
@@ -42,7 +48,8 @@ void validate(const IntegratorSettings& s, const std::string& context) {
     throw outOfRange(context, "max_step_s", s.max_step_s, "[0, inf) (0: no limit)");
   }
   if (!(s.fixed_step_s >= 0.0 && std::isfinite(s.fixed_step_s))) {
-    throw outOfRange(context, "fixed_step_s", s.fixed_step_s, "[0, inf) (0: variable step)");
+    throw outOfRange(context, "fixed_step_s", s.fixed_step_s,
+                     "[0, inf) (0: variable step)");
   }
   if (s.kind == IntegratorKind::kExplicitEuler && !(s.fixed_step_s > 0.0)) {
     throw InputError(context + ": integrator explicit_euler needs fixed_step_s > 0");

@@ -9,12 +9,12 @@
 namespace ehtm {
 
 enum class IntegratorKind {
-  kRungeKuttaMerson,     ///< "rk_merson": 4th order, error controlled (default)
-  kRungeKutta3,          ///< "rk3": 3rd order, error controlled
-  kRungeKuttaFeldberg,   ///< "rk_feldberg": 4(5), error controlled
-  kCPodes,               ///< "cpodes": BDF/Newton, for stiff problems
-  kSemiExplicitEuler2,   ///< "semi_explicit_euler2": 1st/2nd order, error controlled
-  kExplicitEuler,        ///< "explicit_euler": fixed step (fixed_step_s required)
+  kRungeKuttaMerson,    ///< "rk_merson": 4th order, error controlled (default)
+  kRungeKutta3,         ///< "rk3": 3rd order, error controlled
+  kRungeKuttaFeldberg,  ///< "rk_feldberg": 4(5), error controlled
+  kCPodes,              ///< "cpodes": BDF/Newton, for stiff problems
+  kSemiExplicitEuler2,  ///< "semi_explicit_euler2": 1st/2nd order, error controlled
+  kExplicitEuler,       ///< "explicit_euler": fixed step (fixed_step_s required)
 };
 
 struct IntegratorSettings {

@@ -19,8 +19,9 @@ struct PathGeometry {
   double length{0.0};  ///< l_MTU [m]
   int n_forces{0};
   std::array<SimTK::MobilizedBodyIndex, kMaxForces> body{};
-  std::array<SimTK::Vec3, kMaxForces> r_G{};         ///< station - body origin, in Ground [m]
-  std::array<SimTK::Vec3, kMaxForces> unit_force{};  ///< force per newton of tension, in Ground
+  std::array<SimTK::Vec3, kMaxForces> r_G{};  ///< station - body origin, in Ground [m]
+  std::array<SimTK::Vec3, kMaxForces>
+      unit_force{};  ///< force per newton of tension, in Ground
 
   void addForce(SimTK::MobilizedBodyIndex b, const SimTK::Vec3& r, const SimTK::Vec3& f) {
     body[n_forces] = b;
@@ -30,7 +31,8 @@ struct PathGeometry {
   }
   /// Adds tension times each unit force to the body forces (torques about
   /// the body origins).
-  void applyTension(double tension, SimTK::Vector_<SimTK::SpatialVec>& body_forces) const {
+  void applyTension(double tension,
+                    SimTK::Vector_<SimTK::SpatialVec>& body_forces) const {
     for (int i = 0; i < n_forces; ++i) {
       const SimTK::Vec3 f = tension * unit_force[i];
       body_forces[body[i]] += SimTK::SpatialVec(r_G[i] % f, f);

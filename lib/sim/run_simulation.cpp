@@ -42,7 +42,9 @@ void hermite(const StepEnd& a, const StepEnd& b, double t, SimTK::Vector& y) {
   }
 }
 
-bool sameTime(double a, double b) { return std::fabs(a - b) <= 1e-12 * std::max(1.0, std::fabs(a)); }
+bool sameTime(double a, double b) {
+  return std::fabs(a - b) <= 1e-12 * std::max(1.0, std::fabs(a));
+}
 
 }  // namespace
 
@@ -73,7 +75,8 @@ SimulationStats runSimulation(const SimTK::MultibodySystem& system,
     SimTK::Vector y_out(previous.y.size());
 
     while (k <= n_out) {
-      const double t_break = std::min(clock.nextBreakpoint(integ->getTime(), false), end_time_s);
+      const double t_break =
+          std::min(clock.nextBreakpoint(integ->getTime(), false), end_time_s);
       const auto status = integ->stepTo(t_break, t_break);
       if (status == SimTK::Integrator::EndOfSimulation) {
         throw std::runtime_error("the integrator ended the simulation early");
@@ -105,7 +108,8 @@ SimulationStats runSimulation(const SimTK::MultibodySystem& system,
         SimTK::State& advanced = integ->updAdvancedState();
         clock.setActiveTime(advanced, t_break);
         SimTK::Stage changed = SimTK::Stage::Time;
-        if (hooks.on_breakpoint) changed = std::min(changed, hooks.on_breakpoint(advanced, t_break));
+        if (hooks.on_breakpoint)
+          changed = std::min(changed, hooks.on_breakpoint(advanced, t_break));
         integ->reinitialize(changed, false);
         if (k <= n_out && sameTime(outputTime(k), t_break)) {
           system.realize(integ->getState(), SimTK::Stage::Dynamics);
@@ -119,8 +123,8 @@ SimulationStats runSimulation(const SimTK::MultibodySystem& system,
     }
   } catch (const std::exception& e) {
     stats.failed = true;
-    stats.failure = "simulation failed at t = " + formatNumber(integ->getTime()) +
-                    " s: " + e.what();
+    stats.failure =
+        "simulation failed at t = " + formatNumber(integ->getTime()) + " s: " + e.what();
   }
   stats.simulated_time_s = integ->getTime() - t0;
   stats.steps = integ->getNumStepsTaken();

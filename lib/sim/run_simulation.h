@@ -17,10 +17,10 @@ namespace ehtm {
 struct SimulationStats {
   double simulated_time_s{};  ///< time reached [s]
   double wall_time_s{};
-  long steps{};          ///< integrator steps taken
-  long realizations{};   ///< right-hand-side evaluations (system realizations)
+  long steps{};         ///< integrator steps taken
+  long realizations{};  ///< right-hand-side evaluations (system realizations)
   bool failed{false};
-  std::string failure;   ///< what went wrong, with the time
+  std::string failure;  ///< what went wrong, with the time
 };
 
 /// Called at each output time with the state realized to Stage::Dynamics.

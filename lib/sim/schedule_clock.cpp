@@ -39,8 +39,9 @@ class ScheduleClock::Impl : public SimTK::Force::Custom::Implementation {
     SimTK::Value<double>::updDowncast(forces_.updDiscreteVariable(s, index_)).upd() = t;
   }
   double nextBreakpoint(double t, bool include_t) const {
-    const auto it = include_t ? std::lower_bound(breakpoints_.begin(), breakpoints_.end(), t)
-                              : std::upper_bound(breakpoints_.begin(), breakpoints_.end(), t);
+    const auto it = include_t
+                        ? std::lower_bound(breakpoints_.begin(), breakpoints_.end(), t)
+                        : std::upper_bound(breakpoints_.begin(), breakpoints_.end(), t);
     return it == breakpoints_.end() ? SimTK::Infinity : *it;
   }
 
@@ -51,7 +52,8 @@ class ScheduleClock::Impl : public SimTK::Force::Custom::Implementation {
   mutable SimTK::DiscreteVariableIndex index_;
 };
 
-ScheduleClock::ScheduleClock(SimTK::GeneralForceSubsystem& forces) : impl_(new Impl(forces)) {
+ScheduleClock::ScheduleClock(SimTK::GeneralForceSubsystem& forces)
+    : impl_(new Impl(forces)) {
   SimTK::Force::Custom(forces, impl_);  // the subsystem takes ownership
 }
 
@@ -59,9 +61,13 @@ double ScheduleClock::nextBreakpoint(double t, bool include_t) const {
   return impl_->nextBreakpoint(t, include_t);
 }
 
-void ScheduleClock::addBreakpoints(const std::vector<double>& times) { impl_->add(times); }
+void ScheduleClock::addBreakpoints(const std::vector<double>& times) {
+  impl_->add(times);
+}
 
-double ScheduleClock::activeTime(const SimTK::State& s) const { return impl_->activeTime(s); }
+double ScheduleClock::activeTime(const SimTK::State& s) const {
+  return impl_->activeTime(s);
+}
 
 void ScheduleClock::setActiveTime(SimTK::State& s, double t) const {
   impl_->setActiveTime(s, t);

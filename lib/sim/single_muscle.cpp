@@ -55,10 +55,12 @@ SimulationStats runSingleMuscle(const MuscleParameters& params,
       [&](const SimTK::State& s) {
         const MuscleOutputs& o = muscle.outputs(s);
         const ContractionResult& f = o.forces;
-        const SingleMuscleRow r{s.getTime(), o.stim.total, o.q, o.l_CE, f.v_CE, o.l_MTU,
-                                o.v_MTU,     f.F_MTU, f.F_CE,  f.F_PEE, f.F_SEE, f.F_SDE};
+        const SingleMuscleRow r{s.getTime(), o.stim.total, o.q,     o.l_CE,
+                                f.v_CE,      o.l_MTU,      o.v_MTU, f.F_MTU,
+                                f.F_CE,      f.F_PEE,      f.F_SEE, f.F_SDE};
         for (double v : {r.stim, r.q, r.l_CE, r.v_CE, r.F_MTU, r.F_CE, r.F_SDE}) {
-          if (!std::isfinite(v)) throw std::runtime_error("a muscle output is not finite");
+          if (!std::isfinite(v))
+            throw std::runtime_error("a muscle output is not finite");
         }
         row(r);
       });

@@ -2,13 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <array>
 #include <cstdio>
 #include <fstream>
 #include <memory>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 
 namespace {
 
@@ -22,7 +22,8 @@ Result runEhtm(const std::string& args) {
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
   std::string output;
   std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe.get()) != nullptr) output += buffer.data();
+  while (fgets(buffer.data(), buffer.size(), pipe.get()) != nullptr)
+    output += buffer.data();
   const int status = pclose(pipe.release());
   return {WEXITSTATUS(status), output};
 }
@@ -31,13 +32,16 @@ std::string tempPath(const std::string& name) {
   return ::testing::TempDir() + "/" + name;
 }
 
-const std::string kMuscle = std::string(EHTM_SOURCE_DIR) + "/models/muscles/viva_bilh.json";
+const std::string kMuscle =
+    std::string(EHTM_SOURCE_DIR) + "/models/muscles/viva_bilh.json";
 
 TEST(EhtmCli, MuscleWritesTheDocumentedColumns) {
   const std::string out = tempPath("muscle.csv");
-  const Result r = runEhtm("muscle --params " + kMuscle +
-                           " --lmtu 0.31 --duration 1.5 --stim \"0:0,0.1:0,0.1:1,1.1:1,1.1:0,"
-                           "1.5:0\" --out " + out);
+  const Result r =
+      runEhtm("muscle --params " + kMuscle +
+              " --lmtu 0.31 --duration 1.5 --stim \"0:0,0.1:0,0.1:1,1.1:1,1.1:0,"
+              "1.5:0\" --out " +
+              out);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("real time"), std::string::npos);
   std::ifstream in(out);
@@ -81,16 +85,18 @@ TEST(EhtmCli, BadInputExitsNonZeroAndNamesTheField) {
 TEST(EhtmCli, SimulateRunsBothArmsAndWritesPerMuscleColumns) {
   for (const char* arm : {"viva_female_arm", "thums_v3_male_arm"}) {
     const std::string out = tempPath(std::string(arm) + "_sim.csv");
-    const Result r = runEhtm("simulate --model " + std::string(EHTM_SOURCE_DIR) + "/models/" + arm +
-                             ".json --protocol " + std::string(EHTM_SOURCE_DIR) +
-                             "/experiments/examples/flexion_step.json --out " + out);
+    const Result r =
+        runEhtm("simulate --model " + std::string(EHTM_SOURCE_DIR) + "/models/" + arm +
+                ".json --protocol " + std::string(EHTM_SOURCE_DIR) +
+                "/experiments/examples/flexion_step.json --out " + out);
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find("steps"), std::string::npos);
     std::ifstream in(out);
     std::string header, line;
     std::getline(in, header);
     const std::string prefix =
-        "t,angle_deg,omega_deg_s,BILH_stim,BILH_stim_open,BILH_stim_feedback,BILH_stim_reflex,"
+        "t,angle_deg,omega_deg_s,BILH_stim,BILH_stim_open,BILH_stim_feedback,BILH_stim_"
+        "reflex,"
         "BILH_stim_external,BILH_q,BILH_l_CE,BILH_v_CE,BILH_l_MTU,BILH_F_MTU,";
     EXPECT_EQ(header.rfind(prefix, 0), 0u) << header;
     EXPECT_NE(header.find("ECRL_F_MTU"), std::string::npos);
@@ -102,16 +108,16 @@ TEST(EhtmCli, SimulateRunsBothArmsAndWritesPerMuscleColumns) {
 
 TEST(EhtmCli, SimulateRunsEachControllerTypeOnBothArms) {
   for (const char* arm : {"viva", "thums"}) {
-    const std::string model = std::string(EHTM_SOURCE_DIR) + "/models/" +
-                              (std::string(arm) == "viva" ? "viva_female_arm" : "thums_v3_male_arm") +
-                              ".json";
-    for (const char* protocol : {"cocontraction_hold_90deg", "lambda_hold_90deg",
-                                 "hybrid_kistemaker_hold_90deg", "hybrid_standard_hold_90deg",
-                                 "reflex_drop"}) {
+    const std::string model =
+        std::string(EHTM_SOURCE_DIR) + "/models/" +
+        (std::string(arm) == "viva" ? "viva_female_arm" : "thums_v3_male_arm") + ".json";
+    for (const char* protocol :
+         {"cocontraction_hold_90deg", "lambda_hold_90deg", "hybrid_kistemaker_hold_90deg",
+          "hybrid_standard_hold_90deg", "reflex_drop"}) {
       const std::string out = tempPath(std::string(protocol) + "_" + arm + ".csv");
       const Result r = runEhtm("simulate --model " + model + " --protocol " +
-                               std::string(EHTM_SOURCE_DIR) + "/experiments/examples/" + protocol +
-                               "_" + arm + ".json --out " + out);
+                               std::string(EHTM_SOURCE_DIR) + "/experiments/examples/" +
+                               protocol + "_" + arm + ".json --out " + out);
       EXPECT_EQ(r.exit_code, 0) << protocol << " " << arm << ": " << r.output;
       std::ifstream in(out);
       std::string line;
@@ -134,25 +140,31 @@ TEST(EhtmCli, ShortKistemakerStudyWritesTableAndTimeSeries) {
   std::ofstream(protocol) << R"({"start_angle_deg": 45, "target_angles_deg": [95],
       "switch_times_s": [0.0], "end_time_s": 0.5, "optimisation": {"starts": 1}})";
   const std::string args = "kistemaker --protocol " + protocol + " --out " + dir +
-                           " --female-model " + EHTM_SOURCE_DIR + "/models/viva_female_arm.json" +
-                           " --male-model " + EHTM_SOURCE_DIR + "/models/thums_v3_male_arm.json";
+                           " --female-model " + EHTM_SOURCE_DIR +
+                           "/models/viva_female_arm.json" + " --male-model " +
+                           EHTM_SOURCE_DIR + "/models/thums_v3_male_arm.json";
   Result r = runEhtm(args + " --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   r = runEhtm(args);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("equilibria of viva_female_arm from"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("equilibria of viva_female_arm from"), std::string::npos)
+      << r.output;
   std::ifstream table(dir + "/table.csv");
   std::string header, line;
   std::getline(table, header);
-  EXPECT_EQ(header, "arm,controller,mse_deg2,paper_mse_deg2,peak_velocity_step1_deg_s,"
-                    "peak_velocity_step2_deg_s,settling_time_step1_s,settling_time_step2_s");
+  EXPECT_EQ(header,
+            "arm,controller,mse_deg2,paper_mse_deg2,peak_velocity_step1_deg_s,"
+            "peak_velocity_step2_deg_s,settling_time_step1_s,settling_time_step2_s");
   int rows = 0;
   while (std::getline(table, line)) ++rows;
   EXPECT_EQ(rows, 8);  // two arms, four controllers
   for (const char* run : {"viva_female_alpha", "thums_v3_male_hybrid_kistemaker"}) {
     std::ifstream csv(dir + "/" + run + ".csv");
     std::getline(csv, header);
-    EXPECT_EQ(header.rfind("t,angle_deg,omega_deg_s,reference_deg,BILH_stim,BILH_q,BILH_l_CE,BILH_F_MTU,", 0), 0u)
+    EXPECT_EQ(header.rfind("t,angle_deg,omega_deg_s,reference_deg,BILH_stim,BILH_q,BILH_"
+                           "l_CE,BILH_F_MTU,",
+                           0),
+              0u)
         << header;
     int n = 0;
     while (std::getline(csv, line)) ++n;
@@ -171,7 +183,8 @@ TEST(EhtmCli, TorqueAnglePrintsPeaks) {
 
 TEST(EhtmCli, SimulateBadProtocolExitsTwo) {
   const std::string bad = tempPath("bad_protocol.json");
-  std::ofstream(bad) << R"({"start_angle_deg": 90, "duration_s": 1, "stimulation": {"DELT": 0.2}})";
+  std::ofstream(bad)
+      << R"({"start_angle_deg": 90, "duration_s": 1, "stimulation": {"DELT": 0.2}})";
   const Result r = runEhtm("simulate --model " + std::string(EHTM_SOURCE_DIR) +
                            "/models/viva_female_arm.json --protocol " + bad + " --out " +
                            tempPath("y.csv"));

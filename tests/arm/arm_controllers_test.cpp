@@ -28,9 +28,10 @@ struct Posture {
 Posture ninetyDegrees() {
   Posture p;
   p.model = readArmModel(kRoot + "/models/viva_female_arm.json");
-  const ArmProtocol protocol =
-      readArmProtocol(kRoot + "/experiments/examples/cocontraction_hold_90deg_viva.json", p.model);
-  for (const ControllerParameters& c : protocol.setup.controllers) p.stim.push_back(c.stim_open.value(0));
+  const ArmProtocol protocol = readArmProtocol(
+      kRoot + "/experiments/examples/cocontraction_hold_90deg_viva.json", p.model);
+  for (const ControllerParameters& c : protocol.setup.controllers)
+    p.stim.push_back(c.stim_open.value(0));
   p.activation = initialActivationStates(p.model, protocol);
   ArmSetup setup = protocol.setup;
   setup.hold_until_s = 10.0;  // locked: the fibres settle at exactly 90 deg
@@ -39,7 +40,8 @@ Posture ninetyDegrees() {
   arm.run(arm.initialState(90 * kDeg, p.activation), protocol.integrator, 1.0, 0.1,
           [&](const SimTK::State& s) { end = s; });
   arm.system().realize(end, SimTK::Stage::Dynamics);
-  for (int i = 0; i < arm.muscleCount(); ++i) p.l_CE_eq.push_back(arm.muscle(i).outputs(end).l_CE);
+  for (int i = 0; i < arm.muscleCount(); ++i)
+    p.l_CE_eq.push_back(arm.muscle(i).outputs(end).l_CE);
   return p;
 }
 
@@ -85,12 +87,15 @@ double displacementUnderTorque(const Posture& p, ArmSetup setup) {
 
 TEST(ArmControllers, ClosedLoopIsStifferThanOpenLoop) {
   const Posture p = ninetyDegrees();
-  const double alpha = displacementUnderTorque(p, withControllers(p, ControllerType::kAlpha));
-  const double lambda = displacementUnderTorque(p, withControllers(p, ControllerType::kLambda));
+  const double alpha =
+      displacementUnderTorque(p, withControllers(p, ControllerType::kAlpha));
+  const double lambda =
+      displacementUnderTorque(p, withControllers(p, ControllerType::kLambda));
   const double hybrid =
       displacementUnderTorque(p, withControllers(p, ControllerType::kHybridKistemaker));
-  std::printf("displacement under 1 N m: alpha %.3f deg, lambda %.3f deg, hybrid %.3f deg\n",
-              alpha, lambda, hybrid);
+  std::printf(
+      "displacement under 1 N m: alpha %.3f deg, lambda %.3f deg, hybrid %.3f deg\n",
+      alpha, lambda, hybrid);
   EXPECT_GT(alpha, 0.0);  // a flexing torque flexes
   EXPECT_LT(std::fabs(lambda), 0.5 * std::fabs(alpha));
   EXPECT_LT(std::fabs(hybrid), 0.5 * std::fabs(alpha));
@@ -108,15 +113,16 @@ TEST(ArmControllers, DelayedHybridOnAllNineMusclesIsFiniteAndBitIdenticalTwice) 
   for (int rep = 0; rep < 2; ++rep) {
     const ArmSystem arm(p.model, setup);
     std::vector<double> trace;
-    const SimulationStats stats = arm.run(arm.initialState(90 * kDeg, p.activation),
-                                          IntegratorSettings{}, 3.0, 0.001, [&](const SimTK::State& s) {
-                                            trace.push_back(arm.angle(s));
-                                            for (int i = 0; i < arm.muscleCount(); ++i) {
-                                              const MuscleOutputs& o = arm.muscle(i).outputs(s);
-                                              trace.push_back(o.stim.total);
-                                              trace.push_back(o.forces.F_MTU);
-                                            }
-                                          });
+    const SimulationStats stats =
+        arm.run(arm.initialState(90 * kDeg, p.activation), IntegratorSettings{}, 3.0,
+                0.001, [&](const SimTK::State& s) {
+                  trace.push_back(arm.angle(s));
+                  for (int i = 0; i < arm.muscleCount(); ++i) {
+                    const MuscleOutputs& o = arm.muscle(i).outputs(s);
+                    trace.push_back(o.stim.total);
+                    trace.push_back(o.forces.F_MTU);
+                  }
+                });
     ASSERT_FALSE(stats.failed) << stats.failure;
     for (double v : trace) ASSERT_TRUE(std::isfinite(v));
     runs.push_back(trace);
@@ -141,17 +147,19 @@ TEST(ArmControllers, ReflexFiresAfterStartPlusDelayAndActivationRisesSmoothly) {
   const ArmSystem arm(model, setup);  // gravity on: the released forearm falls (extends)
   double first_fire = -1, largest_q_step = 0, longest_fibre_rel = 0;
   std::vector<double> q_prev(9, -1);
-  const SimulationStats stats = arm.run(
-      arm.initialState(100 * kDeg), IntegratorSettings{}, 0.6, 0.001, [&](const SimTK::State& s) {
-        for (int i = 0; i < arm.muscleCount(); ++i) {
-          const MuscleOutputs& o = arm.muscle(i).outputs(s);
-          if (o.stim.reflex > 0 && first_fire < 0) first_fire = s.getTime();
-          if (q_prev[i] >= 0) largest_q_step = std::max(largest_q_step, std::fabs(o.q - q_prev[i]));
-          q_prev[i] = o.q;
-          longest_fibre_rel =
-              std::max(longest_fibre_rel, o.l_CE / model.muscles[i].params.l_CEopt);
-        }
-      });
+  const SimulationStats stats =
+      arm.run(arm.initialState(100 * kDeg), IntegratorSettings{}, 0.6, 0.001,
+              [&](const SimTK::State& s) {
+                for (int i = 0; i < arm.muscleCount(); ++i) {
+                  const MuscleOutputs& o = arm.muscle(i).outputs(s);
+                  if (o.stim.reflex > 0 && first_fire < 0) first_fire = s.getTime();
+                  if (q_prev[i] >= 0)
+                    largest_q_step = std::max(largest_q_step, std::fabs(o.q - q_prev[i]));
+                  q_prev[i] = o.q;
+                  longest_fibre_rel = std::max(longest_fibre_rel,
+                                               o.l_CE / model.muscles[i].params.l_CEopt);
+                }
+              });
   ASSERT_FALSE(stats.failed) << stats.failure;
   ASSERT_GT(first_fire, 0.0) << "the reflex never fired";
   EXPECT_GE(first_fire, 0.1 + 0.02 - 1e-12);

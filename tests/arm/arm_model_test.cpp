@@ -30,12 +30,13 @@ TEST(ArmModel, BundledModelsRead) {
   const ArmModel m = readArmModel(kModel);
   ASSERT_EQ(m.muscles.size(), 9u);
   EXPECT_EQ(m.muscles[0].id, "BILH");
-  EXPECT_DOUBLE_EQ(m.muscles[0].params.F_max, 283.0);       // Table 5, 0.283 kN
-  EXPECT_DOUBLE_EQ(m.muscles[0].params.l_CEopt, 0.10918);   // 109.18 mm
+  EXPECT_DOUBLE_EQ(m.muscles[0].params.F_max, 283.0);      // Table 5, 0.283 kN
+  EXPECT_DOUBLE_EQ(m.muscles[0].params.l_CEopt, 0.10918);  // 109.18 mm
   EXPECT_EQ(m.groupMembers("BEF").size(), 2u);
   EXPECT_EQ(m.groups().size(), 6u);  // BEF, BRAC, BRAD, TRLO, MEE, MEF
-  const ArmModel male = readArmModel(std::string(EHTM_SOURCE_DIR) + "/models/thums_v3_male_arm.json");
-  EXPECT_DOUBLE_EQ(male.muscles[2].params.F_max, 987.0);    // Table 6 BRAC
+  const ArmModel male =
+      readArmModel(std::string(EHTM_SOURCE_DIR) + "/models/thums_v3_male_arm.json");
+  EXPECT_DOUBLE_EQ(male.muscles[2].params.F_max, 987.0);  // Table 6 BRAC
 }
 
 TEST(ArmModel, BadInputNamesTheFileAndField) {
@@ -44,24 +45,28 @@ TEST(ArmModel, BadInputNamesTheFileAndField) {
   j["muscles"][3]["path"][0]["body"] = "hand";
   std::string e = modelErrorOf(j);
   EXPECT_NE(e.find("bad_arm.json: muscles[3] (BRAD): path[0]: field 'body' = \"hand\""),
-            std::string::npos) << e;
+            std::string::npos)
+      << e;
 
   j = good;
   j["muscles"][1]["path"] = nlohmann::json::array({j["muscles"][1]["path"][0]});
   e = modelErrorOf(j);
   EXPECT_NE(e.find("muscles[1] (BISH): field 'path' must list at least two points"),
-            std::string::npos) << e;
+            std::string::npos)
+      << e;
 
   j = good;
   j["forearm"]["inertia_about_com_kg_m2"] = {{0.01, 0, 0}, {0, -0.001, 0}, {0, 0, 0.01}};
   e = modelErrorOf(j);
   EXPECT_NE(e.find("forearm: field 'inertia_about_com_kg_m2' is not positive definite"),
-            std::string::npos) << e;
+            std::string::npos)
+      << e;
 
   j = good;
   j["muscles"][0]["params"]["F_max"] = -1;
   e = modelErrorOf(j);
-  EXPECT_NE(e.find("muscles[0] (BILH): params: field 'F_max' = -1"), std::string::npos) << e;
+  EXPECT_NE(e.find("muscles[0] (BILH): params: field 'F_max' = -1"), std::string::npos)
+      << e;
 
   j = good;
   j["forearm"]["mass"] = 1.0;
@@ -82,17 +87,22 @@ TEST(ArmProtocol, BadInputNamesTheField) {
   EXPECT_EQ(protocolErrorOf(good), "");
   nlohmann::json j = good;
   j["start_angle_deg"] = 170;
-  EXPECT_NE(protocolErrorOf(j).find("p.json: field 'start_angle_deg' = 170 is outside the allowed range [0, 150] deg"),
-            std::string::npos) << protocolErrorOf(j);
+  EXPECT_NE(protocolErrorOf(j).find("p.json: field 'start_angle_deg' = 170 is outside "
+                                    "the allowed range [0, 150] deg"),
+            std::string::npos)
+      << protocolErrorOf(j);
   j = good;
   j["stimulation"] = {{"BILH", 1.2}};
-  EXPECT_NE(protocolErrorOf(j).find("p.json: muscle BILH (alpha controller): field 'stim_open' has "
-                                    "values in [1.2, 1.2], outside the allowed range [0, 1]"),
-            std::string::npos) << protocolErrorOf(j);
+  EXPECT_NE(protocolErrorOf(j).find(
+                "p.json: muscle BILH (alpha controller): field 'stim_open' has "
+                "values in [1.2, 1.2], outside the allowed range [0, 1]"),
+            std::string::npos)
+      << protocolErrorOf(j);
   j = good;
   j["stimulation"] = {{"DELT", 0.1}};
-  EXPECT_NE(protocolErrorOf(j).find("names \"DELT\", which is neither a muscle id nor a group"),
-            std::string::npos);
+  EXPECT_NE(
+      protocolErrorOf(j).find("names \"DELT\", which is neither a muscle id nor a group"),
+      std::string::npos);
   j = good;
   j["integrator"] = {{"name", "leapfrog"}};
   EXPECT_NE(protocolErrorOf(j).find("\"leapfrog\" is not one of"), std::string::npos);
@@ -100,11 +110,15 @@ TEST(ArmProtocol, BadInputNamesTheField) {
 
 TEST(ArmProtocol, GroupsAndIdsSetStimulation) {
   const ArmModel model = readArmModel(kModel);
-  const ArmProtocol p = armProtocolFromJson(
-      {{"start_angle_deg", 90}, {"duration_s", 1.0}, {"stimulation", {{"BEF", 0.2}, {"BISH", 0.3}}}},
-      model, "p.json");
-  EXPECT_DOUBLE_EQ(p.setup.controllers[0].stim_open.value(0.5), 0.2);  // BILH from its group
-  EXPECT_DOUBLE_EQ(p.setup.controllers[1].stim_open.value(0.5), 0.3);  // BISH by id overrides
+  const ArmProtocol p =
+      armProtocolFromJson({{"start_angle_deg", 90},
+                           {"duration_s", 1.0},
+                           {"stimulation", {{"BEF", 0.2}, {"BISH", 0.3}}}},
+                          model, "p.json");
+  EXPECT_DOUBLE_EQ(p.setup.controllers[0].stim_open.value(0.5),
+                   0.2);  // BILH from its group
+  EXPECT_DOUBLE_EQ(p.setup.controllers[1].stim_open.value(0.5),
+                   0.3);  // BISH by id overrides
   EXPECT_DOUBLE_EQ(p.setup.controllers[2].stim_open.value(0.5), 0.0);  // BRAC not named
 }
 

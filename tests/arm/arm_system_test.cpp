@@ -18,8 +18,12 @@ namespace {
 const std::string kRoot = EHTM_SOURCE_DIR;
 constexpr double kDeg = M_PI / 180.0;
 
-ArmModel viva() { return readArmModel(kRoot + "/models/viva_female_arm.json"); }
-ArmModel thums() { return readArmModel(kRoot + "/models/thums_v3_male_arm.json"); }
+ArmModel viva() {
+  return readArmModel(kRoot + "/models/viva_female_arm.json");
+}
+ArmModel thums() {
+  return readArmModel(kRoot + "/models/thums_v3_male_arm.json");
+}
 
 ArmSetup quiet(const ArmModel& model) {
   return ArmSystem::openLoop(
@@ -76,19 +80,19 @@ TEST(ArmSystem, MusclePowerEqualsMinusTorqueTimesSpeed) {
       readArmProtocol(kRoot + "/experiments/examples/flexion_step.json", model);
   const ArmSystem arm(model, protocol.setup);
   int checked = 0;
-  const SimulationStats stats =
-      arm.run(arm.initialState(protocol.start_angle_rad), protocol.integrator, 0.6, 0.01,
-              [&](const SimTK::State& s) {
-                double power = 0.0, scale = 0.0;
-                for (int i = 0; i < arm.muscleCount(); ++i) {
-                  const MuscleOutputs& o = arm.muscle(i).outputs(s);
-                  power += o.forces.F_MTU * o.v_MTU;
-                  scale += std::fabs(o.forces.F_MTU * o.v_MTU);
-                }
-                const double joint_power = -arm.muscleTorque(s) * arm.angularSpeed(s);
-                EXPECT_NEAR(power, joint_power, 1e-9 * scale + 1e-12) << "t " << s.getTime();
-                ++checked;
-              });
+  const SimulationStats stats = arm.run(
+      arm.initialState(protocol.start_angle_rad), protocol.integrator, 0.6, 0.01,
+      [&](const SimTK::State& s) {
+        double power = 0.0, scale = 0.0;
+        for (int i = 0; i < arm.muscleCount(); ++i) {
+          const MuscleOutputs& o = arm.muscle(i).outputs(s);
+          power += o.forces.F_MTU * o.v_MTU;
+          scale += std::fabs(o.forces.F_MTU * o.v_MTU);
+        }
+        const double joint_power = -arm.muscleTorque(s) * arm.angularSpeed(s);
+        EXPECT_NEAR(power, joint_power, 1e-9 * scale + 1e-12) << "t " << s.getTime();
+        ++checked;
+      });
   ASSERT_FALSE(stats.failed) << stats.failure;
   EXPECT_EQ(checked, 61);
 }
@@ -117,7 +121,8 @@ TEST(ArmSystem, MomentArmsMatchTheSharedGeometryTable) {
     table.push_back(row);
   }
   ASSERT_EQ(table.size(), 31u);
-  for (const auto& [model, scale] : {std::pair{thums(), 1.0}, std::pair{viva(), 0.919538}}) {
+  for (const auto& [model, scale] :
+       {std::pair{thums(), 1.0}, std::pair{viva(), 0.919538}}) {
     const ArmSystem arm(model, quiet(model));
     SimTK::State s = arm.system().getDefaultState();
     for (const auto& row : table) {
@@ -130,11 +135,13 @@ TEST(ArmSystem, MomentArmsMatchTheSharedGeometryTable) {
         const double full_cm = scale * row[1 + i];
         const double via_cm = scale * row[10 + i];
         if (deg >= 30) {
-          EXPECT_EQ(ours_cm > 0, m.function == MuscleFunction::kFlexor) << m.id << " " << deg;
+          EXPECT_EQ(ours_cm > 0, m.function == MuscleFunction::kFlexor)
+              << m.id << " " << deg;
         }
         if (m.wrap_cylinder) {
           if (deg <= 145) {
-            EXPECT_NEAR(ours_cm, full_cm, 0.03) << model.name << " " << m.id << " " << deg;
+            EXPECT_NEAR(ours_cm, full_cm, 0.03)
+                << model.name << " " << m.id << " " << deg;
           }
           continue;
         }
@@ -147,16 +154,19 @@ TEST(ArmSystem, MomentArmsMatchTheSharedGeometryTable) {
   }
 }
 
-std::vector<std::pair<double, double>> runProtocol(const ArmModel& model, const std::string& file,
+std::vector<std::pair<double, double>> runProtocol(const ArmModel& model,
+                                                   const std::string& file,
                                                    SimulationStats* stats) {
-  const ArmProtocol protocol = readArmProtocol(kRoot + "/experiments/examples/" + file, model);
+  const ArmProtocol protocol =
+      readArmProtocol(kRoot + "/experiments/examples/" + file, model);
   const ArmSystem arm(model, protocol.setup);
   std::vector<std::pair<double, double>> angle_speed;
-  *stats = arm.run(arm.initialState(protocol.start_angle_rad,
-                                    initialActivationStates(model, protocol)),
-                   protocol.integrator, protocol.duration_s, 0.01, [&](const SimTK::State& s) {
-                     angle_speed.emplace_back(arm.angle(s) / kDeg, arm.angularSpeed(s) / kDeg);
-                   });
+  *stats =
+      arm.run(arm.initialState(protocol.start_angle_rad,
+                               initialActivationStates(model, protocol)),
+              protocol.integrator, protocol.duration_s, 0.01, [&](const SimTK::State& s) {
+                angle_speed.emplace_back(arm.angle(s) / kDeg, arm.angularSpeed(s) / kDeg);
+              });
   return angle_speed;
 }
 
@@ -171,7 +181,7 @@ TEST(ArmSystem, RelaxedArmSettlesToAPassiveEquilibrium) {
       ASSERT_GT(angle, -1.0);
       ASSERT_LT(angle, 151.0);
     }
-    EXPECT_LT(std::fabs(a.back().second), 1.0) << model.name;           // deg/s
+    EXPECT_LT(std::fabs(a.back().second), 1.0) << model.name;                // deg/s
     EXPECT_LT(std::fabs(a.back().first - a[250].first), 0.5) << model.name;  // last 0.5 s
   }
 }
@@ -208,19 +218,22 @@ TEST(ArmSystem, TorqueAnglePeaks) {
 TEST(ArmSystem, LockedArmMuscleEqualsSingleMuscleAtThatLength) {
   const ArmModel model = viva();
   ArmSetup setup = quiet(model);
-  const PiecewiseLinear stim = PiecewiseLinear::parse("0:0,0.05:0,0.05:1,0.4:1,0.4:0", "stim");
+  const PiecewiseLinear stim =
+      PiecewiseLinear::parse("0:0,0.05:0,0.05:1,0.4:1,0.4:0", "stim");
   setup.controllers[0].stim_open = stim;  // BILH
-  setup.hold_until_s = 10.0;    // locked throughout
+  setup.hold_until_s = 10.0;              // locked throughout
   const ArmSystem arm(model, setup);
   const SimTK::State s0 = arm.initialState(80 * kDeg);
   const double l_MTU = arm.muscle(0).path().length(s0);
   IntegratorSettings tight;
   tight.accuracy = 1e-9;
   std::vector<double> arm_l_CE;
-  ASSERT_FALSE(arm.run(s0, tight, 0.6, 0.01, [&](const SimTK::State& s) {
-                    EXPECT_NEAR(arm.angle(s), 80 * kDeg, 1e-12);
-                    arm_l_CE.push_back(arm.muscle(0).outputs(s).l_CE);
-                  }).failed);
+  ASSERT_FALSE(arm.run(s0, tight, 0.6, 0.01,
+                       [&](const SimTK::State& s) {
+                         EXPECT_NEAR(arm.angle(s), 80 * kDeg, 1e-12);
+                         arm_l_CE.push_back(arm.muscle(0).outputs(s).l_CE);
+                       })
+                   .failed);
   SingleMuscleProtocol protocol;
   protocol.l_MTU_m = PiecewiseLinear::constant(l_MTU);
   protocol.stim = stim;

@@ -30,7 +30,8 @@ TEST(CylinderWrap, DiametricSegmentHasTheClosedFormGeodesic) {
 }
 
 TEST(CylinderWrap, EndDirectionsAreTheLengthGradients) {
-  for (WrapSense sense : {WrapSense::kShorter, WrapSense::kPositive, WrapSense::kNegative}) {
+  for (WrapSense sense :
+       {WrapSense::kShorter, WrapSense::kPositive, WrapSense::kNegative}) {
     const WrapCylinder c = unitCylinder(sense);
     const Eigen::Vector3d P(-0.08, -0.01, 0.004), S(0.06, 0.015, -0.01);
     const WrappedSegment w = wrapSegment(c, P, S);
@@ -38,8 +39,12 @@ TEST(CylinderWrap, EndDirectionsAreTheLengthGradients) {
     const double h = 1e-7;
     for (int k = 0; k < 3; ++k) {
       const Eigen::Vector3d e = h * Eigen::Vector3d::Unit(k);
-      const double dS = (wrapSegment(c, P, S + e).length_m - wrapSegment(c, P, S - e).length_m) / (2 * h);
-      const double dP = (wrapSegment(c, P + e, S).length_m - wrapSegment(c, P - e, S).length_m) / (2 * h);
+      const double dS =
+          (wrapSegment(c, P, S + e).length_m - wrapSegment(c, P, S - e).length_m) /
+          (2 * h);
+      const double dP =
+          (wrapSegment(c, P + e, S).length_m - wrapSegment(c, P - e, S).length_m) /
+          (2 * h);
       EXPECT_NEAR(dS, w.u_end[k], 1e-7);
       EXPECT_NEAR(dP, -w.u_start[k], 1e-7);
     }

@@ -46,7 +46,8 @@ std::string errorOf(const std::string& text) {
 }
 
 TEST(PiecewiseLinear, BadTextIsAnErrorThatNamesTheOption) {
-  EXPECT_NE(errorOf("0:0,abc").find("--stim: 'abc' is not a time:value pair"), std::string::npos);
+  EXPECT_NE(errorOf("0:0,abc").find("--stim: 'abc' is not a time:value pair"),
+            std::string::npos);
   EXPECT_NE(errorOf("0:0,1:1x").find("'1:1x'"), std::string::npos);
   EXPECT_NE(errorOf("1:0,0:1").find("times must not decrease"), std::string::npos);
   EXPECT_NE(errorOf("0:0,1:0,1:1,1:2").find("more than two points"), std::string::npos);

@@ -39,7 +39,8 @@ TEST(LambdaController, ProportionalClippedAndDerivative) {
   // Derivative term: kd (v - dlambda) / l_CEopt with a known v_CE.
   EXPECT_NEAR(stimAt(c, 0.1, 0.004), 1.0 * 0.004 / kLopt, 1e-12);
   ControllerParameters ramp = lambdaController(0.1);
-  ramp.lambda_m = PiecewiseLinear({{0.0, 0.1}, {2.0, 0.12}}, "lambda");  // dlambda = 0.01 m/s
+  ramp.lambda_m =
+      PiecewiseLinear({{0.0, 0.1}, {2.0, 0.12}}, "lambda");  // dlambda = 0.01 m/s
   const double lambda1 = 0.11;
   EXPECT_NEAR(stimAt(ramp, lambda1 + 0.002, 0.015),
               (3.0 * 0.002 + 1.0 * (0.015 - 0.01)) / kLopt, 1e-12);
@@ -60,9 +61,11 @@ TEST(LambdaController, DelayZeroReadsTheCurrentValueAndDelayReadsTheHistory) {
   h.line.add({0.0, 0.1, 0.0});
   h.line.add({0.5, 0.11, 0.0});
   // delay 0: the current sample, whatever the history says.
-  EXPECT_NEAR(computeStimulation(c, 0.5, 0.5, h, {0.5, 0.102, 0.0}, kLopt).total, 0.06, 1e-12);
+  EXPECT_NEAR(computeStimulation(c, 0.5, 0.5, h, {0.5, 0.102, 0.0}, kLopt).total, 0.06,
+              1e-12);
   c.delay_s = 0.25;  // reads l(0.25) = 0.105 from the line
-  EXPECT_NEAR(computeStimulation(c, 0.5, 0.5, h, {0.5, 0.102, 0.0}, kLopt).total, 0.15, 1e-12);
+  EXPECT_NEAR(computeStimulation(c, 0.5, 0.5, h, {0.5, 0.102, 0.0}, kLopt).total, 0.15,
+              1e-12);
 }
 
 TEST(HybridControllers, DifferExactlyWhereTheLambdaTermIsNegative) {
@@ -117,11 +120,13 @@ TEST(Controllers, ExternalInputIsAddedAndTheSumClipped) {
   ControllerParameters c;
   c.stim_open = PiecewiseLinear::constant(0.7);
   c.external = PiecewiseLinear::constant(0.2);
-  StimulationParts p = computeStimulation(c, 0.5, 0.5, MuscleHistory{}, {0.5, 0.1, 0}, kLopt);
+  StimulationParts p =
+      computeStimulation(c, 0.5, 0.5, MuscleHistory{}, {0.5, 0.1, 0}, kLopt);
   EXPECT_DOUBLE_EQ(p.total, 0.9);
   EXPECT_DOUBLE_EQ(p.external, 0.2);
   c.external = PiecewiseLinear::constant(0.6);
-  EXPECT_DOUBLE_EQ(computeStimulation(c, 0.5, 0.5, MuscleHistory{}, {0.5, 0.1, 0}, kLopt).total, 1.0);
+  EXPECT_DOUBLE_EQ(
+      computeStimulation(c, 0.5, 0.5, MuscleHistory{}, {0.5, 0.1, 0}, kLopt).total, 1.0);
 }
 
 std::string errorOf(const ControllerParameters& c) {

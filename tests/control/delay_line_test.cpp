@@ -40,8 +40,9 @@ TEST(DelayLine, NeverExtrapolates) {
   DelayLine line;
   line.add({0.0, 0.12, 0.0});
   line.add({0.01, 0.13, 1.0});
-  EXPECT_DOUBLE_EQ(line.at(-0.5).l_CE, 0.12);  // before the first sample: the initial value
-  EXPECT_DOUBLE_EQ(line.at(0.5).l_CE, 0.13);   // after the last: the last, not a trend
+  EXPECT_DOUBLE_EQ(line.at(-0.5).l_CE,
+                   0.12);  // before the first sample: the initial value
+  EXPECT_DOUBLE_EQ(line.at(0.5).l_CE, 0.13);  // after the last: the last, not a trend
 }
 
 TEST(DelayLine, RecordedHistoryStaysBoundedAndKeepsWhatQueriesNeed) {
@@ -62,7 +63,8 @@ TEST(DelayLine, RecordedHistoryStaysBoundedAndKeepsWhatQueriesNeed) {
       ASSERT_LE(h.line.samples().front().t, t - c.delay_s);
     }
   }
-  EXPECT_LE(largest, static_cast<std::size_t>((1 + kMaxStepPerDelay) * c.delay_s / h_min) + 2);
+  EXPECT_LE(largest,
+            static_cast<std::size_t>((1 + kMaxStepPerDelay) * c.delay_s / h_min) + 2);
 }
 
 }  // namespace

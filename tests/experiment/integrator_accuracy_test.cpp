@@ -15,7 +15,8 @@ const std::string kRoot = EHTM_SOURCE_DIR;
 
 struct Fixture {
   ArmModel model = readArmModel(kRoot + "/models/viva_female_arm.json");
-  KistemakerProtocol protocol = readKistemakerProtocol(kRoot + "/experiments/kistemaker2006/protocol.json");
+  KistemakerProtocol protocol =
+      readKistemakerProtocol(kRoot + "/experiments/kistemaker2006/protocol.json");
   EpsFile eps;
   Fixture() {
     SearchOptions s;
@@ -31,13 +32,15 @@ TEST(IntegratorAccuracy, DefaultSettingsStayWithinTheDocumentedErrorOfATightRun)
   const Fixture f;
   KistemakerProtocol tight = f.protocol;
   tight.integrator.accuracy = 1e-9;
-  for (ControllerType type : {ControllerType::kAlpha, ControllerType::kHybridKistemaker}) {
+  for (ControllerType type :
+       {ControllerType::kAlpha, ControllerType::kHybridKistemaker}) {
     const KistemakerRun normal = runKistemaker(f.model, f.eps, type, f.protocol, {});
     const KistemakerRun reference = runKistemaker(f.model, f.eps, type, tight, {});
     ASSERT_EQ(normal.angle_deg.t.size(), reference.angle_deg.t.size());
     double worst = 0;
     for (std::size_t i = 0; i < normal.angle_deg.t.size(); ++i) {
-      worst = std::max(worst, std::fabs(normal.angle_deg.value[i] - reference.angle_deg.value[i]));
+      worst = std::max(
+          worst, std::fabs(normal.angle_deg.value[i] - reference.angle_deg.value[i]));
     }
     EXPECT_LT(worst, 0.01) << controllerTypeName(type);
     EXPECT_LT(normal.stats.realizations, reference.stats.realizations);
@@ -50,12 +53,15 @@ TEST(IntegratorAccuracy, OutputIntervalDoesNotChangeTheTrajectory) {
   const Fixture f;
   KistemakerProtocol coarse = f.protocol;
   coarse.dt_out_s = 0.01;
-  const KistemakerRun fine = runKistemaker(f.model, f.eps, ControllerType::kHybridKistemaker, f.protocol, {});
-  const KistemakerRun sparse = runKistemaker(f.model, f.eps, ControllerType::kHybridKistemaker, coarse, {});
+  const KistemakerRun fine =
+      runKistemaker(f.model, f.eps, ControllerType::kHybridKistemaker, f.protocol, {});
+  const KistemakerRun sparse =
+      runKistemaker(f.model, f.eps, ControllerType::kHybridKistemaker, coarse, {});
   ASSERT_EQ(sparse.angle_deg.t.size(), 301u);
   EXPECT_EQ(fine.stats.steps, sparse.stats.steps);
   for (std::size_t k = 0; k < sparse.angle_deg.t.size(); ++k) {
-    EXPECT_EQ(sparse.angle_deg.value[k], fine.angle_deg.value[10 * k]) << "t " << sparse.angle_deg.t[k];
+    EXPECT_EQ(sparse.angle_deg.value[k], fine.angle_deg.value[10 * k])
+        << "t " << sparse.angle_deg.t[k];
   }
 }
 

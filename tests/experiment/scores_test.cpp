@@ -29,17 +29,20 @@ TEST(Scores, MeanSquaredErrorOfAConstantOffsetAndOfARamp) {
 }
 
 TEST(Scores, PeakAbsWithinAWindow) {
-  const Signal v = sampled([](double t) { return -5.0 * std::sin(M_PI * t); }, 0, 2, 1e-3);
-  EXPECT_NEAR(peakAbs(v, 0, 1), 5.0, 1e-9);      // at t = 0.5 (a negative extreme)
+  const Signal v =
+      sampled([](double t) { return -5.0 * std::sin(M_PI * t); }, 0, 2, 1e-3);
+  EXPECT_NEAR(peakAbs(v, 0, 1), 5.0, 1e-9);  // at t = 0.5 (a negative extreme)
   EXPECT_NEAR(peakAbs(v, 0, 0.25), 5.0 * std::sin(M_PI * 0.25), 1e-9);
 }
 
 TEST(Scores, SettlingTimeOfAnExponentialApproach) {
   // 10 exp(-t / 0.2) enters the 2-unit band at 0.2 ln 5 and stays.
-  const Signal x = sampled([](double t) { return 10.0 * std::exp(-t / 0.2); }, 0, 2, 1e-4);
+  const Signal x =
+      sampled([](double t) { return 10.0 * std::exp(-t / 0.2); }, 0, 2, 1e-4);
   EXPECT_NEAR(settlingTime(x, 0.0, 2.0, 0.0, 2.0), 0.2 * std::log(5.0), 1e-4);
   // A signal that leaves the band again settles only after its last exit.
-  const Signal y = sampled([](double t) { return t < 0.5 ? 0.0 : (t < 0.6 ? 5.0 : 0.0); }, 0, 1, 1e-3);
+  const Signal y =
+      sampled([](double t) { return t < 0.5 ? 0.0 : (t < 0.6 ? 5.0 : 0.0); }, 0, 1, 1e-3);
   EXPECT_NEAR(settlingTime(y, 0.0, 1.0, 0.0, 1.0), 0.6, 1e-9);
   // Never inside: -1.
   EXPECT_LT(settlingTime(x, 50.0, 1.0, 0.0, 2.0), 0.0);
@@ -48,8 +51,10 @@ TEST(Scores, SettlingTimeOfAnExponentialApproach) {
 TEST(Scores, CalmMeasuresFindARingingsFrequencyOnASlowRise) {
   // A plateau approached slowly, plus a 40 Hz ringing of amplitude 0.01.
   const Signal x = sampled(
-      [](double t) { return 10.0 * (1 - std::exp(-t / 0.3)) + 0.01 * std::sin(2 * M_PI * 40 * t); }, 0,
-      1, 5e-4);
+      [](double t) {
+        return 10.0 * (1 - std::exp(-t / 0.3)) + 0.01 * std::sin(2 * M_PI * 40 * t);
+      },
+      0, 1, 5e-4);
   const CalmMeasures m = calmMeasures(x, 0.3, 0.7, 0.1);
   EXPECT_NEAR(m.dominant_frequency_Hz, 40.0, 0.5);
   // A moving average over T = 41 samples (20.5 ms) keeps sin(pi f T)/(pi f T)
@@ -57,7 +62,8 @@ TEST(Scores, CalmMeasuresFindARingingsFrequencyOnASlowRise) {
   // = 0.0158; the slow rise adds almost nothing.
   EXPECT_NEAR(m.ringing_peak_to_peak, 0.02 * (1 - 0.208), 5e-4);
   EXPECT_GT(m.ripple_peak_to_peak, 0.3);  // the slow rise is in the plain ripple
-  const CalmMeasures flat = calmMeasures(sampled([](double) { return 5.0; }, 0, 1, 5e-4), 0.3, 0.7, 0.1);
+  const CalmMeasures flat =
+      calmMeasures(sampled([](double) { return 5.0; }, 0, 1, 5e-4), 0.3, 0.7, 0.1);
   EXPECT_EQ(flat.ringing_peak_to_peak, 0.0);
   EXPECT_EQ(flat.dominant_frequency_Hz, 0.0);
   EXPECT_DOUBLE_EQ(flat.plateau, 5.0);

@@ -41,14 +41,16 @@ TEST(ReflexStudy, LowerThresholdsFireEarlierAndCatchTheFallSooner) {
     const ReflexRun r = runReflex(model, omega, st);
     ASSERT_FALSE(r.stats.failed) << r.stats.failure;
     ASSERT_GT(r.fall_time_s, 0.0) << "omega " << omega;
-    EXPECT_LT(r.fall_deg, previous_fall) << "omega " << omega;  // passive > 5 % > 3 % > 2 %
+    EXPECT_LT(r.fall_deg, previous_fall)
+        << "omega " << omega;  // passive > 5 % > 3 % > 2 %
     previous_fall = r.fall_deg;
     if (omega < 0) {
       EXPECT_LT(r.first_fire_s, 0.0);
       continue;
     }
     ASSERT_GT(r.first_fire_s, 0.0);
-    EXPECT_GE(r.first_fire_s, st.release_s + st.tau_s - 1e-12);  // never before t_contr + tau
+    EXPECT_GE(r.first_fire_s,
+              st.release_s + st.tau_s - 1e-12);  // never before t_contr + tau
     EXPECT_LT(r.first_fire_s, previous_fire);
     previous_fire = r.first_fire_s;
   }

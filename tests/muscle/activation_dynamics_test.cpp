@@ -8,7 +8,8 @@ namespace ehtm {
 namespace {
 
 // Classic RK4 with a fine fixed step: accurate to far better than the tolerances below.
-double integrate(const ActivationParameters& a, double state, double stim, double duration) {
+double integrate(const ActivationParameters& a, double state, double stim,
+                 double duration) {
   const int n = 20000;
   const double h = duration / n;
   for (int i = 0; i < n; ++i) {
@@ -44,11 +45,13 @@ TEST(ZajacActivation, StepResponseHasTimeConstantTauQRisingAndTauQOverBetaFallin
   // STIM = 1 from rest: q - q0 = 1 - exp(-t / tau_q).
   EXPECT_NEAR(integrate(a, a.q0, 1.0, a.tau_q) - a.q0, 1.0 - std::exp(-1.0), 1e-10);
   // STIM = 0 from q0 + 1: q - q0 = exp(-beta_q t / tau_q).
-  EXPECT_NEAR(integrate(a, a.q0 + 1.0, 0.0, a.tau_q / a.beta_q) - a.q0, std::exp(-1.0), 1e-10);
+  EXPECT_NEAR(integrate(a, a.q0 + 1.0, 0.0, a.tau_q / a.beta_q) - a.q0, std::exp(-1.0),
+              1e-10);
 }
 
 TEST(HatzeActivation, GammaSettlesToStimAndActivityFollowsEquationC15) {
-  for (ActivationModel model : {ActivationModel::kHatze, ActivationModel::kHatzeSimplified}) {
+  for (ActivationModel model :
+       {ActivationModel::kHatze, ActivationModel::kHatzeSimplified}) {
     ActivationParameters a;
     a.model = model;
     for (double stim : {0.05, 0.2, 1.0}) {
@@ -71,7 +74,8 @@ TEST(HatzeActivation, OriginalSensitivityGrowsFasterWithLength) {
   simplified.model = ActivationModel::kHatzeSimplified;
   EXPECT_DOUBLE_EQ(hatzeSensitivity(original, 1.0), hatzeSensitivity(simplified, 1.0));
   EXPECT_NEAR(hatzeSensitivity(original, 1.2),
-              original.c * original.eta * (original.k - 1) / (original.k - 1.2) * 1.2, 1e-12);
+              original.c * original.eta * (original.k - 1) / (original.k - 1.2) * 1.2,
+              1e-12);
   EXPECT_GT(hatzeSensitivity(original, 1.2), hatzeSensitivity(simplified, 1.2));
   EXPECT_LT(hatzeSensitivity(original, 0.8), hatzeSensitivity(simplified, 0.8));
 }

@@ -9,8 +9,8 @@
 #include "muscle/initial_equilibrium.h"
 #include "muscle/isometric_force_length.h"
 #include "muscle/parallel_elastic_element.h"
-#include "muscle/serial_elastic_element.h"
 #include "muscle/reference_muscles.h"
+#include "muscle/serial_elastic_element.h"
 
 namespace ehtm {
 namespace {
@@ -44,8 +44,8 @@ void checkForceBalance(const MuscleParameters& params, unsigned seed) {
     }
     (r.branch == ContractionBranch::kConcentric ? concentric : eccentric)++;
     ASSERT_LT(std::fabs(balanceResidual(r)), 1e-9 * p.F_max)
-        << "seed " << seed << " state " << i << ": l_CE " << x.l_CE << " l_MTU " << x.l_MTU
-        << " v_MTU " << x.v_MTU << " q " << x.q << " v_CE " << r.v_CE;
+        << "seed " << seed << " state " << i << ": l_CE " << x.l_CE << " l_MTU "
+        << x.l_MTU << " v_MTU " << x.v_MTU << " q " << x.q << " v_CE " << r.v_CE;
     // The branch is consistent with the sign of the returned speed.
     if (r.branch == ContractionBranch::kConcentric) {
       ASSERT_LE(r.v_CE, 0.0);
@@ -60,8 +60,8 @@ void checkForceBalance(const MuscleParameters& params, unsigned seed) {
     ASSERT_NEAR(r.F_PEE, parallelElasticForce(m, x.l_CE), 1e-12 * p.F_max);
     ASSERT_NEAR(r.F_SEE, serialElasticForce(m, x.l_MTU - x.l_CE), 1e-12 * p.F_max);
   }
-  std::printf("seed %u: %d concentric, %d eccentric, %d flagged of %d\n", seed, concentric,
-              eccentric, flagged, n);
+  std::printf("seed %u: %d concentric, %d eccentric, %d flagged of %d\n", seed,
+              concentric, eccentric, flagged, n);
   EXPECT_GT(concentric, n / 10);
   EXPECT_GT(eccentric, n / 10);
   EXPECT_LT(flagged, n / 100);

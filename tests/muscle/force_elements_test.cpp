@@ -17,8 +17,10 @@ TEST(IsometricForceLength, IsOneAtOptimumAndExpMinusOneOneWidthAway) {
   MuscleParameters p = testing::vivaBicepsLongHead();
   p.dW_asc = 0.3;  // distinct limbs, so each width is checked on its own side
   EXPECT_DOUBLE_EQ(isometricForceLength(p, p.l_CEopt), 1.0);
-  EXPECT_NEAR(isometricForceLength(p, p.l_CEopt * (1.0 + p.dW_des)), std::exp(-1.0), 1e-15);
-  EXPECT_NEAR(isometricForceLength(p, p.l_CEopt * (1.0 - p.dW_asc)), std::exp(-1.0), 1e-15);
+  EXPECT_NEAR(isometricForceLength(p, p.l_CEopt * (1.0 + p.dW_des)), std::exp(-1.0),
+              1e-15);
+  EXPECT_NEAR(isometricForceLength(p, p.l_CEopt * (1.0 - p.dW_asc)), std::exp(-1.0),
+              1e-15);
   // Exponents: half a width away gives exp(-0.5^nu) on each limb.
   EXPECT_NEAR(isometricForceLength(p, p.l_CEopt * (1.0 + 0.5 * p.dW_des)),
               std::exp(-std::pow(0.5, p.nu_CEdes)), 1e-15);
@@ -67,7 +69,8 @@ TEST(SerialElasticElement, ValueAndSlopeContinuousAtTransition) {
   const double at = serialElasticForce(m, l);
   EXPECT_NEAR(at, m.params().dF_SEE0, 1e-12 * m.params().F_max);
   // Toe region just below: K_SEEnl dl^nu_SEE -> dF_SEE0.
-  const double toe_at = m.derived().K_SEEnl * std::pow(l - m.params().l_SEE0, m.derived().nu_SEE);
+  const double toe_at =
+      m.derived().K_SEEnl * std::pow(l - m.params().l_SEE0, m.derived().nu_SEE);
   EXPECT_NEAR(toe_at, m.params().dF_SEE0, 1e-9 * m.params().F_max);
   // One-sided slopes agree with each other and with K_SEEl.
   const double slope_left = (at - below) / h;
@@ -101,9 +104,11 @@ TEST(ContractileElement, IsometricValueMaxShorteningSpeedAndEccentricSlope) {
   // The eccentric slope at v = 0 is S_ecc times the concentric one.
   const double h = 1e-8;
   const double slope_con = (contractileForce(p, con, F_isom, q, 0.0) -
-                            contractileForce(p, con, F_isom, q, -h)) / h;
+                            contractileForce(p, con, F_isom, q, -h)) /
+                           h;
   const double slope_ecc = (contractileForce(p, ecc, F_isom, q, h) -
-                            contractileForce(p, ecc, F_isom, q, 0.0)) / h;
+                            contractileForce(p, ecc, F_isom, q, 0.0)) /
+                           h;
   EXPECT_NEAR(slope_ecc / slope_con, p.S_ecc, 1e-5);
 }
 

@@ -34,8 +34,8 @@ TEST(Hill3Muscle, ForceVelocityAtZeroAndAtMaximumShorteningSpeed) {
   EXPECT_NEAR(hill3Forces(m, l, 0.0, q).F_CE, p.F_max, 1e-9);
   EXPECT_NEAR(hill3Forces(m, l, -v_max, q).F_CE, 0.0, 1e-9);
   EXPECT_EQ(hill3Forces(m, l, -2 * v_max, q).F_CE, 0.0);  // no pushing beyond v_max
-  // Half way to v_max the hyperbola gives F_max A (1 - 1/2) / (1/2 + A) ... check the Hill form:
-  // (F + a)(v + b) = (F0 + a) b with a = A F_max, b = B l_CEopt.
+  // Half way to v_max the hyperbola gives F_max A (1 - 1/2) / (1/2 + A) ... check the
+  // Hill form: (F + a)(v + b) = (F0 + a) b with a = A F_max, b = B l_CEopt.
   const double v = -0.5 * v_max;
   const double F = hill3Forces(m, l, v, q).F_CE;
   const double a = p.A_rel0 * p.F_max, b = p.B_rel0 * p.l_CEopt;

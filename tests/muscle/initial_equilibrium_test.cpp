@@ -32,7 +32,8 @@ TEST_P(InitialEquilibriumTest, ResidualTinyAndFibreInsideTheMtu) {
           << "stretch " << stretch << " stim " << stim;
       EXPECT_DOUBLE_EQ(eq.q, activity(p.activation, state, eq.l_CE / p.l_CEopt));
       // Independent check: the balance residual recomputed from the element forces.
-      EXPECT_LT(std::fabs(isometricBalanceResidual(m, eq.l_CE, l_MTU, eq.q)), 1e-9 * p.F_max);
+      EXPECT_LT(std::fabs(isometricBalanceResidual(m, eq.l_CE, l_MTU, eq.q)),
+                1e-9 * p.F_max);
       // The contraction dynamics agree that nothing moves there.
       const ContractionResult r = contractionDynamics(m, {eq.l_CE, l_MTU, 0.0, eq.q});
       EXPECT_NEAR(r.v_CE, 0.0, 1e-9 * p.l_CEopt);
@@ -41,7 +42,8 @@ TEST_P(InitialEquilibriumTest, ResidualTinyAndFibreInsideTheMtu) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllActivationModels, InitialEquilibriumTest,
-                         ::testing::Values(ActivationModel::kZajac, ActivationModel::kHatze,
+                         ::testing::Values(ActivationModel::kZajac,
+                                           ActivationModel::kHatze,
                                            ActivationModel::kHatzeSimplified,
                                            ActivationModel::kConstant),
                          [](const ::testing::TestParamInfo<ActivationModel>& info) {
@@ -56,8 +58,8 @@ TEST(InitialEquilibrium, FullyActiveFibreAtOptimumCarriesFmaxThroughTheTendon) {
   // Put the fibre at l_CEopt: the tendon must then carry F_max + F_PEE(l_CEopt).
   // (L_PEE0 = 0.95, so the PEE is stretched there.) On the linear part of the
   // SEE that fixes l_SEE in closed form.
-  const double F_total = p.F_max + m.derived().K_PEE *
-                                       std::pow(p.l_CEopt - m.derived().l_PEE0, p.nu_PEE);
+  const double F_total =
+      p.F_max + m.derived().K_PEE * std::pow(p.l_CEopt - m.derived().l_PEE0, p.nu_PEE);
   const double l_SEE = m.derived().l_SEEnll + (F_total - p.dF_SEE0) / m.derived().K_SEEl;
   const FibreEquilibrium eq = solveFibreEquilibrium(m, p.l_CEopt + l_SEE, 0.0);
   EXPECT_NEAR(eq.l_CE, p.l_CEopt, 1e-12);
@@ -65,7 +67,8 @@ TEST(InitialEquilibrium, FullyActiveFibreAtOptimumCarriesFmaxThroughTheTendon) {
 
 TEST(InitialEquilibrium, SlackMtuHasNoEquilibrium) {
   const MuscleModel m(testing::vivaBicepsLongHead());
-  EXPECT_THROW(solveFibreEquilibrium(m, 0.9 * m.params().l_SEE0, 0.0), std::runtime_error);
+  EXPECT_THROW(solveFibreEquilibrium(m, 0.9 * m.params().l_SEE0, 0.0),
+               std::runtime_error);
 }
 
 }  // namespace

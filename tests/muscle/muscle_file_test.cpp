@@ -12,7 +12,9 @@ namespace {
 
 using nlohmann::json;
 
-json minimalMuscle() { return {{"F_max", 283.0}, {"l_CEopt", 0.10918}, {"l_SEE0", 0.19362}}; }
+json minimalMuscle() {
+  return {{"F_max", 283.0}, {"l_CEopt", 0.10918}, {"l_SEE0", 0.19362}};
+}
 
 // The error message of reading `j`, or "" if it reads.
 std::string errorOf(const json& j) {
@@ -97,7 +99,8 @@ TEST(MuscleFile, ActivationModelAndItsFields) {
   j["activation"] = {{"model", "constant"}};
   EXPECT_NE(errorOf(j).find("'q' is required"), std::string::npos);
   j["activation"] = {{"model", "constant"}, {"q", 0.0}};
-  EXPECT_NE(errorOf(j).find("'q' = 0 is outside the allowed range (0, 1]"), std::string::npos);
+  EXPECT_NE(errorOf(j).find("'q' = 0 is outside the allowed range (0, 1]"),
+            std::string::npos);
   j["activation"] = {{"model", "hatze"}, {"k", 1.5}};
   EXPECT_NE(errorOf(j).find("'k' = 1.5"), std::string::npos);
 }

@@ -18,7 +18,9 @@ namespace {
 const std::string kRoot = EHTM_SOURCE_DIR;
 constexpr double kDeg = M_PI / 180.0;
 
-ArmModel viva() { return readArmModel(kRoot + "/models/viva_female_arm.json"); }
+ArmModel viva() {
+  return readArmModel(kRoot + "/models/viva_female_arm.json");
+}
 
 SearchOptions quietOptions() {
   SearchOptions o;
@@ -34,11 +36,13 @@ SearchOptions quietOptions() {
 // bisection on the extensor stimulation.
 TEST(EquilibriumSearch, TwoMuscleToyArmMatchesADirectRootSolve) {
   ArmModel toy = viva();
-  toy.muscles = {toy.muscles[toy.muscleIndex("BRAC")], toy.muscles[toy.muscleIndex("TRLA")]};
+  toy.muscles = {toy.muscles[toy.muscleIndex("BRAC")],
+                 toy.muscles[toy.muscleIndex("TRLA")]};
   toy.muscles[1].group = "EXT";
   const double angle = 80 * kDeg, flexor_stim = 0.2;
 
-  const ArmSystem arm(toy, ArmSystem::openLoop({PiecewiseLinear::constant(0), PiecewiseLinear::constant(0)}));
+  const ArmSystem arm(toy, ArmSystem::openLoop({PiecewiseLinear::constant(0),
+                                                PiecewiseLinear::constant(0)}));
   SimTK::State s = arm.system().getDefaultState();
   const auto length = [&](int i, double q) {
     arm.forearm().setOneQ(s, 0, q);
@@ -97,9 +101,11 @@ TEST(EquilibriumSearch, FemaleArmReachesTheThreeAnglesAndTheFileHoldsAgain) {
 TEST(EquilibriumSearch, StiffnessCriterionGivesTheSmallerDisturbanceDisplacement) {
   const ArmModel model = viva();
   SearchOptions o = quietOptions();
-  const double stiff = findEquilibria(model, {95}, o).eps.equilibria[0].disturbance_displacement_deg;
+  const double stiff =
+      findEquilibria(model, {95}, o).eps.equilibria[0].disturbance_displacement_deg;
   o.criterion = Criterion::kEffort;
-  const double effort = findEquilibria(model, {95}, o).eps.equilibria[0].disturbance_displacement_deg;
+  const double effort =
+      findEquilibria(model, {95}, o).eps.equilibria[0].disturbance_displacement_deg;
   EXPECT_GT(stiff, 0.0);
   EXPECT_LT(stiff, effort);
 }
@@ -133,7 +139,8 @@ TEST(Transfer, ThreeIterationsImproveOnTheFirstAtEveryEquilibrium) {
   const TransferResult t = transferEquilibria(female, r.eps, male, TransferSettings{});
   ASSERT_EQ(t.angle_error_deg.size(), 3u);
   for (std::size_t e = 0; e < 3; ++e) {
-    EXPECT_LT(t.angle_error_deg[2][e], t.angle_error_deg[0][e]) << r.eps.equilibria[e].target_deg;
+    EXPECT_LT(t.angle_error_deg[2][e], t.angle_error_deg[0][e])
+        << r.eps.equilibria[e].target_deg;
   }
   EXPECT_EQ(t.eps.model, male.name);
 }

@@ -19,7 +19,8 @@ MuscleParameters bicepsLongHead(ActivationModel model) {
   return p;
 }
 
-std::vector<SingleMuscleRow> run(const MuscleParameters& p, const SingleMuscleProtocol& protocol,
+std::vector<SingleMuscleRow> run(const MuscleParameters& p,
+                                 const SingleMuscleProtocol& protocol,
                                  SimulationStats* stats = nullptr) {
   std::vector<SingleMuscleRow> rows;
   const SimulationStats s =
@@ -82,9 +83,9 @@ TEST(SingleMuscle, MatchesIndependentFixedStepIntegration) {
     const auto derivs = [&](double t_piece, double t, double l, double x, double* dl,
                             double* dx) {
       const double q = activity(a, x, l / p.l_CEopt);
-      const ContractionResult r = contractionDynamics(
-          m, {l, protocol.l_MTU_m.valueOnPiece(t_piece, t),
-              protocol.l_MTU_m.slopeOnPiece(t_piece, t), q});
+      const ContractionResult r =
+          contractionDynamics(m, {l, protocol.l_MTU_m.valueOnPiece(t_piece, t),
+                                  protocol.l_MTU_m.slopeOnPiece(t_piece, t), q});
       *dl = r.v_CE;
       *dx = activationStateDerivative(a, x, protocol.stim.valueOnPiece(t_piece, t));
     };
