@@ -49,6 +49,18 @@ PiecewiseLinear switching(const std::vector<double>& values,
   return PiecewiseLinear(points, "equilibrium schedule");
 }
 
+// Linear shifts of `duration` from each switch (a switch when duration is 0).
+PiecewiseLinear shifting(const std::vector<double>& values,
+                         const std::vector<double>& switches, double duration) {
+  if (duration <= 0) return switching(values, switches);
+  std::vector<PiecewiseLinear::Point> points{{switches.front(), values[0]}};
+  for (std::size_t k = 0; k < switches.size(); ++k) {
+    if (k > 0) points.push_back({switches[k], values[k]});
+    points.push_back({switches[k] + duration, values[k + 1]});
+  }
+  return PiecewiseLinear(points, "lambda shift schedule");
+}
+
 }  // namespace
 
 std::vector<double> KistemakerProtocol::equilibriumAngles() const {
@@ -62,6 +74,7 @@ KistemakerProtocol readKistemakerProtocol(const std::string& path) {
   checkFields(j,
               {"description", "start_angle_deg", "target_angles_deg", "switch_times_s",
                "end_time_s", "dt_out_s", "kp", "kd_s", "delay_s", "movement_duration_s",
+               "lambda_shift_duration_s", "lambda_shift_source",
                "movement_duration_source", "settling_band_deg", "score_dt_s",
                "optimisation", "transfer_iterations", "integrator"},
               path);
@@ -91,6 +104,17 @@ KistemakerProtocol readKistemakerProtocol(const std::string& path) {
       numberField(j, "movement_duration_s", path, p.movement_duration_s);
   if (!(p.movement_duration_s > 0)) {
     throw outOfRange(path, "movement_duration_s", p.movement_duration_s, "(0, inf) s");
+  }
+  p.lambda_shift_duration_s =
+      numberField(j, "lambda_shift_duration_s", path, p.lambda_shift_duration_s);
+  for (std::size_t k = 0; k < p.switch_times_s.size(); ++k) {
+    const double next =
+        k + 1 < p.switch_times_s.size() ? p.switch_times_s[k + 1] : p.end_time_s;
+    if (!(p.lambda_shift_duration_s >= 0 &&
+          p.switch_times_s[k] + p.lambda_shift_duration_s <= next)) {
+      throw outOfRange(path, "lambda_shift_duration_s", p.lambda_shift_duration_s,
+                       "[0, time to the next switch or the end] s");
+    }
   }
   p.settling_band_deg = numberField(j, "settling_band_deg", path, p.settling_band_deg);
   p.score_dt_s = numberField(j, "score_dt_s", path, p.score_dt_s);
@@ -199,7 +223,7 @@ ArmSetup kistemakerSetup(const ArmModel& model, const EpsFile& eps, ControllerTy
     ControllerParameters c;
     c.type = type;
     c.stim_open = switching(stim, p.switch_times_s);
-    c.lambda_m = switching(lambda, p.switch_times_s);
+    c.lambda_m = shifting(lambda, p.switch_times_s, p.lambda_shift_duration_s);
     c.kp = p.kp;
     c.kd_s = p.kd_s;
     c.delay_s = p.delay_s;

@@ -4,6 +4,8 @@
 // times the controllers switch to the next equilibria (95 deg at 0 s, 145 deg
 // at 1.5 s); the run ends at 3 s. Controllers: alpha (the equilibria's
 // stimulations), lambda (their fibre lengths as targets), and both hybrids.
+// The stimulations switch at once; the targets shift linearly over
+// lambda_shift_duration_s (a virtual trajectory, so dlambda/dt enters Eq. 4).
 // Scored against a reference trajectory: a documented reconstruction
 // (minimum-jerk steps, experiments/kistemaker2006/README.md) unless the user
 // gives measured data.
@@ -32,6 +34,10 @@ struct KistemakerProtocol {
   double kd_s{1.0};
   double delay_s{0.0};
   double movement_duration_s{0.25};  ///< of each reference step
+  /// Duration of each shift of the lambda targets [s]: 0 switches them
+  /// (dlambda/dt = 0 but at the switch); > 0 moves them linearly from the
+  /// switch time, so that Eq. 4's speed term acts on v_CE - dlambda/dt.
+  double lambda_shift_duration_s{0.0};
   double settling_band_deg{2.0};
   double score_dt_s{0.001};  ///< MSE grid
   Criterion criterion{Criterion::kStiffness};

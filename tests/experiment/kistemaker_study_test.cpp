@@ -1,0 +1,109 @@
+#include "experiment/kistemaker_study.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "arm/arm_model.h"
+#include "common/input_error.h"
+
+namespace ehtm {
+namespace {
+
+const std::string kSource = EHTM_SOURCE_DIR;
+
+// Two equilibria at 45 and 95 deg with made-up but distinct targets per muscle.
+EpsFile twoEquilibria(const ArmModel& model) {
+  EpsFile eps;
+  eps.model = model.name;
+  for (double angle : {45.0, 95.0}) {
+    EquilibriumPoint p;
+    p.target_deg = angle;
+    for (std::size_t i = 0; i < model.muscles.size(); ++i) {
+      const ArmMuscle& m = model.muscles[i];
+      p.stimulation[m.id] = 0.1;
+      p.lambda_m[m.id] = m.params.l_CEopt * (angle < 60 ? 1.0 : 0.8 + 0.01 * i);
+    }
+    eps.equilibria.push_back(p);
+  }
+  return eps;
+}
+
+KistemakerProtocol oneStep(double shift_s) {
+  KistemakerProtocol p;
+  p.target_angles_deg = {95};
+  p.switch_times_s = {0.2};
+  p.end_time_s = 1.0;
+  p.lambda_shift_duration_s = shift_s;
+  return p;
+}
+
+TEST(KistemakerStudy, BundledProtocolShiftsTheTargetsOverThePlannedMovement) {
+  const KistemakerProtocol p =
+      readKistemakerProtocol(kSource + "/experiments/kistemaker2006/protocol.json");
+  EXPECT_DOUBLE_EQ(p.lambda_shift_duration_s, p.movement_duration_s);
+  EXPECT_DOUBLE_EQ(p.kp, 3.0);
+  EXPECT_DOUBLE_EQ(p.kd_s, 1.0);
+}
+
+// The lambda schedule runs linearly from the old to the new target over the
+// shift, so dlambda/dt is the difference over the duration; the open-loop
+// stimulation still switches at once.
+TEST(KistemakerStudy, LambdaShiftIsALinearRampWithItsSlope) {
+  const ArmModel model = readArmModel(kSource + "/models/viva_female_arm.json");
+  const EpsFile eps = twoEquilibria(model);
+  const double T = 0.25, t0 = 0.2;
+  const ArmSetup setup =
+      kistemakerSetup(model, eps, ControllerType::kHybridKistemaker, oneStep(T));
+  ASSERT_EQ(setup.controllers.size(), model.muscles.size());
+  for (std::size_t i = 0; i < model.muscles.size(); ++i) {
+    const ControllerParameters& c = setup.controllers[i];
+    const double from = eps.equilibria[0].lambda_m.at(model.muscles[i].id);
+    const double to = eps.equilibria[1].lambda_m.at(model.muscles[i].id);
+    EXPECT_DOUBLE_EQ(c.lambda_m.value(t0), from);
+    EXPECT_NEAR(c.lambda_m.value(t0 + T / 2), (from + to) / 2, 1e-15);
+    EXPECT_DOUBLE_EQ(c.lambda_m.value(t0 + T), to);
+    EXPECT_DOUBLE_EQ(c.lambda_m.value(0.9), to);
+    EXPECT_NEAR(c.lambda_m.slope(t0 + T / 2), (to - from) / T, 1e-12);
+    EXPECT_DOUBLE_EQ(c.lambda_m.slope(0.9), 0.0);
+    EXPECT_DOUBLE_EQ(c.stim_open.value(t0 + 1e-9), 0.1);
+
+    // At rest on the old target when the shift starts, only the speed term
+    // acts: L = kd (0 - dlambda/dt) / l_CEopt.
+    const double l_opt = model.muscles[i].params.l_CEopt;
+    MuscleHistory history;
+    const FibreSample rest{t0, from, 0.0};
+    recordSample(c, rest, &history);
+    const StimulationParts s = computeStimulation(c, t0, t0, history, rest, l_opt);
+    EXPECT_NEAR(s.feedback, -c.kd_s * (to - from) / T / l_opt, 1e-12);
+  }
+}
+
+TEST(KistemakerStudy, NoShiftSwitchesTheTargetsAtOnce) {
+  const ArmModel model = readArmModel(kSource + "/models/viva_female_arm.json");
+  const EpsFile eps = twoEquilibria(model);
+  const ArmSetup setup =
+      kistemakerSetup(model, eps, ControllerType::kLambda, oneStep(0.0));
+  const ControllerParameters& c = setup.controllers.back();
+  const std::string id = model.muscles.back().id;
+  EXPECT_DOUBLE_EQ(c.lambda_m.value(0.2 + 1e-9), eps.equilibria[1].lambda_m.at(id));
+  EXPECT_DOUBLE_EQ(c.lambda_m.slope(0.2 + 1e-9), 0.0);
+}
+
+TEST(KistemakerStudy, ShiftLongerThanTheStepIsAnErrorNamingTheField) {
+  const std::string path = testing::TempDir() + "/kistemaker_bad_shift.json";
+  std::ofstream(path) << R"({"start_angle_deg": 45, "target_angles_deg": [95, 145],
+      "switch_times_s": [0.0, 1.5], "end_time_s": 3.0,
+      "lambda_shift_duration_s": 2.0})";
+  try {
+    readKistemakerProtocol(path);
+    FAIL() << "a shift past the next switch was accepted";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(path), std::string::npos) << what;
+    EXPECT_NE(what.find("lambda_shift_duration_s"), std::string::npos) << what;
+  }
+}
+
+}  // namespace
+}  // namespace ehtm
