@@ -11,4 +11,4 @@ target_include_directories(ehtm PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ehtm PRIVATE ehtm_experiment CLI11::CLI11 ehtm_warnings)
 
 add_executable(ehtm_bench ehtm_bench/main.cpp)
-target_link_libraries(ehtm_bench PRIVATE ehtm_experiment ehtm_warnings)
+target_link_libraries(ehtm_bench PRIVATE ehtm_experiment CLI11::CLI11 ehtm_warnings)

@@ -9,6 +9,7 @@
 // with its largest angle error against a tight reference; the optimisation
 // of the three equilibria on 1 and 2 threads.
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -124,12 +125,20 @@ KistemakerRun timedKistemaker(const ArmModel& model, const EpsFile& eps,
   return run;
 }
 
-}  // namespace
+bool wanted(const std::vector<std::string>& only, const char* section) {
+  return only.empty() || std::find(only.begin(), only.end(), section) != only.end();
+}
 
-int main() {
-  header("Muscle");
-  benchContractionDynamics();
-  benchSingleMuscle();
+int runBench(const std::vector<std::string>& only, const std::string& eps_path) {
+  if (wanted(only, "muscle")) {
+    header("Muscle");
+    benchContractionDynamics();
+    benchSingleMuscle();
+  }
+  if (!wanted(only, "kistemaker") && !wanted(only, "count") &&
+      !wanted(only, "integrators") && !wanted(only, "optimise")) {
+    return 0;
+  }
 
   const ArmModel female = readArmModel("models/viva_female_arm.json");
   KistemakerProtocol p =
@@ -139,119 +148,154 @@ int main() {
   search.criterion = p.criterion;
   search.seed = p.seed;
   search.starts = p.starts;
-  const EpsFile eps = findEquilibria(female, p.equilibriumAngles(), search).eps;
+  const EpsFile eps = eps_path.empty()
+                           ? findEquilibria(female, p.equilibriumAngles(), search).eps
+                           : readEpsFile(eps_path, female);
 
-  header(
-      "Kistemaker protocol (3 s), hybrid (Kistemaker) controller, female arm, rk_merson "
-      "1e-5");
-  for (double dt_out : {0.001, 0.01}) {
-    for (double delay : {0.0, 0.025}) {
-      p.dt_out_s = dt_out;
-      p.delay_s = delay;
+  if (wanted(only, "kistemaker")) {
+    header(
+        "Kistemaker protocol (3 s), hybrid (Kistemaker) controller, female arm, "
+        "rk_merson "
+        "1e-5");
+    for (double dt_out : {0.001, 0.01}) {
+      for (double delay : {0.0, 0.025}) {
+        p.dt_out_s = dt_out;
+        p.delay_s = delay;
+        double wall = 0;
+        const KistemakerRun run = timedKistemaker(female, eps, p, &wall);
+        row("delay " + std::to_string(static_cast<int>(1000 * delay)) +
+                " ms, output every " + std::to_string(static_cast<int>(1000 * dt_out)) +
+                " ms",
+            wall, 3.0, run.stats);
+      }
+    }
+  }
+
+  if (wanted(only, "count")) {
+    header("Cost against the muscle count (3 s hybrid, 25 ms delay, 10 ms output)");
+    p.dt_out_s = 0.01;
+    p.delay_s = 0.025;
+    {
+      ArmModel one = female;
+      one.muscles = {female.muscles[female.muscleIndex("BRAC")]};
+      EpsFile e = eps;
+      for (EquilibriumPoint& q : e.equilibria) {
+        q.stimulation = {{"BRAC", q.stimulation.at("BRAC")}};
+        q.lambda_m = {{"BRAC", q.lambda_m.at("BRAC")}};
+      }
       double wall = 0;
-      const KistemakerRun run = timedKistemaker(female, eps, p, &wall);
-      row("delay " + std::to_string(static_cast<int>(1000 * delay)) +
-              " ms, output every " + std::to_string(static_cast<int>(1000 * dt_out)) +
-              " ms",
-          wall, 3.0, run.stats);
+      const KistemakerRun run = timedKistemaker(one, e, p, &wall);
+      row("1 muscle (brachialis alone)", wall, 3.0, run.stats);
+    }
+    for (int copies : {1, 4, 10}) {
+      double wall = 0;
+      const KistemakerRun run = timedKistemaker(
+          replicated(female, copies), replicatedEps(eps, female, copies), p, &wall, 3);
+      row(std::to_string(9 * copies) + " muscles", wall, 3.0, run.stats);
     }
   }
 
-  header("Cost against the muscle count (3 s hybrid, 25 ms delay, 10 ms output)");
-  p.dt_out_s = 0.01;
-  p.delay_s = 0.025;
-  {
-    ArmModel one = female;
-    one.muscles = {female.muscles[female.muscleIndex("BRAC")]};
-    EpsFile e = eps;
-    for (EquilibriumPoint& q : e.equilibria) {
-      q.stimulation = {{"BRAC", q.stimulation.at("BRAC")}};
-      q.lambda_m = {{"BRAC", q.lambda_m.at("BRAC")}};
-    }
+  if (wanted(only, "integrators")) {
+    std::printf(
+        "\nIntegrators (3 s hybrid, no delay, female arm; error: largest |angle - "
+        "reference| "
+        "on the 1 ms grid, reference rk_merson 1e-9)\n\n"
+        "| integrator | accuracy / step | median wall time | real-time factor | steps | "
+        "realizations | max angle error (deg) |\n|---|---|---|---|---|---|---|\n");
+    p.delay_s = 0.0;
+    p.dt_out_s = 0.001;
+    KistemakerProtocol tight = p;
+    tight.integrator.accuracy = 1e-9;
     double wall = 0;
-    const KistemakerRun run = timedKistemaker(one, e, p, &wall);
-    row("1 muscle (brachialis alone)", wall, 3.0, run.stats);
-  }
-  for (int copies : {1, 4, 10}) {
-    double wall = 0;
-    const KistemakerRun run = timedKistemaker(
-        replicated(female, copies), replicatedEps(eps, female, copies), p, &wall, 3);
-    row(std::to_string(9 * copies) + " muscles", wall, 3.0, run.stats);
-  }
-
-  std::printf(
-      "\nIntegrators (3 s hybrid, no delay, female arm; error: largest |angle - "
-      "reference| "
-      "on the 1 ms grid, reference rk_merson 1e-9)\n\n"
-      "| integrator | accuracy / step | median wall time | real-time factor | steps | "
-      "realizations | max angle error (deg) |\n|---|---|---|---|---|---|---|\n");
-  p.delay_s = 0.0;
-  p.dt_out_s = 0.001;
-  KistemakerProtocol tight = p;
-  tight.integrator.accuracy = 1e-9;
-  double wall = 0;
-  const KistemakerRun reference = timedKistemaker(female, eps, tight, &wall, 1);
-  struct Case {
-    IntegratorKind kind;
-    double accuracy, fixed_step;
-  };
-  for (const Case& c : std::vector<Case>{{IntegratorKind::kRungeKuttaMerson, 1e-3, 0},
-                                         {IntegratorKind::kRungeKuttaMerson, 1e-4, 0},
-                                         {IntegratorKind::kRungeKuttaMerson, 1e-5, 0},
-                                         {IntegratorKind::kRungeKuttaMerson, 1e-6, 0},
-                                         {IntegratorKind::kRungeKutta3, 1e-4, 0},
-                                         {IntegratorKind::kRungeKutta3, 1e-5, 0},
-                                         {IntegratorKind::kRungeKuttaFeldberg, 1e-5, 0},
-                                         {IntegratorKind::kCPodes, 1e-4, 0},
-                                         {IntegratorKind::kCPodes, 1e-5, 0},
-                                         {IntegratorKind::kSemiExplicitEuler2, 1e-4, 0},
-                                         {IntegratorKind::kExplicitEuler, 1e-3, 1e-4}}) {
-    KistemakerProtocol q = p;
-    q.integrator.kind = c.kind;
-    q.integrator.accuracy = c.accuracy;
-    q.integrator.fixed_step_s = c.fixed_step;
-    double w = 0;
-    KistemakerRun run;
-    try {
-      run = timedKistemaker(female, eps, q, &w, 3);
-    } catch (const std::exception& e) {
-      std::printf("| %s | %g | failed: %s | | | | |\n", integratorName(c.kind),
-                  c.accuracy, e.what());
-      continue;
+    const KistemakerRun reference = timedKistemaker(female, eps, tight, &wall, 1);
+    struct Case {
+      IntegratorKind kind;
+      double accuracy, fixed_step;
+    };
+    for (const Case& c :
+         std::vector<Case>{{IntegratorKind::kRungeKuttaMerson, 1e-3, 0},
+                           {IntegratorKind::kRungeKuttaMerson, 1e-4, 0},
+                           {IntegratorKind::kRungeKuttaMerson, 1e-5, 0},
+                           {IntegratorKind::kRungeKuttaMerson, 1e-6, 0},
+                           {IntegratorKind::kRungeKutta3, 1e-4, 0},
+                           {IntegratorKind::kRungeKutta3, 1e-5, 0},
+                           {IntegratorKind::kRungeKuttaFeldberg, 1e-5, 0},
+                           {IntegratorKind::kCPodes, 1e-4, 0},
+                           {IntegratorKind::kCPodes, 1e-5, 0},
+                           {IntegratorKind::kSemiExplicitEuler2, 1e-4, 0},
+                           {IntegratorKind::kExplicitEuler, 1e-3, 1e-4}}) {
+      KistemakerProtocol q = p;
+      q.integrator.kind = c.kind;
+      q.integrator.accuracy = c.accuracy;
+      q.integrator.fixed_step_s = c.fixed_step;
+      double w = 0;
+      KistemakerRun run;
+      try {
+        run = timedKistemaker(female, eps, q, &w, 3);
+      } catch (const std::exception& e) {
+        std::printf("| %s | %g | failed: %s | | | | |\n", integratorName(c.kind),
+                    c.accuracy, e.what());
+        continue;
+      }
+      double err = 0;
+      for (std::size_t i = 0;
+           i < run.angle_deg.t.size() && i < reference.angle_deg.t.size(); ++i) {
+        err = std::max(err,
+                       std::fabs(run.angle_deg.value[i] - reference.angle_deg.value[i]));
+      }
+      if (run.stats.failed) err = NAN;
+      char acc[32];
+      if (c.fixed_step > 0) {
+        std::snprintf(acc, sizeof acc, "fixed %g s", c.fixed_step);
+      } else {
+        std::snprintf(acc, sizeof acc, "%g", c.accuracy);
+      }
+      std::printf("| %s | %s | %.2f ms | %.0fx | %ld | %ld | %.2e |\n",
+                  integratorName(c.kind), acc, 1e3 * w, 3.0 / w, run.stats.steps,
+                  run.stats.realizations, err);
     }
-    double err = 0;
-    for (std::size_t i = 0;
-         i < run.angle_deg.t.size() && i < reference.angle_deg.t.size(); ++i) {
-      err =
-          std::max(err, std::fabs(run.angle_deg.value[i] - reference.angle_deg.value[i]));
-    }
-    if (run.stats.failed) err = NAN;
-    char acc[32];
-    if (c.fixed_step > 0) {
-      std::snprintf(acc, sizeof acc, "fixed %g s", c.fixed_step);
-    } else {
-      std::snprintf(acc, sizeof acc, "%g", c.accuracy);
-    }
-    std::printf("| %s | %s | %.2f ms | %.0fx | %ld | %ld | %.2e |\n",
-                integratorName(c.kind), acc, 1e3 * w, 3.0 / w, run.stats.steps,
-                run.stats.realizations, err);
   }
 
-  std::printf(
-      "\nOptimising the three equilibria of the female arm (stiffness, %d starts per "
-      "angle)\n\n| threads | wall time | static evaluations | evaluations per second | "
-      "verification simulations |\n|---|---|---|---|---|\n",
-      search.starts + 1);
-  for (int threads : {1, 2}) {
-    search.threads = threads;
-    std::vector<double> w;
-    SearchReport r;
-    for (int rep = 0; rep < 3; ++rep) {
-      r = findEquilibria(female, p.equilibriumAngles(), search);
-      w.push_back(r.wall_time_s);
+  if (wanted(only, "optimise")) {
+    std::printf(
+        "\nOptimising the three equilibria of the female arm (stiffness, %d starts per "
+        "angle)\n\n| threads | wall time | static evaluations | evaluations per second | "
+        "verification simulations |\n|---|---|---|---|---|\n",
+        search.starts + 1);
+    for (int threads : {1, 2}) {
+      search.threads = threads;
+      std::vector<double> w;
+      SearchReport r;
+      for (int rep = 0; rep < 3; ++rep) {
+        r = findEquilibria(female, p.equilibriumAngles(), search);
+        w.push_back(r.wall_time_s);
+      }
+      std::printf("| %d | %.2f s | %ld | %.0f | %ld |\n", threads, median(w),
+                  r.evaluations, r.evaluations / median(w), r.simulations);
     }
-    std::printf("| %d | %.2f s | %ld | %.0f | %ld |\n", threads, median(w), r.evaluations,
-                r.evaluations / median(w), r.simulations);
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "ehtm_bench: speed figures of ehtm-arm as Markdown tables (median wall time, "
+      "real-time factor, integrator steps, realizations). Run from the repository root."};
+  std::vector<std::string> only;
+  app.add_option("--only", only, "sections to run (default: all)")
+      ->check(
+          CLI::IsMember({"muscle", "kistemaker", "count", "integrators", "optimise"}));
+  std::string eps_path;
+  app.add_option("--eps", eps_path,
+                 "the female arm's equilibria (eps.json) for the simulation cases, "
+                 "instead of optimising them first");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    return runBench(only, eps_path);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ehtm_bench: %s\n", e.what());
+    return 2;
+  }
 }

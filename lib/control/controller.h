@@ -58,9 +58,10 @@ struct ControllerParameters {
 void validate(const ControllerParameters& c, const std::string& context);
 
 /// A simulation with delayed feedback limits the integrator's step to this
-/// fraction of the shortest delay, so that every delayed query falls inside
-/// the recorded history and is interpolated between close samples.
-constexpr double kMaxStepPerDelay = 0.25;
+/// fraction of the shortest delay, so that every delayed query of a trial
+/// stage (at most one step ahead of the last accepted sample) falls inside
+/// the recorded, accepted history and is never extrapolated.
+constexpr double kMaxStepPerDelay = 1.0;
 
 /// The longest delay this controller reads its history at [s].
 double historyDelay(const ControllerParameters& c);

@@ -131,6 +131,51 @@ TEST(ArmControllers, DelayedHybridOnAllNineMusclesIsFiniteAndBitIdenticalTwice) 
   EXPECT_TRUE(runs[0] == runs[1]);  // bit for bit
 }
 
+// The step limit with delayed feedback is one delay (every trial stage reads
+// the accepted history, interpolated by cubic Hermite). Limiting the step to
+// an eighth of the delay, at a hundred times tighter accuracy, must give the
+// same trajectory within the integrator's accuracy.
+TEST(ArmControllers, DelayedFeedbackDoesNotDependOnTheStepLimit) {
+  const Posture p = ninetyDegrees();
+  ArmSetup setup = withControllers(p, ControllerType::kHybridStandard, 0.025);
+  // At 0.2 s the flexors' targets shorten and the extensors' lengthen by 3 %.
+  for (std::size_t i = 0; i < setup.controllers.size(); ++i) {
+    ControllerParameters& c = setup.controllers[i];
+    const double l = c.lambda_m.value(0);
+    const double f =
+        p.model.muscles[i].function == MuscleFunction::kFlexor ? 0.97 : 1.03;
+    c.lambda_m = PiecewiseLinear({{0, l}, {0.2, l}, {0.2, f * l}}, "lambda");
+  }
+  const ArmSystem arm(p.model, setup);
+  const auto trace = [&](const IntegratorSettings& settings, long* steps) {
+    std::vector<double> angle;
+    const SimulationStats stats =
+        arm.run(arm.initialState(90 * kDeg, p.activation), settings, 1.2, 0.001,
+                [&](const SimTK::State& s) { angle.push_back(arm.angle(s) / kDeg); });
+    EXPECT_FALSE(stats.failed) << stats.failure;
+    *steps = stats.steps;
+    return angle;
+  };
+  long steps_default = 0, steps_fine = 0;
+  const std::vector<double> coarse = trace(IntegratorSettings{}, &steps_default);
+  IntegratorSettings fine;
+  fine.accuracy = 1e-7;
+  fine.max_step_s = 0.025 / 8;
+  const std::vector<double> reference = trace(fine, &steps_fine);
+  ASSERT_EQ(coarse.size(), reference.size());
+  double worst = 0, moved = 0;
+  for (std::size_t i = 0; i < coarse.size(); ++i) {
+    worst = std::max(worst, std::fabs(coarse[i] - reference[i]));
+    moved = std::max(moved, std::fabs(reference[i] - reference[0]));
+  }
+  std::printf("delayed hybrid: largest angle difference %.2e deg (%ld against %ld steps), "
+              "largest excursion %.2f deg\n",
+              worst, steps_default, steps_fine, moved);
+  EXPECT_GT(moved, 1.0);  // the shift moves the arm: the comparison means something
+  EXPECT_LT(worst, 0.01);
+  EXPECT_LT(steps_default, steps_fine);
+}
+
 TEST(ArmControllers, ReflexFiresAfterStartPlusDelayAndActivationRisesSmoothly) {
   const ArmModel model = readArmModel(kRoot + "/models/viva_female_arm.json");
   ArmSetup setup;

@@ -58,13 +58,15 @@ TEST(LambdaController, GatingActsOnlyWhileShorterThanTarget) {
 TEST(LambdaController, DelayZeroReadsTheCurrentValueAndDelayReadsTheHistory) {
   ControllerParameters c = lambdaController(0.1);
   MuscleHistory h;
-  h.line.add({0.0, 0.1, 0.0});
-  h.line.add({0.5, 0.11, 0.0});
+  h.line.add({0.0, 0.1, 0.02});  // l_CE = 0.1 m + 0.02 m/s t
+  h.line.add({0.5, 0.11, 0.02});
   // delay 0: the current sample, whatever the history says.
   EXPECT_NEAR(computeStimulation(c, 0.5, 0.5, h, {0.5, 0.102, 0.0}, kLopt).total, 0.06,
               1e-12);
-  c.delay_s = 0.25;  // reads l(0.25) = 0.105 from the line
-  EXPECT_NEAR(computeStimulation(c, 0.5, 0.5, h, {0.5, 0.102, 0.0}, kLopt).total, 0.15,
+  // Reads l(0.25) = 0.105 m, v = 0.02 m/s from the line:
+  // L = (3 * 0.005 + 1 s * 0.02 m/s) / 0.1 m.
+  c.delay_s = 0.25;
+  EXPECT_NEAR(computeStimulation(c, 0.5, 0.5, h, {0.5, 0.102, 0.0}, kLopt).total, 0.35,
               1e-12);
 }
 

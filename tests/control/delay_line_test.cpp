@@ -18,22 +18,30 @@ TEST(DelayLine, RampIsReadExactlyAtTheDelayedTime) {
   for (int i = 0; i < 300; ++i, t += step(rng)) line.add({t, 0.1 + 0.5 * t, 0.5});
   for (double q = 0.01; q < t - 0.01; q += 0.0137) {
     EXPECT_NEAR(line.at(q).l_CE, 0.1 + 0.5 * q, 1e-15);
-    EXPECT_DOUBLE_EQ(line.at(q).v_CE, 0.5);
+    EXPECT_NEAR(line.at(q).v_CE, 0.5, 1e-12);
   }
 }
 
-TEST(DelayLine, SineWithinTheLinearInterpolationBound) {
+TEST(DelayLine, SineWithinTheCubicHermiteBounds) {
   DelayLine line;
-  const double h = 1e-3, w = 2 * M_PI * 3.0;
-  for (int i = 0; i <= 1000; ++i) line.add({i * h, std::sin(w * i * h), 0.0});
-  // |f - p1| <= h^2/8 max|f''| = h^2 w^2 / 8.
-  const double bound = h * h * w * w / 8;
-  double worst = 0;
+  const double h = 2e-3, w = 2 * M_PI * 3.0;
+  for (int i = 0; i <= 500; ++i)
+    line.add({i * h, std::sin(w * i * h), w * std::cos(w * i * h)});
+  // Cubic Hermite interpolation of f from f and f' at the samples:
+  // |f - p| <= h^4/384 max|f''''| and |f' - p'| <= sqrt(3)/216 h^3 max|f''''|,
+  // with max|f''''| = w^4 for this sine.
+  const double w4 = w * w * w * w;
+  const double bound_l = h * h * h * h * w4 / 384;
+  const double bound_v = std::sqrt(3.0) / 216 * h * h * h * w4;
+  double worst_l = 0, worst_v = 0;
   for (double q = 0.0; q <= 1.0; q += 1.7e-4) {
-    worst = std::max(worst, std::fabs(line.at(q).l_CE - std::sin(w * q)));
+    worst_l = std::max(worst_l, std::fabs(line.at(q).l_CE - std::sin(w * q)));
+    worst_v = std::max(worst_v, std::fabs(line.at(q).v_CE - w * std::cos(w * q)));
   }
-  EXPECT_LE(worst, bound);
-  EXPECT_GT(worst, 0.3 * bound);  // the bound is tight, the check is real
+  EXPECT_LE(worst_l, bound_l);
+  EXPECT_GT(worst_l, 0.3 * bound_l);  // the bound is tight, the check is real
+  EXPECT_LE(worst_v, bound_v);
+  EXPECT_GT(worst_v, 0.3 * bound_v);
 }
 
 TEST(DelayLine, NeverExtrapolates) {
