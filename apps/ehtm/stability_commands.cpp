@@ -18,6 +18,8 @@ namespace {
 struct IsometricOptions {
   std::string model, out{"results/isometric"};
   double lock_stiffness{2000.0}, lock_damping{0.5};
+  std::string integrator{"rk_merson"};
+  double accuracy{1e-5}, fixed_step{0.0};
 };
 
 void runIsometricCommand(const IsometricOptions& o) {
@@ -26,6 +28,10 @@ void runIsometricCommand(const IsometricOptions& o) {
   IsometricSettings st;
   st.lock.stiffness_N_m_per_rad = o.lock_stiffness;
   st.lock.damping_N_m_s_per_rad = o.lock_damping;
+  st.integrator.kind = integratorFromName(o.integrator, "--integrator");
+  st.integrator.accuracy = o.accuracy;
+  st.integrator.fixed_step_s = o.fixed_step;
+  validate(st.integrator, "ehtm isometric");
   std::string md =
       "# Isometric stability (paper Fig. 15), " + model.name +
       "\n\nElbow held at 90 deg by a stiff joint lock (" +
@@ -166,6 +172,16 @@ void addStabilityCommands(CLI::App& app) {
                   "joint lock stiffness [N m/rad]")
       ->capture_default_str();
   cmd->add_option("--lock-damping", iso->lock_damping, "joint lock damping [N m s/rad]")
+      ->capture_default_str();
+  cmd->add_option("--integrator", iso->integrator,
+                  "rk_merson, rk3, rk_feldberg, cpodes, semi_explicit_euler2 or "
+                  "explicit_euler (needs --fixed-step)")
+      ->capture_default_str();
+  cmd->add_option("--accuracy", iso->accuracy, "integrator accuracy [-]")
+      ->capture_default_str();
+  cmd->add_option("--fixed-step", iso->fixed_step,
+                  "fixed step [s]; 0: error-controlled steps (LS-DYNA's explicit "
+                  "solver on the paper's arm took 6.67e-5 s)")
       ->capture_default_str();
   cmd->callback([iso]() { runIsometricCommand(*iso); });
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "experiment/isometric_study.h"
@@ -30,6 +31,44 @@ TEST(IsometricStudy, BothMuscleModelsPlateauAlikeAndTheEhtmBarelyRings) {
   std::printf("ringing after the ramp: EHTM %.3e N m (%.0f Hz), three-element %.3e N m\n",
               ehtm.calm.ringing_peak_to_peak, ehtm.calm.dominant_frequency_Hz,
               hill3.calm.ringing_peak_to_peak);
+}
+
+// The EHTM's ringing is mechanics, not numerics: it sits at the natural
+// frequency of the forearm on the lock spring, sqrt(k / I) / (2 pi) (the
+// muscles add little stiffness), doubles when the lock is four times
+// stiffer, and does not change when the integrator is made 100 times
+// tighter. (The paper's calmer EHTM is a statement about LS-DYNA's explicit
+// solver; this is the ODE itself.)
+TEST(IsometricStudy, TheEhtmRingingIsTheLockOscillatorAndConverged) {
+  const ArmModel model = readArmModel(kModel);
+  ASSERT_EQ(model.elbow.axis, (Vec3d{0, 0, 1}));
+  ASSERT_EQ(model.elbow.location_m, (Vec3d{0, 0, 0}));
+  const ForearmSegment& f = model.forearm;
+  const double I = f.inertia_about_com_kg_m2[2][2] +
+                   f.mass_kg * (f.com_m[0] * f.com_m[0] + f.com_m[1] * f.com_m[1]);
+  // The DFT over the 0.3 s after the ramp resolves 1 / 0.3 s = 3.3 Hz.
+  const double resolution_Hz = 1.0 / 0.3;
+  IsometricSettings st;
+  const IsometricRun base = runIsometric(model, "ehtm", st);
+  ASSERT_FALSE(base.stats.failed) << base.stats.failure;
+  const double f0 = std::sqrt(st.lock.stiffness_N_m_per_rad / I) / (2 * M_PI);
+  EXPECT_NEAR(base.calm.dominant_frequency_Hz, f0, 0.6 * resolution_Hz);
+
+  IsometricSettings stiff = st;
+  stiff.lock.stiffness_N_m_per_rad *= 4;
+  const IsometricRun stiffer = runIsometric(model, "ehtm", stiff);
+  EXPECT_NEAR(stiffer.calm.dominant_frequency_Hz, 2 * f0, 0.6 * resolution_Hz);
+
+  IsometricSettings tight = st;
+  tight.integrator.accuracy = st.integrator.accuracy / 100;
+  const IsometricRun converged = runIsometric(model, "ehtm", tight);
+  EXPECT_NEAR(base.calm.ringing_peak_to_peak / converged.calm.ringing_peak_to_peak, 1.0,
+              0.1);
+  std::printf(
+      "EHTM ringing %.3e N m at %.0f Hz (lock oscillator %.1f Hz); at 1/100 "
+      "the accuracy %.3e N m; lock x4: %.0f Hz\n",
+      base.calm.ringing_peak_to_peak, base.calm.dominant_frequency_Hz, f0,
+      converged.calm.ringing_peak_to_peak, stiffer.calm.dominant_frequency_Hz);
 }
 
 TEST(ReflexStudy, LowerThresholdsFireEarlierAndCatchTheFallSooner) {
