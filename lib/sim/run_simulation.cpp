@@ -57,6 +57,10 @@ SimulationStats runSimulation(const SimTK::MultibodySystem& system,
   SimulationStats stats;
   const auto integ = makeIntegrator(system, settings);
   integ->setReturnEveryInternalStep(true);
+  // Never step past a breakpoint and interpolate back: CPodes would otherwise
+  // leave its advanced state beyond the breakpoint, where the new schedule
+  // must start. Outputs are interpolated here, between accepted steps.
+  integ->setAllowInterpolation(false);
   const double t0 = initial.getTime();
   const long n_out = static_cast<long>(std::ceil((end_time_s - t0) / dt_out_s - 1e-9));
   long k = 1;  // next output index

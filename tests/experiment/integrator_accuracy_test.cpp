@@ -47,6 +47,31 @@ TEST(IntegratorAccuracy, DefaultSettingsStayWithinTheDocumentedErrorOfATightRun)
   }
 }
 
+// Every integrator stops at the schedule's switches and restarts there (none
+// steps past a switch and interpolates back): CPodes, a multistep method,
+// agrees with the tight reference across both switches of the protocol to
+// its accuracy. (Before it was told not to interpolate, its advanced state
+// ran past the switch at 1.5 s and the angle was 0.5 to 9 deg off.)
+TEST(IntegratorAccuracy, CPodesRestartsExactlyAtTheSwitches) {
+  const Fixture f;
+  KistemakerProtocol tight = f.protocol, cpodes = f.protocol;
+  tight.integrator.accuracy = 1e-9;
+  cpodes.integrator.kind = IntegratorKind::kCPodes;
+  cpodes.integrator.accuracy = 1e-5;
+  const KistemakerRun reference =
+      runKistemaker(f.model, f.eps, ControllerType::kAlpha, tight, {});
+  const KistemakerRun run =
+      runKistemaker(f.model, f.eps, ControllerType::kAlpha, cpodes, {});
+  ASSERT_FALSE(run.stats.failed) << run.stats.failure;
+  ASSERT_EQ(run.angle_deg.t.size(), reference.angle_deg.t.size());
+  double worst = 0;
+  for (std::size_t i = 0; i < run.angle_deg.t.size(); ++i) {
+    worst =
+        std::max(worst, std::fabs(run.angle_deg.value[i] - reference.angle_deg.value[i]));
+  }
+  EXPECT_LT(worst, 0.01);
+}
+
 // Outputs are interpolated between steps and never end one: a coarser
 // output interval gives bit-identical values at the shared times.
 TEST(IntegratorAccuracy, OutputIntervalDoesNotChangeTheTrajectory) {
