@@ -185,7 +185,8 @@ ArmSetup ArmSystem::openLoop(const std::vector<PiecewiseLinear>& stimulation) {
 
 SimulationStats ArmSystem::run(const SimTK::State& initial,
                                const IntegratorSettings& integrator, double end_time_s,
-                               double dt_out_s, const OutputCallback& out) const {
+                               double dt_out_s, const OutputCallback& out,
+                               SimTK::Stage output_stage) const {
   IntegratorSettings settings = integrator;
   for (const EhtmMuscleForce* m : muscles_) {
     const double delay = historyDelay(m->controller());
@@ -207,6 +208,7 @@ SimulationStats ArmSystem::run(const SimTK::State& initial,
   hooks.sync_scratch = [this](const SimTK::State& from, SimTK::State& to) {
     for (const EhtmMuscleForce* m : muscles_) m->copyHistory(from, to);
   };
+  hooks.output_stage = output_stage;
   return runSimulation(system_, initial, clock_, settings, end_time_s, dt_out_s, out,
                        hooks);
 }

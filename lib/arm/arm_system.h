@@ -77,10 +77,11 @@ class ArmSystem {
 
   /// Runs from `initial` to `end_time_s`; unlocks the elbow at hold_until_s.
   /// With delayed feedback the step is limited to kMaxStepPerDelay times the
-  /// shortest delay.
+  /// shortest delay. `output_stage`: what the output states are realized to
+  /// (Velocity suffices for a callback that reads only angle and speed).
   SimulationStats run(const SimTK::State& initial, const IntegratorSettings& integrator,
-                      double end_time_s, double dt_out_s,
-                      const OutputCallback& out) const;
+                      double end_time_s, double dt_out_s, const OutputCallback& out,
+                      SimTK::Stage output_stage = SimTK::Stage::Dynamics) const;
 
   double angle(const SimTK::State& s) const { return forearm_.getOneQ(s, 0); }
   double angularSpeed(const SimTK::State& s) const { return forearm_.getOneU(s, 0); }

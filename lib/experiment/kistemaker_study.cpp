@@ -245,14 +245,18 @@ KistemakerRun runKistemaker(
         steadyActivationState(m.params.activation, first.stimulation.at(m.id)));
   }
   KistemakerRun run;
-  run.stats = arm.run(arm.initialState(p.start_angle_deg * kDeg, activation),
-                      p.integrator, p.end_time_s, p.dt_out_s, [&](const SimTK::State& s) {
-                        run.angle_deg.t.push_back(s.getTime());
-                        run.angle_deg.value.push_back(arm.angle(s) / kDeg);
-                        run.omega_deg_s.t.push_back(s.getTime());
-                        run.omega_deg_s.value.push_back(arm.angularSpeed(s) / kDeg);
-                        if (row) row(arm, s);
-                      });
+  run.stats = arm.run(
+      arm.initialState(p.start_angle_deg * kDeg, activation), p.integrator, p.end_time_s,
+      p.dt_out_s,
+      [&](const SimTK::State& s) {
+        run.angle_deg.t.push_back(s.getTime());
+        run.angle_deg.value.push_back(arm.angle(s) / kDeg);
+        run.omega_deg_s.t.push_back(s.getTime());
+        run.omega_deg_s.value.push_back(arm.angularSpeed(s) / kDeg);
+        if (row) row(arm, s);
+      },
+      // Without rows only q and u are read.
+      row ? SimTK::Stage::Dynamics : SimTK::Stage::Velocity);
   return run;
 }
 

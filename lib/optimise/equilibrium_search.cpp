@@ -193,15 +193,16 @@ bool verifyEquilibrium(const ArmModel& model, const SearchOptions& options,
   setup.loads = {load};
   const ArmSystem arm(model, setup);
   double angle_t1 = 0, speed_t1 = 0, angle_t2 = 0;
-  const SimulationStats stats =
-      arm.run(arm.initialState(p->target_deg * kDeg, activation), options.integrator, t2,
-              0.01, [&](const SimTK::State& s) {
-                if (std::fabs(s.getTime() - t1) < 1e-9) {
-                  angle_t1 = arm.angle(s);
-                  speed_t1 = arm.angularSpeed(s);
-                }
-                angle_t2 = arm.angle(s);
-              });
+  const SimulationStats stats = arm.run(
+      arm.initialState(p->target_deg * kDeg, activation), options.integrator, t2, 0.01,
+      [&](const SimTK::State& s) {
+        if (std::fabs(s.getTime() - t1) < 1e-9) {
+          angle_t1 = arm.angle(s);
+          speed_t1 = arm.angularSpeed(s);
+        }
+        angle_t2 = arm.angle(s);
+      },
+      SimTK::Stage::Velocity);
   p->achieved_angle_deg = angle_t1 / kDeg;
   p->achieved_speed_deg_s = speed_t1 / kDeg;
   p->disturbance_displacement_deg = (angle_t2 - angle_t1) / kDeg;

@@ -57,9 +57,10 @@ TransferResult transferEquilibria(const ArmModel& from, const EpsFile& eps,
       }
       const ArmSystem arm(to, setup);
       SimTK::State end;
-      const SimulationStats stats =
-          arm.run(arm.initialState(p.target_deg * kDeg, activation), settings.integrator,
-                  eps.t1_s, 0.01, [&](const SimTK::State& s) { end = s; });
+      const SimulationStats stats = arm.run(
+          arm.initialState(p.target_deg * kDeg, activation), settings.integrator,
+          eps.t1_s, eps.t1_s, [&](const SimTK::State& s) { end = s; },
+          SimTK::Stage::Velocity);  // only the end state is used
       if (stats.failed) throw std::runtime_error("transfer: " + stats.failure);
       arm.system().realize(end, SimTK::Stage::Dynamics);
       for (int i = 0; i < arm.muscleCount(); ++i)

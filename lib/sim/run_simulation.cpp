@@ -105,7 +105,7 @@ SimulationStats runSimulation(const SimTK::MultibodySystem& system,
         scratch.updY() = y_out;
         clock.setActiveTime(scratch, clock.activeTime(s));
         if (hooks.sync_scratch) hooks.sync_scratch(s, scratch);
-        system.realize(scratch, SimTK::Stage::Dynamics);
+        system.realize(scratch, hooks.output_stage);
         out(scratch);
       }
       if (at_break) {

@@ -23,7 +23,8 @@ struct SimulationStats {
   std::string failure;  ///< what went wrong, with the time
 };
 
-/// Called at each output time with the state realized to Stage::Dynamics.
+/// Called at each output time with the state realized to RunHooks::output_stage
+/// (Stage::Dynamics unless lowered).
 using OutputCallback = std::function<void(const SimTK::State&)>;
 
 /// Drives the integrator step by step (not through SimTK::TimeStepper, which
@@ -40,6 +41,10 @@ struct RunHooks {
   /// Copies discrete state (controller histories) from the integrator's state
   /// into the scratch state before an interpolated output.
   std::function<void(const SimTK::State& from, SimTK::State& to)> sync_scratch;
+  /// The stage interpolated output states are realized to: Dynamics for
+  /// callbacks that read forces or muscle outputs; Velocity (or lower) for
+  /// those that read only q and u, which spares a realization per output.
+  SimTK::Stage output_stage{SimTK::Stage::Dynamics};
 };
 
 SimulationStats runSimulation(const SimTK::MultibodySystem& system,
