@@ -27,7 +27,8 @@ ViaPointPath::ViaPointPath(const SimTK::MobilizedBody& upper_arm,
     if (a.body == b.body) {
       constant_length_m_ += (vec(b.p_m) - vec(a.p_m)).norm();
     } else {
-      crossings_.push_back({body(a.body), vec(a.p_m), body(b.body), vec(b.p_m)});
+      crossings_.push_back({body(a.body), vec(a.p_m), body(b.body), vec(b.p_m),
+                            body(a.body)->isGround(), body(b.body)->isGround()});
     }
   }
 }
@@ -36,8 +37,9 @@ PathGeometry ViaPointPath::geometry(const SimTK::State& s) const {
   PathGeometry g;
   g.length = constant_length_m_;
   for (const CrossingSegment& c : crossings_) {
-    const SimTK::Transform& X_GA = c.from->getBodyTransform(s);
-    const SimTK::Transform& X_GB = c.to->getBodyTransform(s);
+    static const SimTK::Transform X_GG;  // identity
+    const SimTK::Transform& X_GA = c.from_ground ? X_GG : c.from->getBodyTransform(s);
+    const SimTK::Transform& X_GB = c.to_ground ? X_GG : c.to->getBodyTransform(s);
     const SimTK::Vec3 r_A = X_GA.R() * c.p_from, r_B = X_GB.R() * c.p_to;
     const SimTK::Vec3 a = X_GA.p() + r_A, b = X_GB.p() + r_B;
     SimTK::Vec3 u_start, u_end;
@@ -55,8 +57,8 @@ PathGeometry ViaPointPath::geometry(const SimTK::State& s) const {
     }
     // The tension pulls the proximal end along u_start and the distal end back along
     // u_end.
-    if (!c.from->isGround()) g.addForce(c.from->getMobilizedBodyIndex(), r_A, u_start);
-    if (!c.to->isGround()) g.addForce(c.to->getMobilizedBodyIndex(), r_B, -u_end);
+    if (!c.from_ground) g.addForce(c.from->getMobilizedBodyIndex(), r_A, u_start);
+    if (!c.to_ground) g.addForce(c.to->getMobilizedBodyIndex(), r_B, -u_end);
   }
   return g;
 }

@@ -41,6 +41,9 @@ class ViaPointPath : public MusclePath {
     SimTK::Vec3 p_from;  ///< station on `from` [m]
     const SimTK::MobilizedBody* to;
     SimTK::Vec3 p_to;
+    // Whether an end is on Ground, decided once: MobilizedBody::isGround()
+    // costs a dynamic cast, and Ground's transform is the identity.
+    bool from_ground, to_ground;
   };
   const SimTK::MobilizedBody* upper_arm_;
   const SimTK::MobilizedBody* forearm_;
