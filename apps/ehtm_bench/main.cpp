@@ -7,7 +7,9 @@
 // controller on the female arm (without and with a 25 ms delay); the same
 // with 1, 9, 36 and 90 muscles; each Simbody integrator at a few accuracies
 // with its largest angle error against a tight reference; the optimisation
-// of the three equilibria on 1 and 2 threads.
+// of the three equilibria on 1 and 2 threads. `--only SECTION...` runs some
+// of them (muscle, kistemaker, count, integrators, optimise); `--eps FILE`
+// takes the female arm's equilibria from a file instead of optimising them.
 
 #include <CLI/CLI.hpp>
 #include <algorithm>

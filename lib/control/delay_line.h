@@ -2,11 +2,12 @@
 // The neural delay line: past samples (t, l_CE, v_CE) of one muscle, read at
 // t - delay by cubic Hermite interpolation (v_CE is the slope of l_CE; the
 // delayed v_CE is the slope of that cubic), so that the delayed signals have
-// no kink at the samples and an error of O(h^4) in l_CE. It never extrapolates: before
-// its first sample it returns the first sample (the initial value), and a query later
-// than its last sample returns the last one. Samples are added by the
-// simulation on accepted integrator steps only (sim/ehtm_muscle_force.h), so
-// the line holds the trajectory, never a trial stage.
+// no kink at the samples and an error of O(h^4) in l_CE. It never
+// extrapolates: before its first sample it returns the first sample (the
+// initial value), and a query later than its last sample returns the last
+// one. Samples are added by the simulation on accepted integrator steps only
+// (sim/ehtm_muscle_force.h), so the line holds the trajectory, never a trial
+// stage.
 
 #include <vector>
 
