@@ -75,7 +75,7 @@ TEST(ReflexStudy, LowerThresholdsFireEarlierAndCatchTheFallSooner) {
   const ArmModel model = readArmModel(kModel);
   ReflexSettings st;
   st.end_s = 0.6;
-  double previous_fall = 1e9, previous_fire = 1e9;
+  double previous_fall = 1e9, previous_drop = 1e9, previous_fire = 1e9;
   for (double omega : {-1.0, 0.05, 0.03, 0.02}) {
     const ReflexRun r = runReflex(model, omega, st);
     ASSERT_FALSE(r.stats.failed) << r.stats.failure;
@@ -83,6 +83,8 @@ TEST(ReflexStudy, LowerThresholdsFireEarlierAndCatchTheFallSooner) {
     EXPECT_LT(r.fall_deg, previous_fall)
         << "omega " << omega;  // passive > 5 % > 3 % > 2 %
     previous_fall = r.fall_deg;
+    EXPECT_LT(r.largest_drop_deg, previous_drop) << "omega " << omega;
+    previous_drop = r.largest_drop_deg;
     if (omega < 0) {
       EXPECT_LT(r.first_fire_s, 0.0);
       continue;
