@@ -76,7 +76,10 @@ void runIsometricCommand(const IsometricOptions& o) {
   }
   md += std::string("\nThe ") + (ringing[0] > ringing[1] ? "EHTM" : "three-element") +
         " run rings more (ringing " + formatNumber(std::max(ringing[0], ringing[1])) +
-        " vs " + formatNumber(std::min(ringing[0], ringing[1])) + " N m).\n";
+        " vs " + formatNumber(std::min(ringing[0], ringing[1])) +
+        " N m). The forearm alone on the lock spring rings at " +
+        formatNumber(std::round(10 * lockNaturalFrequencyHz(model, st.lock)) / 10) +
+        " Hz (sqrt(k / I) / 2 pi): a ringing there is mechanical.\n";
   std::fclose(csv);
   std::ofstream(o.out + "/isometric.md") << md;
   std::printf("%s", md.c_str());

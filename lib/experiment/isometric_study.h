@@ -30,6 +30,11 @@ struct IsometricRun {
   SimulationStats stats;
 };
 
+/// The natural frequency [Hz] of the forearm alone on the lock spring,
+/// sqrt(k / I) / (2 pi), I the forearm's moment of inertia about the elbow
+/// axis: where a ringing of mechanical origin sits.
+double lockNaturalFrequencyHz(const ArmModel& model, const JointLock& lock);
+
 /// `muscle_type` "ehtm" or "hill3" for every muscle of the model.
 IsometricRun runIsometric(const ArmModel& model, const std::string& muscle_type,
                           const IsometricSettings& settings);

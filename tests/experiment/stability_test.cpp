@@ -52,6 +52,7 @@ TEST(IsometricStudy, TheEhtmRingingIsTheLockOscillatorAndConverged) {
   const IsometricRun base = runIsometric(model, "ehtm", st);
   ASSERT_FALSE(base.stats.failed) << base.stats.failure;
   const double f0 = std::sqrt(st.lock.stiffness_N_m_per_rad / I) / (2 * M_PI);
+  EXPECT_NEAR(lockNaturalFrequencyHz(model, st.lock), f0, 1e-12 * f0);
   EXPECT_NEAR(base.calm.dominant_frequency_Hz, f0, 0.6 * resolution_Hz);
 
   IsometricSettings stiff = st;
