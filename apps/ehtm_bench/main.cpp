@@ -86,6 +86,41 @@ void benchSingleMuscle() {
       stats);
 }
 
+// The floor under every arm simulation: one realization to Acceleration of a
+// bare Simbody pin joint with its joint-limit stop, after a change of q (no
+// muscles, no integrator).
+void benchBareRealization() {
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter(system);
+  SimTK::GeneralForceSubsystem forces(system);
+  forces.setNumberOfThreads(1);
+  const SimTK::Body::Rigid body(
+      SimTK::MassProperties(1.2, SimTK::Vec3(0), SimTK::Inertia(0.04, 0.01, 0.04)));
+  const SimTK::MobilizedBody::Pin forearm(matter.Ground(), SimTK::Transform(), body,
+                                          SimTK::Transform());
+  SimTK::Force::MobilityLinearStop(forces, forearm, SimTK::MobilizerQIndex(0), 200.0, 1.0,
+                                   0.0, 2.6);
+  system.realizeTopology();
+  SimTK::State s = system.getDefaultState();
+  std::vector<double> us;
+  const int n = 100000;
+  for (int rep = 0; rep < 5; ++rep) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < n; ++i) {
+      s.updQ()[0] = 1.0 + 1e-9 * i;
+      system.realize(s, SimTK::Stage::Acceleration);
+    }
+    us.push_back(
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0)
+            .count() /
+        n);
+  }
+  std::printf(
+      "| Simbody alone: one realization of a bare pin joint (no muscles) | %.2f us | | "
+      "| |\n",
+      median(us));
+}
+
 // The nine muscles replicated n/9 times, each copy with F_max / (n/9): the
 // same dynamics, n muscles' cost.
 ArmModel replicated(const ArmModel& model, int copies) {
@@ -135,6 +170,7 @@ int runBench(const std::vector<std::string>& only, const std::string& eps_path) 
   if (wanted(only, "muscle")) {
     header("Muscle");
     benchContractionDynamics();
+    benchBareRealization();
     benchSingleMuscle();
   }
   if (!wanted(only, "kistemaker") && !wanted(only, "count") &&
@@ -151,8 +187,8 @@ int runBench(const std::vector<std::string>& only, const std::string& eps_path) 
   search.seed = p.seed;
   search.starts = p.starts;
   const EpsFile eps = eps_path.empty()
-                           ? findEquilibria(female, p.equilibriumAngles(), search).eps
-                           : readEpsFile(eps_path, female);
+                          ? findEquilibria(female, p.equilibriumAngles(), search).eps
+                          : readEpsFile(eps_path, female);
 
   if (wanted(only, "kistemaker")) {
     header(
