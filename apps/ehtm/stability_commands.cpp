@@ -31,7 +31,8 @@ void runIsometricCommand(const IsometricOptions& o) {
   st.integrator.kind = integratorFromName(o.integrator, "--integrator");
   st.integrator.accuracy = o.accuracy;
   st.integrator.fixed_step_s = o.fixed_step;
-  validate(st.integrator, "ehtm isometric");
+  validate(st.integrator,
+           "ehtm isometric (--accuracy sets accuracy, --fixed-step sets fixed_step_s)");
   std::string md =
       "# Isometric stability (paper Fig. 15), " + model.name +
       "\n\nElbow held at 90 deg by a stiff joint lock (" +

@@ -174,6 +174,25 @@ TEST(EhtmCli, ShortKistemakerStudyWritesTableAndTimeSeries) {
   EXPECT_TRUE(std::ifstream(dir + "/table.md").good());
 }
 
+TEST(EhtmCli, IsometricRejectsABadIntegratorChoice) {
+  const std::string model = std::string(EHTM_SOURCE_DIR) + "/models/viva_female_arm.json";
+  const std::string out = tempPath("iso_bad");
+  Result r =
+      runEhtm("isometric --model " + model + " --out " + out + " --integrator foo");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--integrator: integrator \"foo\" is not one of rk_merson"),
+            std::string::npos)
+      << r.output;
+  r = runEhtm("isometric --model " + model + " --out " + out +
+              " --integrator explicit_euler");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--fixed-step sets fixed_step_s"), std::string::npos)
+      << r.output;
+  r = runEhtm("isometric --model " + model + " --out " + out + " --accuracy 2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("field 'accuracy' = 2"), std::string::npos) << r.output;
+}
+
 TEST(EhtmCli, TorqueAnglePrintsPeaks) {
   const Result r = runEhtm("torque-angle --model " + std::string(EHTM_SOURCE_DIR) +
                            "/models/thums_v3_male_arm.json --out " + tempPath("ta.csv"));
