@@ -37,8 +37,8 @@ TEST(IsometricStudy, BothMuscleModelsPlateauAlikeAndTheEhtmBarelyRings) {
 // frequency of the forearm on the lock spring, sqrt(k / I) / (2 pi) (the
 // muscles add little stiffness), doubles when the lock is four times
 // stiffer, and does not change when the integrator is made 100 times
-// tighter. (The paper's calmer EHTM is a statement about LS-DYNA's explicit
-// solver; this is the ODE itself.)
+// tighter. (The paper's calmer EHTM concerns LS-DYNA's own *MAT_MUSCLE
+// elements; this is the ODE of the two models themselves.)
 TEST(IsometricStudy, TheEhtmRingingIsTheLockOscillatorAndConverged) {
   const ArmModel model = readArmModel(kModel);
   ASSERT_EQ(model.elbow.axis, (Vec3d{0, 0, 1}));
