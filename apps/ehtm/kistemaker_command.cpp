@@ -1,5 +1,6 @@
 // `ehtm kistemaker`: the whole study of the paper's section 3.2.
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -202,7 +203,7 @@ void runKistemakerStudy(const KistemakerOptions& o) {
                                                                  female_eps},
         std::tuple<std::string, const ArmModel&, const EpsFile&>{"thums_v3_male", male,
                                                                  male_eps}}) {
-    double alpha_peak2 = NAN, hybrid_peak2 = NAN;
+    std::array<double, 2> alpha_peak{NAN, NAN}, hybrid_peak{NAN, NAN};
     for (ControllerType type :
          {ControllerType::kAlpha, ControllerType::kLambda,
           ControllerType::kHybridKistemaker, ControllerType::kHybridStandard}) {
@@ -231,25 +232,34 @@ void runKistemakerStudy(const KistemakerOptions& o) {
       }
       const KistemakerScore sc = scoreRun(run, reference, p);
       const double paper = paperMse(arm_name, type);
-      const auto settle = [](double t) { return t < 0 ? NAN : t; };
-      std::fprintf(csv, "%s,%s,%.4f,%s,%.2f,%.2f,%s,%s\n", arm_name.c_str(),
+      // Steps 1 and 2 have columns; a protocol with fewer steps leaves them empty.
+      const auto step = [](const std::vector<double>& v, std::size_t k) {
+        return k < v.size() ? v[k] : NAN;
+      };
+      const auto settle = [&](std::size_t k) {
+        const double t = step(sc.settling_time_s, k);
+        return t < 0 ? NAN : t;
+      };
+      const double peak1 = step(sc.peak_velocity_deg_s, 0);
+      const double peak2 = step(sc.peak_velocity_deg_s, 1);
+      std::fprintf(csv, "%s,%s,%.4f,%s,%s,%s,%s,%s\n", arm_name.c_str(),
                    controllerTypeName(type), sc.mse_deg2, cell(paper, "%.2f").c_str(),
-                   sc.peak_velocity_deg_s[0], sc.peak_velocity_deg_s[1],
-                   cell(settle(sc.settling_time_s[0]), "%.3f").c_str(),
-                   cell(settle(sc.settling_time_s[1]), "%.3f").c_str());
+                   cell(peak1, "%.2f").c_str(), cell(peak2, "%.2f").c_str(),
+                   cell(settle(0), "%.3f").c_str(), cell(settle(1), "%.3f").c_str());
       md += "| " + arm_name + " | " + controllerTypeName(type) + " | " +
             cell(sc.mse_deg2, "%.2f") + " | " + cell(paper, "%.2f") + " | " +
-            cell(sc.peak_velocity_deg_s[0], "%.1f") + " | " +
-            cell(sc.peak_velocity_deg_s[1], "%.1f") + " | " +
-            cell(settle(sc.settling_time_s[0]), "%.3f") + " | " +
-            cell(settle(sc.settling_time_s[1]), "%.3f") + " |\n";
-      if (type == ControllerType::kAlpha) alpha_peak2 = sc.peak_velocity_deg_s[1];
-      if (type == ControllerType::kHybridKistemaker)
-        hybrid_peak2 = sc.peak_velocity_deg_s[1];
+            cell(peak1, "%.1f") + " | " + cell(peak2, "%.1f") + " | " +
+            cell(settle(0), "%.3f") + " | " + cell(settle(1), "%.3f") + " |\n";
+      if (type == ControllerType::kAlpha) alpha_peak = {peak1, peak2};
+      if (type == ControllerType::kHybridKistemaker) hybrid_peak = {peak1, peak2};
     }
-    ratios +=
-        "- " + arm_name + ": hybrid (Kistemaker) / alpha peak velocity on step 2 = " +
-        cell(hybrid_peak2 / alpha_peak2, "%.2f") + " (the paper reports more than 2.5)\n";
+    if (std::isfinite(alpha_peak[1])) {
+      ratios += "- " + arm_name +
+                ": hybrid (Kistemaker) / alpha peak velocity on step 2 = " +
+                cell(hybrid_peak[1] / alpha_peak[1], "%.2f") +
+                " (the paper reports more than 2.5); on step 1 = " +
+                cell(hybrid_peak[0] / alpha_peak[0], "%.2f") + "\n";
+    }
   }
   std::fclose(csv);
   md += "\n" + ratios;

@@ -9,6 +9,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -156,7 +157,17 @@ TEST(EhtmCli, ShortKistemakerStudyWritesTableAndTimeSeries) {
             "arm,controller,mse_deg2,paper_mse_deg2,peak_velocity_step1_deg_s,"
             "peak_velocity_step2_deg_s,settling_time_step1_s,settling_time_step2_s");
   int rows = 0;
-  while (std::getline(table, line)) ++rows;
+  while (std::getline(table, line)) {
+    ++rows;
+    // One step: its columns are filled, the second step's are empty.
+    std::vector<std::string> fields;
+    std::stringstream ss(line);
+    for (std::string f; std::getline(ss, f, ',');) fields.push_back(f);
+    fields.resize(8);
+    EXPECT_FALSE(fields[4].empty()) << line;  // peak_velocity_step1_deg_s
+    EXPECT_TRUE(fields[5].empty()) << line;   // peak_velocity_step2_deg_s
+    EXPECT_TRUE(fields[7].empty()) << line;   // settling_time_step2_s
+  }
   EXPECT_EQ(rows, 8);  // two arms, four controllers
   for (const char* run : {"viva_female_alpha", "thums_v3_male_hybrid_kistemaker"}) {
     std::ifstream csv(dir + "/" + run + ".csv");
