@@ -11,7 +11,8 @@ function(ehtm_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
 endfunction()
 
-ehtm_test(common_tests SOURCES common/piecewise_linear_test.cpp LIBS ehtm_common)
+ehtm_test(common_tests SOURCES common/cubic_hermite_test.cpp common/piecewise_linear_test.cpp
+          LIBS ehtm_common)
 
 ehtm_test(muscle_tests
   SOURCES

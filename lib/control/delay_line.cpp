@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "common/cubic_hermite.h"
+
 namespace ehtm {
 
 void DelayLine::add(const FibreSample& sample) {
@@ -31,17 +33,12 @@ FibreSample DelayLine::at(double t) const {
                        [](double x, const FibreSample& s) { return x < s.t; });
   const FibreSample& b = *after;
   const FibreSample& a = *(after - 1);
-  // Cubic Hermite in l_CE (v_CE is its derivative), and v_CE as the
-  // derivative of that cubic: the delayed signals are continuous with a
-  // continuous slope, so the integrator sees no kink at every past step.
-  const double h = b.t - a.t;
-  const double s = (t - a.t) / h, s2 = s * s, s3 = s2 * s;
-  const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s;
-  const double h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
-  const double l = h00 * a.l_CE + h10 * h * a.v_CE + h01 * b.l_CE + h11 * h * b.v_CE;
-  const double d00 = (6 * s2 - 6 * s) / h, d10 = 3 * s2 - 4 * s + 1;
-  const double d01 = (-6 * s2 + 6 * s) / h, d11 = 3 * s2 - 2 * s;
-  const double v = d00 * a.l_CE + d10 * a.v_CE + d01 * b.l_CE + d11 * b.v_CE;
+  // Cubic Hermite in l_CE (v_CE is its slope), and v_CE as the slope of that
+  // cubic: the delayed signals are continuous with a continuous slope, so the
+  // integrator sees no kink at every past step.
+  const CubicHermite p(b.t - a.t, (t - a.t) / (b.t - a.t));
+  const double l = p.value(a.l_CE, a.v_CE, b.l_CE, b.v_CE);
+  const double v = p.slope(a.l_CE, a.v_CE, b.l_CE, b.v_CE);
   return {t, l, v};
 }
 

@@ -6,6 +6,7 @@
 #include <exception>
 #include <stdexcept>
 
+#include "common/cubic_hermite.h"
 #include "common/input_error.h"
 
 namespace ehtm {
@@ -32,14 +33,8 @@ struct StepEnd {
 
 // Cubic Hermite interpolation of y between two step ends.
 void hermite(const StepEnd& a, const StepEnd& b, double t, SimTK::Vector& y) {
-  const double h = b.t - a.t;
-  const double s = (t - a.t) / h;
-  const double s2 = s * s, s3 = s2 * s;
-  const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s;
-  const double h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
-  for (int i = 0; i < y.size(); ++i) {
-    y[i] = h00 * a.y[i] + h10 * h * a.ydot[i] + h01 * b.y[i] + h11 * h * b.ydot[i];
-  }
+  const CubicHermite p(b.t - a.t, (t - a.t) / (b.t - a.t));
+  for (int i = 0; i < y.size(); ++i) y[i] = p.value(a.y[i], a.ydot[i], b.y[i], b.ydot[i]);
 }
 
 bool sameTime(double a, double b) {
