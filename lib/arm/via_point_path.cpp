@@ -2,6 +2,10 @@
 
 namespace ehtm {
 
+namespace {
+const SimTK::Transform X_GG;  // Ground's transform in Ground: the identity
+}  // namespace
+
 ViaPointPath::ViaPointPath(const SimTK::MobilizedBody& upper_arm,
                            const SimTK::MobilizedBody& forearm,
                            const std::vector<PathPoint>& points, double offset_m,
@@ -37,7 +41,6 @@ PathGeometry ViaPointPath::geometry(const SimTK::State& s) const {
   PathGeometry g;
   g.length = constant_length_m_;
   for (const CrossingSegment& c : crossings_) {
-    static const SimTK::Transform X_GG;  // identity
     const SimTK::Transform& X_GA = c.from_ground ? X_GG : c.from->getBodyTransform(s);
     const SimTK::Transform& X_GB = c.to_ground ? X_GG : c.to->getBodyTransform(s);
     const SimTK::Vec3 r_A = X_GA.R() * c.p_from, r_B = X_GB.R() * c.p_to;
