@@ -121,6 +121,34 @@ void benchBareRealization() {
       median(us));
 }
 
+// One realization to Acceleration of the female arm (nine muscles, hybrid
+// controllers at the 95 deg equilibrium, no delay) after a change of q and u:
+// what the integrator pays per right-hand side, without the integrator.
+void benchArmRealization(const ArmModel& female, const EpsFile& eps,
+                         const KistemakerProtocol& p) {
+  const ArmSystem arm(female,
+                      kistemakerSetup(female, eps, ControllerType::kHybridKistemaker, p));
+  SimTK::State s = arm.initialState(95 * M_PI / 180);
+  std::vector<double> us;
+  const int n = 20000;
+  for (int rep = 0; rep < 5; ++rep) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < n; ++i) {
+      arm.forearm().setOneQ(s, 0, 95 * M_PI / 180 + 1e-9 * i);
+      arm.forearm().setOneU(s, 0, 1e-9 * i);
+      arm.system().realize(s, SimTK::Stage::Acceleration);
+    }
+    us.push_back(
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0)
+            .count() /
+        n);
+  }
+  std::printf(
+      "| female arm, nine muscles (hybrid): one realization, without the integrator | "
+      "%.2f us | | | |\n",
+      median(us));
+}
+
 // The nine muscles replicated n/9 times, each copy with F_max / (n/9): the
 // same dynamics, n muscles' cost.
 ArmModel replicated(const ArmModel& model, int copies) {
@@ -173,7 +201,7 @@ int runBench(const std::vector<std::string>& only, const std::string& eps_path) 
     benchBareRealization();
     benchSingleMuscle();
   }
-  if (!wanted(only, "kistemaker") && !wanted(only, "count") &&
+  if (!wanted(only, "muscle") && !wanted(only, "kistemaker") && !wanted(only, "count") &&
       !wanted(only, "integrators") && !wanted(only, "optimise")) {
     return 0;
   }
@@ -189,6 +217,11 @@ int runBench(const std::vector<std::string>& only, const std::string& eps_path) 
   const EpsFile eps = eps_path.empty()
                           ? findEquilibria(female, p.equilibriumAngles(), search).eps
                           : readEpsFile(eps_path, female);
+
+  if (wanted(only, "muscle")) {
+    header("Arm");
+    benchArmRealization(female, eps, p);
+  }
 
   if (wanted(only, "kistemaker")) {
     header(
