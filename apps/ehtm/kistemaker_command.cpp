@@ -125,11 +125,7 @@ void runKistemakerStudy(const KistemakerOptions& o) {
   if (fresh) {
     progress("optimising the equilibria of " + female.name + " (" +
              criterionName(p.criterion) + ", seed " + std::to_string(p.seed) + ")");
-    SearchOptions s;
-    s.criterion = p.criterion;
-    s.seed = p.seed;
-    s.starts = p.starts;
-    s.t1_s = p.t1_s;
+    SearchOptions s = kistemakerSearchOptions(p);
     s.threads = o.threads;
     s.quiet = o.quiet;
     const SearchReport r = findEquilibria(female, angles, s);

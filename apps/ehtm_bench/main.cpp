@@ -35,6 +35,20 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+// The median over `reps` runs of the wall time per call of body(i),
+// i = 0 .. n-1 [s].
+template <class Body>
+double medianTimePerCall(int n, int reps, Body body) {
+  std::vector<double> per_call;
+  for (int rep = 0; rep < reps; ++rep) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < n; ++i) body(i);
+    per_call.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / n);
+  }
+  return median(per_call);
+}
+
 void header(const char* title) {
   std::printf(
       "\n%s\n\n| case | median wall time | real-time factor | steps | realizations |\n"
@@ -50,22 +64,13 @@ void row(const std::string& label, double wall_s, double simulated_s,
 
 void benchContractionDynamics() {
   const MuscleModel m(withTable1Defaults(283.0, 0.10918, 0.19362));
-  std::vector<double> ns;
   double sink = 0.0;
-  const int n = 2000000;
-  for (int rep = 0; rep < 7; ++rep) {
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int i = 0; i < n; ++i) {
-      const double v_MTU = -0.5 + (i % 1000) * 1e-3;  // both branches
-      sink += contractionDynamics(m, {0.105, 0.305, v_MTU, 0.6}).v_CE;
-    }
-    ns.push_back(
-        std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0)
-            .count() /
-        n);
-  }
+  const double per_call = medianTimePerCall(2000000, 7, [&](int i) {
+    const double v_MTU = -0.5 + (i % 1000) * 1e-3;  // both branches
+    sink += contractionDynamics(m, {0.105, 0.305, v_MTU, 0.6}).v_CE;
+  });
   std::printf("| EHTM contraction dynamics, one evaluation | %.1f ns | | | |\n",
-              median(ns));
+              1e9 * per_call);
   if (sink == 12345.678) std::printf("%g\n", sink);
 }
 
@@ -102,23 +107,14 @@ void benchBareRealization() {
                                    0.0, 2.6);
   system.realizeTopology();
   SimTK::State s = system.getDefaultState();
-  std::vector<double> us;
-  const int n = 100000;
-  for (int rep = 0; rep < 5; ++rep) {
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int i = 0; i < n; ++i) {
-      s.updQ()[0] = 1.0 + 1e-9 * i;
-      system.realize(s, SimTK::Stage::Acceleration);
-    }
-    us.push_back(
-        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0)
-            .count() /
-        n);
-  }
+  const double per_call = medianTimePerCall(100000, 5, [&](int i) {
+    s.updQ()[0] = 1.0 + 1e-9 * i;
+    system.realize(s, SimTK::Stage::Acceleration);
+  });
   std::printf(
       "| Simbody alone: one realization of a bare pin joint (no muscles) | %.2f us | | "
       "| |\n",
-      median(us));
+      1e6 * per_call);
 }
 
 // One realization to Acceleration of the female arm (nine muscles, hybrid
@@ -129,24 +125,15 @@ void benchArmRealization(const ArmModel& female, const EpsFile& eps,
   const ArmSystem arm(female,
                       kistemakerSetup(female, eps, ControllerType::kHybridKistemaker, p));
   SimTK::State s = arm.initialState(95 * M_PI / 180);
-  std::vector<double> us;
-  const int n = 20000;
-  for (int rep = 0; rep < 5; ++rep) {
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int i = 0; i < n; ++i) {
-      arm.forearm().setOneQ(s, 0, 95 * M_PI / 180 + 1e-9 * i);
-      arm.forearm().setOneU(s, 0, 1e-9 * i);
-      arm.system().realize(s, SimTK::Stage::Acceleration);
-    }
-    us.push_back(
-        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0)
-            .count() /
-        n);
-  }
+  const double per_call = medianTimePerCall(20000, 5, [&](int i) {
+    arm.forearm().setOneQ(s, 0, 95 * M_PI / 180 + 1e-9 * i);
+    arm.forearm().setOneU(s, 0, 1e-9 * i);
+    arm.system().realize(s, SimTK::Stage::Acceleration);
+  });
   std::printf(
       "| female arm, nine muscles (hybrid): one realization, without the integrator | "
       "%.2f us | | | |\n",
-      median(us));
+      1e6 * per_call);
 }
 
 // The nine muscles replicated n/9 times, each copy with F_max / (n/9): the
@@ -209,11 +196,8 @@ int runBench(const std::vector<std::string>& only, const std::string& eps_path) 
   const ArmModel female = readArmModel("models/viva_female_arm.json");
   KistemakerProtocol p =
       readKistemakerProtocol("experiments/kistemaker2006/protocol.json");
-  SearchOptions search;
+  SearchOptions search = kistemakerSearchOptions(p);
   search.quiet = true;
-  search.criterion = p.criterion;
-  search.seed = p.seed;
-  search.starts = p.starts;
   const EpsFile eps = eps_path.empty()
                           ? findEquilibria(female, p.equilibriumAngles(), search).eps
                           : readEpsFile(eps_path, female);

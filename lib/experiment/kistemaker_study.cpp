@@ -143,6 +143,15 @@ KistemakerProtocol readKistemakerProtocol(const std::string& path) {
   return p;
 }
 
+SearchOptions kistemakerSearchOptions(const KistemakerProtocol& p) {
+  SearchOptions s;
+  s.criterion = p.criterion;
+  s.seed = p.seed;
+  s.starts = p.starts;
+  s.t1_s = p.t1_s;
+  return s;
+}
+
 MinimumJerkTrajectory referenceTrajectory(const KistemakerProtocol& p) {
   std::vector<MinimumJerkStep> steps;
   double from = p.start_angle_deg;

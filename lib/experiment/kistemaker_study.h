@@ -54,6 +54,10 @@ struct KistemakerProtocol {
 /// InputError naming the file and the field.
 KistemakerProtocol readKistemakerProtocol(const std::string& path);
 
+/// The optimisation of the study's equilibria as the protocol sets it
+/// (criterion, seed, starts, t1); threads and progress are the caller's.
+SearchOptions kistemakerSearchOptions(const KistemakerProtocol& p);
+
 MinimumJerkTrajectory referenceTrajectory(const KistemakerProtocol& p);
 /// The reference sampled on the protocol's output grid.
 Signal referenceSignal(const KistemakerProtocol& p);
