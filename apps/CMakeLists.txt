@@ -5,7 +5,8 @@ add_executable(ehtm
   ehtm/optimise_commands.cpp
   ehtm/kistemaker_command.cpp
   ehtm/stability_commands.cpp
-  ehtm/csv_writer.cpp
+  ehtm/formats_command.cpp
+  ehtm/options.cpp
 )
 target_include_directories(ehtm PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ehtm PRIVATE ehtm_experiment CLI11::CLI11 ehtm_warnings)

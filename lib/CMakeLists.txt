@@ -14,9 +14,14 @@ target_link_libraries(ehtm_muscle
   PRIVATE ehtm_warnings)
 
 # lib/common: small shared utilities (no Simbody).
-add_library(ehtm_common common/piecewise_linear.cpp)
+add_library(ehtm_common
+  common/field_table.cpp
+  common/output_file.cpp
+  common/piecewise_linear.cpp
+  common/time_series.cpp
+)
 target_include_directories(ehtm_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ehtm_common PRIVATE ehtm_warnings)
+target_link_libraries(ehtm_common PUBLIC nlohmann_json::nlohmann_json PRIVATE ehtm_warnings)
 target_link_libraries(ehtm_muscle PUBLIC ehtm_common)
 
 # lib/control: the controllers inside the muscle, pure functions (no Simbody).
@@ -26,7 +31,7 @@ target_link_libraries(ehtm_control PUBLIC ehtm_common PRIVATE ehtm_warnings)
 
 # lib/sim: the thin Simbody layer (forces with state, schedules, running).
 add_library(ehtm_sim
-  sim/ehtm_muscle_force.cpp
+  sim/muscle_force.cpp
   sim/integrator_settings.cpp
   sim/run_simulation.cpp
   sim/schedule_clock.cpp
@@ -35,12 +40,11 @@ add_library(ehtm_sim
 target_include_directories(ehtm_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ehtm_sim PUBLIC ehtm_muscle ehtm_control ehtm_common ehtm_simbody PRIVATE ehtm_warnings)
 
-target_sources(ehtm_common PRIVATE common/json_fields.cpp)
-target_link_libraries(ehtm_common PUBLIC nlohmann_json::nlohmann_json)
 
 # lib/arm: the elbow model (file format, no Simbody) and its Simbody system.
 add_library(ehtm_arm
   arm/arm_model.cpp
+  arm/arm_outputs.cpp
   arm/arm_protocol.cpp
   arm/arm_system.cpp
   arm/calibration.cpp
@@ -64,6 +68,7 @@ target_link_libraries(ehtm_optimise PUBLIC ehtm_arm NLopt::nlopt Threads::Thread
 
 # lib/experiment: the Kistemaker (2006) study, its reference and its scores.
 add_library(ehtm_experiment
+  experiment/formats.cpp
   experiment/isometric_study.cpp
   experiment/kistemaker_study.cpp
   experiment/minimum_jerk.cpp

@@ -21,6 +21,7 @@
 
 #include "arm/arm_protocol.h"
 #include "arm/arm_system.h"
+#include "common/units.h"
 #include "experiment/kistemaker_study.h"
 #include "muscle/contraction_dynamics.h"
 #include "optimise/equilibrium_search.h"
@@ -124,9 +125,9 @@ void benchArmRealization(const ArmModel& female, const EpsFile& eps,
                          const KistemakerProtocol& p) {
   const ArmSystem arm(female,
                       kistemakerSetup(female, eps, ControllerType::kHybridKistemaker, p));
-  SimTK::State s = arm.initialState(95 * M_PI / 180);
+  SimTK::State s = arm.initialState(95 * kRadPerDeg);
   const double per_call = medianTimePerCall(20000, 5, [&](int i) {
-    arm.forearm().setOneQ(s, 0, 95 * M_PI / 180 + 1e-9 * i);
+    arm.forearm().setOneQ(s, 0, 95 * kRadPerDeg + 1e-9 * i);
     arm.forearm().setOneU(s, 0, 1e-9 * i);
     arm.system().realize(s, SimTK::Stage::Acceleration);
   });
@@ -196,10 +197,9 @@ int runBench(const std::vector<std::string>& only, const std::string& eps_path) 
   const ArmModel female = readArmModel("models/viva_female_arm.json");
   KistemakerProtocol p =
       readKistemakerProtocol("experiments/kistemaker2006/protocol.json");
-  SearchOptions search = kistemakerSearchOptions(p);
-  search.quiet = true;
+  // The study's own first stage (optimised and verified), or a given file.
   const EpsFile eps = eps_path.empty()
-                          ? findEquilibria(female, p.equilibriumAngles(), search).eps
+                          ? kistemakerSourceEquilibria(p, female, KistemakerStudyOptions{})
                           : readEpsFile(eps_path, female);
 
   if (wanted(only, "muscle")) {
@@ -316,7 +316,9 @@ int runBench(const std::vector<std::string>& only, const std::string& eps_path) 
         "\nOptimising the three equilibria of the female arm (stiffness, %d starts per "
         "angle)\n\n| threads | wall time | static evaluations | evaluations per second | "
         "verification simulations |\n|---|---|---|---|---|\n",
-        search.starts + 1);
+        p.optimisation.starts + 1);
+    SearchOptions search = p.optimisation;
+    search.quiet = true;
     for (int threads : {1, 2}) {
       search.threads = threads;
       std::vector<double> w;

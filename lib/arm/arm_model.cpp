@@ -5,162 +5,289 @@
 #include <nlohmann/json.hpp>
 
 #include "common/input_error.h"
-#include "common/json_fields.h"
+#include "common/units.h"
 #include "muscle/muscle_file.h"
 
 namespace ehtm {
 
-namespace {
-
-constexpr double kDeg = M_PI / 180.0;
-
-ElbowJoint readElbow(const nlohmann::json& j, const std::string& ctx) {
-  checkFields(j,
-              {"location_m", "axis", "range_deg", "limit_stiffness_N_m_per_rad",
-               "limit_dissipation_s_per_rad", "damping_N_m_s_per_rad"},
-              ctx);
-  ElbowJoint e;
-  e.location_m = vec3Field(j, "location_m", ctx);
-  e.axis = unitVec3Field(j, "axis", ctx);
-  const nlohmann::json& range = requireField(j, "range_deg", ctx);
-  if (!range.is_array() || range.size() != 2 || !range[0].is_number() ||
-      !range[1].is_number()) {
-    throw InputError(ctx + ": field 'range_deg' must be [min, max] in degrees");
-  }
-  e.range_min_rad = range[0].get<double>() * kDeg;
-  e.range_max_rad = range[1].get<double>() * kDeg;
-  if (!(e.range_min_rad < e.range_max_rad) || e.range_min_rad < -M_PI ||
-      e.range_max_rad > M_PI) {
-    throw InputError(ctx + ": field 'range_deg' = " + range.dump() +
-                     " must be increasing and within [-180, 180] deg");
-  }
-  e.limit_stiffness_N_m_per_rad =
-      numberField(j, "limit_stiffness_N_m_per_rad", ctx, 200.0);
-  e.limit_dissipation_s_per_rad = numberField(j, "limit_dissipation_s_per_rad", ctx, 1.0);
-  e.damping_N_m_s_per_rad = numberField(j, "damping_N_m_s_per_rad", ctx, 0.0);
-  if (!(e.limit_stiffness_N_m_per_rad > 0)) {
-    throw outOfRange(ctx, "limit_stiffness_N_m_per_rad", e.limit_stiffness_N_m_per_rad,
-                     "(0, inf)");
-  }
-  if (!(e.limit_dissipation_s_per_rad >= 0)) {
-    throw outOfRange(ctx, "limit_dissipation_s_per_rad", e.limit_dissipation_s_per_rad,
-                     "[0, inf)");
-  }
-  if (!(e.damping_N_m_s_per_rad >= 0)) {
-    throw outOfRange(ctx, "damping_N_m_s_per_rad", e.damping_N_m_s_per_rad, "[0, inf)");
-  }
-  return e;
+const EnumNames<MuscleType>& muscleTypeNames() {
+  static const EnumNames<MuscleType> names{{"ehtm", MuscleType::kEhtm},
+                                           {"hill3", MuscleType::kHill3}};
+  return names;
 }
 
-ForearmSegment readForearm(const nlohmann::json& j, const std::string& ctx) {
-  checkFields(j, {"mass_kg", "com_m", "inertia_about_com_kg_m2"}, ctx);
-  ForearmSegment f;
-  f.mass_kg = numberField(j, "mass_kg", ctx);
-  if (!(f.mass_kg > 0)) throw outOfRange(ctx, "mass_kg", f.mass_kg, "(0, inf) kg");
-  f.com_m = vec3Field(j, "com_m", ctx);
-  const nlohmann::json& I = requireField(j, "inertia_about_com_kg_m2", ctx);
+const EnumNames<WrapSense>& wrapSenseNames() {
+  static const EnumNames<WrapSense> names{{"shorter", WrapSense::kShorter},
+                                          {"positive", WrapSense::kPositive},
+                                          {"negative", WrapSense::kNegative}};
+  return names;
+}
+
+namespace {
+
+using nlohmann::json;
+
+const EnumNames<ArmBody>& bodyNames() {
+  static const EnumNames<ArmBody> names{{"upper_arm", ArmBody::kUpperArm},
+                                        {"forearm", ArmBody::kForearm}};
+  return names;
+}
+
+const EnumNames<MuscleFunction>& functionNames() {
+  static const EnumNames<MuscleFunction> names{{"flexor", MuscleFunction::kFlexor},
+                                               {"extensor", MuscleFunction::kExtensor}};
+  return names;
+}
+
+const FieldTable<ElbowJoint>& elbowTable() {
+  using E = ElbowJoint;
+  static const FieldTable<E> table = [] {
+    FieldTable<E> t("Arm model: elbow", "The elbow joint (`elbow` of an arm model).");
+    t.vec3("location_m", &E::location_m, "m", "joint centre, upper-arm frame").required();
+    t.vec3("axis", &E::axis, "-", "flexion axis, upper-arm frame", true).required();
+    FieldTable<E>::Field range;
+    range.name = "range_deg";
+    range.type = "[min, max]";
+    range.unit = "deg";
+    range.allowed = "increasing, within [-180, 180]";
+    range.default_text = "required";
+    range.required = true;
+    range.doc = "the joint's range of flexion (soft limits beyond)";
+    range.read = [](const json& v, E& e, const std::string& ctx) {
+      if (!v.is_array() || v.size() != 2) {
+        throw wrongType(ctx, "range_deg", "[min, max] in degrees", v);
+      }
+      const double lo = jsonNumber(v[0], ctx, "range_deg");
+      const double hi = jsonNumber(v[1], ctx, "range_deg");
+      if (!(lo < hi && lo >= -180 && hi <= 180)) {
+        throw InputError(ctx + ": field 'range_deg' = " + v.dump() +
+                         " must be increasing and within [-180, 180] deg");
+      }
+      e.range_min_rad = lo * kRadPerDeg;
+      e.range_max_rad = hi * kRadPerDeg;
+    };
+    range.write = [](const E& e, json& j) {
+      j["range_deg"] = {e.range_min_rad * kDegPerRad, e.range_max_rad * kDegPerRad};
+    };
+    t.custom(range);
+    t.number("limit_stiffness_N_m_per_rad", &E::limit_stiffness_N_m_per_rad, "N m/rad",
+             Range::positive(), "stiffness of the soft joint limits")
+        .number("limit_dissipation_s_per_rad", &E::limit_dissipation_s_per_rad, "s/rad",
+                Range::nonNegative(), "Hunt-Crossley dissipation of the limits")
+        .number("damping_N_m_s_per_rad", &E::damping_N_m_s_per_rad, "N m s/rad",
+                Range::nonNegative(), "passive joint damping");
+    return t;
+  }();
+  return table;
+}
+
+// A 3x3 inertia: symmetric, positive definite, principal moments that obey the
+// triangle inequality (a rigid body's do).
+void readInertia(const json& v, ForearmSegment& f, const std::string& ctx) {
   const std::string ictx = ctx + ": field 'inertia_about_com_kg_m2'";
-  if (!I.is_array() || I.size() != 3) throw InputError(ictx + " must be a 3x3 array");
   Eigen::Matrix3d m;
+  if (!v.is_array() || v.size() != 3) throw InputError(ictx + " must be a 3x3 array");
   for (int r = 0; r < 3; ++r) {
-    if (!I[r].is_array() || I[r].size() != 3)
-      throw InputError(ictx + " must be a 3x3 array");
+    if (!v[r].is_array() || v[r].size() != 3) throw InputError(ictx + " must be a 3x3 array");
     for (int c = 0; c < 3; ++c) {
-      if (!I[r][c].is_number()) throw InputError(ictx + " must hold numbers");
-      m(r, c) = I[r][c].get<double>();
+      m(r, c) = jsonNumber(v[r][c], ctx, "inertia_about_com_kg_m2");
       f.inertia_about_com_kg_m2[r][c] = m(r, c);
     }
   }
   if ((m - m.transpose()).cwiseAbs().maxCoeff() > 1e-12 * m.cwiseAbs().maxCoeff()) {
     throw InputError(ictx + " is not symmetric");
   }
-  const Eigen::Vector3d eig =
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(m).eigenvalues();
+  const Eigen::Vector3d eig = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(m).eigenvalues();
   if (!(eig.minCoeff() > 0)) {
     throw InputError(ictx + " is not positive definite (smallest eigenvalue " +
                      formatNumber(eig.minCoeff()) + " kg m^2)");
   }
-  // A rigid body's principal moments obey the triangle inequality.
   if (eig[0] + eig[1] < eig[2] * (1 - 1e-9)) {
     throw InputError(ictx + " violates the triangle inequality of principal moments");
   }
-  return f;
 }
 
-ArmMuscle readMuscle(const nlohmann::json& j, const std::string& ctx) {
-  checkFields(j,
-              {"id", "name", "type", "function", "group", "path_length_offset_m",
-               "params", "path", "wrap_cylinder"},
-              ctx);
-  ArmMuscle m;
-  if (j.contains("type")) m.type = stringField(j, "type", ctx);
-  if (m.type != "ehtm" && m.type != "hill3") {
-    throw InputError(ctx + ": field 'type' = \"" + m.type +
-                     "\" is not one of ehtm, hill3");
+const FieldTable<ForearmSegment>& forearmTable() {
+  using F = ForearmSegment;
+  static const FieldTable<F> table = [] {
+    FieldTable<F> t("Arm model: forearm", "The forearm and hand, one rigid body.");
+    t.number("mass_kg", &F::mass_kg, "kg", Range::positive(), "mass").required();
+    t.vec3("com_m", &F::com_m, "m", "centre of mass, forearm frame").required();
+    FieldTable<F>::Field inertia;
+    inertia.name = "inertia_about_com_kg_m2";
+    inertia.type = "3x3 array";
+    inertia.unit = "kg m^2";
+    inertia.allowed = "symmetric, positive definite";
+    inertia.default_text = "required";
+    inertia.required = true;
+    inertia.doc = "inertia about the centre of mass, forearm frame";
+    inertia.read = readInertia;
+    inertia.write = [](const F& f, json& j) {
+      j["inertia_about_com_kg_m2"] = f.inertia_about_com_kg_m2;
+    };
+    t.custom(inertia);
+    return t;
+  }();
+  return table;
+}
+
+const FieldTable<PathPoint>& pathPointTable() {
+  using P = PathPoint;
+  static const FieldTable<P> table = [] {
+    FieldTable<P> t("Arm model: path point", "One point of a muscle's `path`.");
+    t.choice("body", &P::body, bodyNames(), "the body the point is fixed to").required();
+    t.vec3("p_m", &P::p_m, "m", "location in the body's frame").required();
+    t.string("name", &P::name, "a label");
+    return t;
+  }();
+  return table;
+}
+
+const FieldTable<CylinderSpec>& cylinderTable() {
+  using C = CylinderSpec;
+  static const FieldTable<C> table = [] {
+    FieldTable<C> t("Arm model: wrap cylinder",
+                    "A cylinder on the upper arm that the elbow-crossing segment wraps "
+                    "over (`wrap_cylinder` of a muscle).");
+    t.vec3("center_m", &C::center_m, "m", "a point on the axis, upper-arm frame").required();
+    t.vec3("axis", &C::axis, "-", "the axis, upper-arm frame", true).required();
+    t.number("radius_m", &C::radius_m, "m", Range::positive(), "radius").required();
+    t.choice("sense", &C::sense, wrapSenseNames(),
+             "the shorter way round, or a fixed sense about the axis (positive: "
+             "counter-clockwise)");
+    return t;
+  }();
+  return table;
+}
+
+const FieldTable<ArmMuscle>& armMuscleTable() {
+  using M = ArmMuscle;
+  static const FieldTable<M> table = [] {
+    FieldTable<M> t("Arm model: muscle", "One entry of an arm model's `muscles`.");
+    t.string("id", &M::id, "the paper's id (BILH, BRAC, ...), unique in the model")
+        .required();
+    t.string("name", &M::name, "a label").defaultText("the id");
+    t.choice("type", &M::type, muscleTypeNames(),
+             "the EHTM, or the three-element Hill baseline (rigid tendon)");
+    t.choice("function", &M::function, functionNames(), "flexor or extensor").required();
+    t.string("group", &M::group, "optimisation group (BEF, MEE, MEF, ...)")
+        .defaultText("the id");
+    t.number("path_length_offset_m", &M::path_length_offset_m, "m", Range::any(),
+             "added to the via-point path length (the calibration, models/README.md)");
+    FieldTable<M>::Field params;
+    params.name = "params";
+    params.type = "object";
+    params.unit = "-";
+    params.allowed = "see Muscle";
+    params.default_text = "required";
+    params.required = true;
+    params.doc = "the muscle's parameters, as a muscle file";
+    params.read = [](const json& v, M& m, const std::string& ctx) {
+      m.params = muscleParametersFromJson(v, ctx + ": params");
+    };
+    params.check = [](const M& m, const std::string& ctx) {
+      validate(m.params, ctx + ": params");
+    };
+    params.write = [](const M& m, json& j) { j["params"] = muscleParametersToJson(m.params); };
+    t.custom(params);
+    t.objects("path", &M::path, pathPointTable(),
+              "origin, via points, insertion; crosses the elbow 1 to 4 times", 2)
+        .required();
+    FieldTable<M>::Field wrap;
+    wrap.name = "wrap_cylinder";
+    wrap.type = "object";
+    wrap.unit = "-";
+    wrap.allowed = "see Arm model: wrap cylinder";
+    wrap.default_text = "none";
+    wrap.doc = "a cylinder the elbow-crossing segment wraps over";
+    wrap.read = [](const json& v, M& m, const std::string& ctx) {
+      m.wrap_cylinder = cylinderTable().read(v, ctx + ": wrap_cylinder");
+    };
+    wrap.write = [](const M& m, json& j) {
+      if (m.wrap_cylinder) j["wrap_cylinder"] = cylinderTable().write(*m.wrap_cylinder);
+    };
+    t.custom(wrap);
+    return t;
+  }();
+  return table;
+}
+
+// What the table cannot say: names that default to the id, a path that
+// crosses the elbow at least once and at most kMaxElbowCrossings times.
+void completeMuscle(ArmMuscle& m, const std::string& ctx) {
+  if (m.name.empty()) m.name = m.id;
+  if (m.group.empty()) m.group = m.id;
+  int crossings = 0;
+  for (std::size_t i = 1; i < m.path.size(); ++i)
+    crossings += m.path[i].body != m.path[i - 1].body;
+  if (crossings == 0) {
+    throw InputError(ctx + ": field 'path' never crosses the elbow (all points on one body)");
   }
-  m.id = stringField(j, "id", ctx);
-  m.name = j.contains("name") ? stringField(j, "name", ctx) : m.id;
-  const std::string function = stringField(j, "function", ctx);
-  if (function == "flexor") {
-    m.function = MuscleFunction::kFlexor;
-  } else if (function == "extensor") {
-    m.function = MuscleFunction::kExtensor;
-  } else {
-    throw InputError(ctx + ": field 'function' = \"" + function +
-                     "\" is not one of flexor, extensor");
+  if (crossings > kMaxElbowCrossings) {
+    throw InputError(ctx + ": field 'path' crosses the elbow " + std::to_string(crossings) +
+                     " times, at most " + std::to_string(kMaxElbowCrossings) +
+                     " are allowed");
   }
-  m.group = j.contains("group") ? stringField(j, "group", ctx) : m.id;
-  m.path_length_offset_m = numberField(j, "path_length_offset_m", ctx, 0.0);
-  m.params = muscleParametersFromJson(requireField(j, "params", ctx), ctx + ": params");
-  const nlohmann::json& path = requireField(j, "path", ctx);
-  if (!path.is_array() || path.size() < 2) {
-    throw InputError(
-        ctx +
-        ": field 'path' must list at least two points (origin and insertion), got " +
-        std::to_string(path.is_array() ? path.size() : 0));
-  }
-  bool crosses = false;
-  for (std::size_t i = 0; i < path.size(); ++i) {
-    const std::string pctx = ctx + ": path[" + std::to_string(i) + "]";
-    checkFields(path[i], {"body", "p_m", "name"}, pctx);
-    PathPoint p;
-    const std::string body = stringField(path[i], "body", pctx);
-    if (body == "upper_arm") {
-      p.body = ArmBody::kUpperArm;
-    } else if (body == "forearm") {
-      p.body = ArmBody::kForearm;
-    } else {
-      throw InputError(pctx + ": field 'body' = \"" + body +
-                       "\" is not one of upper_arm, forearm");
-    }
-    p.p_m = vec3Field(path[i], "p_m", pctx);
-    p.name = path[i].contains("name") ? stringField(path[i], "name", pctx) : "";
-    if (i > 0 && p.body != m.path.back().body) crosses = true;
-    m.path.push_back(p);
-  }
-  if (!crosses)
-    throw InputError(ctx +
-                     ": field 'path' never crosses the elbow (all points on one body)");
-  if (j.contains("wrap_cylinder")) {
-    const std::string wctx = ctx + ": wrap_cylinder";
-    const nlohmann::json& w = j["wrap_cylinder"];
-    checkFields(w, {"center_m", "axis", "radius_m", "sense"}, wctx);
-    CylinderSpec c;
-    c.center_m = vec3Field(w, "center_m", wctx);
-    c.axis = unitVec3Field(w, "axis", wctx);
-    c.radius_m = numberField(w, "radius_m", wctx);
-    if (!(c.radius_m > 0)) throw outOfRange(wctx, "radius_m", c.radius_m, "(0, inf) m");
-    if (w.contains("sense")) c.sense = stringField(w, "sense", wctx);
-    if (c.sense != "positive" && c.sense != "negative" && c.sense != "shorter") {
-      throw InputError(wctx + ": field 'sense' = \"" + c.sense +
-                       "\" is not one of positive, negative, shorter");
-    }
-    m.wrap_cylinder = c;
-  }
-  return m;
 }
 
 }  // namespace
+
+const FieldTable<ArmModel>& armModelTable() {
+  static const FieldTable<ArmModel> table = [] {
+    FieldTable<ArmModel> t("Arm model",
+                           "An arm model file (models/*.json): a ground-fixed upper arm, "
+                           "the forearm on an elbow revolute joint, and the muscles.");
+    t.string("name", &ArmModel::name, "the model's name").defaultText("the file's path");
+    t.note("description", "string", "free text");
+    t.note("provenance", "object", "sources and calibration, for people");
+    t.vec3("gravity_m_s2", &ArmModel::gravity_m_s2, "m/s^2", "gravity, upper-arm frame")
+        .required();
+    t.object("elbow", &ArmModel::elbow, elbowTable(), "the elbow joint").required();
+    t.object("forearm", &ArmModel::forearm, forearmTable(), "the forearm").required();
+    FieldTable<ArmModel>::Field muscles;
+    muscles.name = "muscles";
+    muscles.type = "array of objects";
+    muscles.unit = "-";
+    muscles.allowed = "see Arm model: muscle, at least 1";
+    muscles.default_text = "required";
+    muscles.required = true;
+    muscles.doc = "the muscles";
+    // Each muscle's errors name its index and, where it has one, its id.
+    muscles.read = [](const json& v, ArmModel& model, const std::string& ctx) {
+      if (!v.is_array() || v.empty()) throw wrongType(ctx, "muscles", "a non-empty array", v);
+      model.muscles.clear();
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        const bool named = v[i].is_object() && v[i].contains("id") && v[i]["id"].is_string();
+        const std::string mctx = ctx + ": muscles[" + std::to_string(i) + "]" +
+                                 (named ? " (" + v[i]["id"].get<std::string>() + ")" : "");
+        ArmMuscle m = armMuscleTable().read(v[i], mctx);
+        completeMuscle(m, mctx);
+        model.muscles.push_back(std::move(m));
+      }
+    };
+    muscles.check = [](const ArmModel& model, const std::string& ctx) {
+      for (std::size_t i = 0; i < model.muscles.size(); ++i)
+        armMuscleTable().validate(model.muscles[i], ctx + ": muscles[" + std::to_string(i) + "]");
+    };
+    muscles.write = [](const ArmModel& model, json& j) {
+      j["muscles"] = json::array();
+      for (const ArmMuscle& m : model.muscles) j["muscles"].push_back(armMuscleTable().write(m));
+    };
+    t.custom(muscles);
+    return t;
+  }();
+  return table;
+}
+
+std::string armModelFormatMarkdown() {
+  std::string md = armModelTable().markdown();
+  for (const std::string& sub :
+       {elbowTable().markdown(), forearmTable().markdown(), armMuscleTable().markdown(),
+        pathPointTable().markdown(), cylinderTable().markdown()}) {
+    md += "\n" + sub;
+  }
+  return md;
+}
 
 int ArmModel::muscleIndex(const std::string& id) const {
   for (std::size_t i = 0; i < muscles.size(); ++i) {
@@ -187,35 +314,23 @@ std::vector<std::string> ArmModel::groups() const {
   return out;
 }
 
-ArmModel readArmModel(const std::string& path) {
-  const nlohmann::json j = readJsonFile(path);
-  checkFields(j,
-              {"name", "description", "provenance", "gravity_m_s2", "elbow", "forearm",
-               "muscles"},
-              path);
-  ArmModel model;
-  model.name = j.contains("name") ? stringField(j, "name", path) : path;
-  model.gravity_m_s2 = vec3Field(j, "gravity_m_s2", path);
-  model.elbow = readElbow(requireField(j, "elbow", path), path + ": elbow");
-  model.forearm = readForearm(requireField(j, "forearm", path), path + ": forearm");
-  const nlohmann::json& muscles = requireField(j, "muscles", path);
-  if (!muscles.is_array() || muscles.empty()) {
-    throw InputError(path + ": field 'muscles' must be a non-empty array");
-  }
-  for (std::size_t i = 0; i < muscles.size(); ++i) {
-    const std::string id = muscles[i].is_object() && muscles[i].contains("id") &&
-                                   muscles[i]["id"].is_string()
-                               ? " (" + muscles[i]["id"].get<std::string>() + ")"
-                               : "";
-    ArmMuscle m =
-        readMuscle(muscles[i], path + ": muscles[" + std::to_string(i) + "]" + id);
-    if (model.muscleIndex(m.id) >= 0) {
-      throw InputError(path + ": muscles[" + std::to_string(i) + "]: id '" + m.id +
-                       "' appears twice");
+ArmModel armModelFromJson(const json& j, const std::string& context) {
+  ArmModel model = armModelTable().read(j, context);
+  if (model.name.empty()) model.name = context;
+  for (std::size_t i = 0; i < model.muscles.size(); ++i) {
+    const ArmMuscle& m = model.muscles[i];
+    for (std::size_t k = 0; k < i; ++k) {
+      if (model.muscles[k].id == m.id) {
+        throw InputError(context + ": muscles[" + std::to_string(i) + "]: id '" + m.id +
+                         "' appears twice");
+      }
     }
-    model.muscles.push_back(std::move(m));
   }
   return model;
+}
+
+ArmModel readArmModel(const std::string& path) {
+  return armModelFromJson(readJsonFile(path), path);
 }
 
 }  // namespace ehtm

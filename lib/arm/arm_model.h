@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "common/enum_names.h"
+#include "common/field_table.h"
 #include "muscle/muscle_parameters.h"
 
 namespace ehtm {
@@ -23,21 +25,28 @@ struct PathPoint {
   std::string name;
 };
 
+/// The way a path wraps round a cylinder: the shorter way, or a fixed sense
+/// about the axis (positive: counter-clockwise).
+enum class WrapSense { kShorter, kPositive, kNegative };
+
 /// A wrapping cylinder fixed to the upper arm; the path segment that crosses
 /// the elbow wraps over it (cylinder_wrap.h).
 struct CylinderSpec {
   Vec3d center_m{};      ///< a point on the axis, upper-arm frame [m]
   Vec3d axis{0, 0, 1};   ///< unit, upper-arm frame
   double radius_m{0.0};  ///< [m]
-  std::string sense{
-      "shorter"};  ///< "positive" (counter-clockwise about axis), "negative", "shorter"
+  WrapSense sense{WrapSense::kShorter};
 };
+
+/// How often one muscle path may cross the elbow (each crossing is a segment
+/// between the two bodies; a real muscle crosses once).
+constexpr int kMaxElbowCrossings = 4;
 
 enum class MuscleFunction { kFlexor, kExtensor };
 
 struct ArmMuscle {
-  /// "ehtm" (default) or "hill3" (the three-element baseline, muscle/hill3_muscle.h).
-  std::string type{"ehtm"};
+  /// The EHTM (default) or the three-element baseline (muscle/hill3_muscle.h).
+  MuscleType type{MuscleType::kEhtm};
   std::string
       id;  ///< the paper's id: BILH, BISH, BRAC, BRAD, TRLO, TRLA, TRME, PRTE, ECRL
   std::string name;
@@ -80,7 +89,18 @@ struct ArmModel {
   std::vector<std::string> groups() const;
 };
 
+const EnumNames<MuscleType>& muscleTypeNames();  ///< "ehtm", "hill3"
+const EnumNames<WrapSense>& wrapSenseNames();    ///< "shorter", "positive", "negative"
+
+/// The arm model format: the model, its elbow, forearm, muscles, their path
+/// points and wrapping cylinders, one table each.
+const FieldTable<ArmModel>& armModelTable();
+/// Every table of the format, as Markdown.
+std::string armModelFormatMarkdown();
+
 /// Reads and validates; InputError names the file and the field.
 ArmModel readArmModel(const std::string& path);
+/// The same from JSON (a dict from Python); `context` starts every error.
+ArmModel armModelFromJson(const nlohmann::json& j, const std::string& context);
 
 }  // namespace ehtm

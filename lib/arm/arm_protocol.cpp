@@ -3,113 +3,167 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include <map>
+
+#include "common/field_table.h"
 #include "common/input_error.h"
-#include "common/json_fields.h"
+#include "common/units.h"
 #include "muscle/activation_dynamics.h"
-#include "muscle/muscle_file.h"
 
 namespace ehtm {
 
 namespace {
 
-PiecewiseLinear curveField(const nlohmann::json& v, const std::string& ctx) {
-  if (v.is_number()) return PiecewiseLinear::constant(v.get<double>());
-  if (v.is_string()) return PiecewiseLinear::parse(v.get<std::string>(), ctx);
-  throw InputError(ctx + " must be a number or a \"t:value,...\" string, got " +
-                   v.dump());
+using nlohmann::json;
+
+const EnumNames<InitialActivation>& initialActivationNames() {
+  static const EnumNames<InitialActivation> names{{"rest", InitialActivation::kRest},
+                                                  {"steady", InitialActivation::kSteady}};
+  return names;
 }
 
-IntegratorSettings readIntegrator(const nlohmann::json& j, const std::string& ctx) {
-  checkFields(j, {"name", "accuracy", "max_step_s", "fixed_step_s"}, ctx);
-  IntegratorSettings s;
-  if (j.contains("name")) s.kind = integratorFromName(stringField(j, "name", ctx), ctx);
-  s.accuracy = numberField(j, "accuracy", ctx, s.accuracy);
-  s.max_step_s = numberField(j, "max_step_s", ctx, s.max_step_s);
-  s.fixed_step_s = numberField(j, "fixed_step_s", ctx, s.fixed_step_s);
-  validate(s, ctx);
-  return s;
+const EnumNames<ExternalLoad::Kind>& loadKindNames() {
+  static const EnumNames<ExternalLoad::Kind> names{
+      {"elbow_torque", ExternalLoad::Kind::kElbowTorque},
+      {"forearm_force", ExternalLoad::Kind::kForearmForce}};
+  return names;
 }
 
-ExternalLoad readLoad(const nlohmann::json& j, const std::string& ctx) {
-  checkFields(j, {"type", "schedule", "point_m", "direction"}, ctx);
-  ExternalLoad load;
-  const std::string type = stringField(j, "type", ctx);
-  load.schedule =
-      curveField(requireField(j, "schedule", ctx), ctx + ": field 'schedule'");
-  if (type == "elbow_torque") {
-    load.kind = ExternalLoad::Kind::kElbowTorque;
-  } else if (type == "forearm_force") {
-    load.kind = ExternalLoad::Kind::kForearmForce;
-    load.point_m = vec3Field(j, "point_m", ctx);
-    load.direction = unitVec3Field(j, "direction", ctx);
-  } else {
-    throw InputError(ctx + ": field 'type' = \"" + type +
-                     "\" is not one of elbow_torque, forearm_force");
-  }
-  return load;
+const FieldTable<ExternalLoad>& loadTable() {
+  using L = ExternalLoad;
+  static const FieldTable<L> table = [] {
+    FieldTable<L> t("Protocol: load", "One entry of a protocol's `loads`.");
+    t.choice("type", &L::kind, loadKindNames(),
+             "a torque about the elbow (+ flexion), or a force at a forearm point")
+        .required();
+    t.schedule("schedule", &L::schedule, "N m or N", Range::any(), "the load over time")
+        .required();
+    t.vec3("point_m", &L::point_m, "m", "forearm_force: point of application, forearm frame");
+    t.vec3("direction", &L::direction, "-",
+           "forearm_force: direction, upper-arm frame (normalised)", true);
+    return t;
+  }();
+  return table;
 }
 
-ControllerParameters readController(const nlohmann::json& j, const std::string& ctx) {
-  checkFields(j,
-              {"type", "stim_open", "lambda_m", "kp", "kd_s", "delay_s",
-               "feedback_only_when_stretched", "omega", "t_contr_s", "tau_s",
-               "reflex_hold_while_stretched", "external"},
-              ctx);
-  ControllerParameters c;
-  const std::string type = stringField(j, "type", ctx);
-  bool known = false;
-  for (ControllerType t : {ControllerType::kAlpha, ControllerType::kLambda,
-                           ControllerType::kHybridKistemaker,
-                           ControllerType::kHybridStandard, ControllerType::kReflex}) {
-    if (type == controllerTypeName(t)) c.type = t, known = true;
-  }
-  if (!known) {
-    throw InputError(
-        ctx + ": field 'type' = \"" + type +
-        "\" is not one of alpha, lambda, hybrid_kistemaker, hybrid_standard, reflex");
-  }
-  if (j.contains("stim_open"))
-    c.stim_open = curveField(j["stim_open"], ctx + ": field 'stim_open'");
-  if (j.contains("lambda_m"))
-    c.lambda_m = curveField(j["lambda_m"], ctx + ": field 'lambda_m'");
-  if (j.contains("external"))
-    c.external = curveField(j["external"], ctx + ": field 'external'");
-  c.kp = numberField(j, "kp", ctx, c.kp);
-  c.kd_s = numberField(j, "kd_s", ctx, c.kd_s);
-  c.delay_s = numberField(j, "delay_s", ctx, c.delay_s);
-  c.omega = numberField(j, "omega", ctx, c.omega);
-  c.t_contr_s = numberField(j, "t_contr_s", ctx, c.t_contr_s);
-  c.tau_s = numberField(j, "tau_s", ctx, c.tau_s);
-  for (const auto& [key, member] :
-       {std::pair{"feedback_only_when_stretched",
-                  &ControllerParameters::feedback_only_when_stretched},
-        std::pair{"reflex_hold_while_stretched",
-                  &ControllerParameters::reflex_hold_while_stretched}}) {
-    if (!j.contains(key)) continue;
-    if (!j[key].is_boolean())
-      throw InputError(ctx + ": field '" + key + "' must be true or false");
-    c.*member = j[key].get<bool>();
-  }
-  if (c.type == ControllerType::kLambda || c.type == ControllerType::kHybridKistemaker ||
-      c.type == ControllerType::kHybridStandard) {
-    if (!j.contains("lambda_m"))
-      throw InputError(ctx + ": required field 'lambda_m' is missing");
-  }
-  return c;
+// The file as written: muscles named by id or group, resolved for a model below.
+struct ProtocolFile {
+  ArmProtocol protocol;
+  std::map<std::string, PiecewiseLinear> stimulation;
+  std::map<std::string, ControllerParameters> controllers;
+};
+
+// An object whose values are read by `read_one` (context "<ctx>: <field>.<key>").
+template <class V, class ReadOne>
+FieldTable<ProtocolFile>::Field namedMap(const char* name, const char* type,
+                                         std::map<std::string, V> ProtocolFile::*member,
+                                         const char* doc, ReadOne read_one) {
+  FieldTable<ProtocolFile>::Field f;
+  f.name = name;
+  f.type = type;
+  f.unit = "-";
+  f.allowed = "keys: muscle ids or groups of the model";
+  f.default_text = "{}";
+  f.doc = doc;
+  f.read = [=](const json& v, ProtocolFile& p, const std::string& ctx) {
+    if (!v.is_object()) throw wrongType(ctx, name, "an object", v);
+    for (const auto& [key, value] : v.items()) {
+      (p.*member).insert_or_assign(key, read_one(value, ctx + ": " + name + "." + key));
+    }
+  };
+  return f;
 }
 
-// Calls f(muscle index, value, context) for each entry of object `field`,
-// whose keys are muscle ids or groups: groups first, then single muscles, so
-// that an id overrides its group.
-template <class F>
-void forEachNamedMuscle(const nlohmann::json& j, const char* field, const ArmModel& model,
-                        const std::string& ctx, F f) {
-  if (!j.contains(field)) return;
-  const nlohmann::json& entries = j[field];
-  if (!entries.is_object())
-    throw InputError(ctx + ": field '" + field + "' must be an object");
+const FieldTable<ProtocolFile>& protocolTable() {
+  using F = ProtocolFile;
+  static const FieldTable<F> table = [] {
+    FieldTable<F> t("Protocol",
+                    "The protocol of `ehtm simulate` (experiments/examples/*.json).");
+    t.note("description", "string", "free text");
+    t.number(
+         "start_angle_deg", [](F& f) -> double& { return f.protocol.start_angle_rad; },
+         "deg", Range::any(), "elbow flexion at t = 0, inside the model's range", kRadPerDeg)
+        .required();
+    t.number(
+         "duration_s", [](F& f) -> double& { return f.protocol.duration_s; }, "s",
+         Range::positive(), "simulated time")
+        .required();
+    t.number(
+        "dt_out_s", [](F& f) -> double& { return f.protocol.dt_out_s; }, "s",
+        Range::positive(), "output interval, at most duration_s");
+    t.object(
+        "integrator", [](F& f) -> IntegratorSettings& { return f.protocol.integrator; },
+        integratorTable(), "the integrator");
+    t.number(
+        "hold_until_s", [](F& f) -> double& { return f.protocol.setup.hold_until_s; }, "s",
+        Range::nonNegative(), "the elbow is locked until then (settling), below duration_s");
+    t.boolean(
+        "gravity", [](F& f) -> bool& { return f.protocol.setup.gravity; }, "gravity on");
+    t.choice(
+        "initial_activation",
+        [](F& f) -> InitialActivation& { return f.protocol.initial_activation; },
+        initialActivationNames(),
+        "rest: q0 / gamma = 0; steady: what each muscle's STIM(0) settles to");
+    t.custom(namedMap("stimulation", "object of schedules", &F::stimulation,
+                      "open-loop (alpha) STIM in [0, 1] per muscle or group; others get 0; "
+                      "an id overrides its group",
+                      [](const json& v, const std::string& ctx) {
+                        PiecewiseLinear c = jsonSchedule(v, ctx, "stimulation");
+                        if (!(c.minValue() >= 0 && c.maxValue() <= 1)) {
+                          throw outOfRange(ctx, "stimulation",
+                                           c.minValue() < 0 ? c.minValue() : c.maxValue(),
+                                           "[0, 1]");
+                        }
+                        return c;
+                      }));
+    t.custom(namedMap("controllers", "object of controllers", &F::controllers,
+                      "a controller per muscle or group (see Controller); a muscle may not "
+                      "appear in both stimulation and controllers",
+                      [](const json& v, const std::string& ctx) {
+                        ControllerParameters c = controllerTable().read(v, ctx);
+                        if (c.type != ControllerType::kAlpha &&
+                            c.type != ControllerType::kReflex && !v.contains("lambda_m")) {
+                          throw InputError(ctx + ": required field 'lambda_m' is missing");
+                        }
+                        return c;
+                      }));
+    FieldTable<F>::Field loads;
+    loads.name = "loads";
+    loads.type = "array of objects";
+    loads.unit = "-";
+    loads.allowed = "see Protocol: load";
+    loads.default_text = "[]";
+    loads.doc = "external loads";
+    loads.read = [](const json& v, F& f, const std::string& ctx) {
+      if (!v.is_array()) throw wrongType(ctx, "loads", "an array", v);
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        const std::string lctx = ctx + ": loads[" + std::to_string(i) + "]";
+        const ExternalLoad load = loadTable().read(v[i], lctx);
+        if (load.kind == ExternalLoad::Kind::kForearmForce) {
+          for (const char* key : {"point_m", "direction"}) {
+            if (!v[i].contains(key)) {
+              throw InputError(lctx + ": required field '" + std::string(key) +
+                               "' is missing (forearm_force)");
+            }
+          }
+        }
+        f.protocol.setup.loads.push_back(load);
+      }
+    };
+    t.custom(loads);
+    return t;
+  }();
+  return table;
+}
+
+// Calls f(muscle index, value, context) for each entry of `named`, whose keys
+// are muscle ids or groups: groups first, then single muscles, so that an id
+// overrides its group.
+template <class V, class F>
+void forEachNamedMuscle(const std::map<std::string, V>& named, const char* field,
+                        const ArmModel& model, const std::string& ctx, F f) {
   for (int pass = 0; pass < 2; ++pass) {
-    for (const auto& [key, value] : entries.items()) {
+    for (const auto& [key, value] : named) {
       const std::string sctx = ctx + ": " + field + "." + key;
       const int index = model.muscleIndex(key);
       const std::vector<int> members = model.groupMembers(key);
@@ -130,78 +184,46 @@ void forEachNamedMuscle(const nlohmann::json& j, const char* field, const ArmMod
 
 }  // namespace
 
-ArmProtocol armProtocolFromJson(const nlohmann::json& j, const ArmModel& model,
+std::string armProtocolFormatMarkdown() {
+  return protocolTable().markdown() + "\n" + loadTable().markdown();
+}
+
+ArmProtocol armProtocolFromJson(const json& j, const ArmModel& model,
                                 const std::string& ctx) {
-  checkFields(j,
-              {"description", "start_angle_deg", "duration_s", "dt_out_s", "integrator",
-               "hold_until_s", "gravity", "initial_activation", "stimulation",
-               "controllers", "loads"},
-              ctx);
-  ArmProtocol p;
-  const double start_deg = numberField(j, "start_angle_deg", ctx);
-  p.start_angle_rad = start_deg * M_PI / 180.0;
+  const ProtocolFile file = protocolTable().read(j, ctx);
+  ArmProtocol p = file.protocol;
   const ElbowJoint& e = model.elbow;
   if (!(p.start_angle_rad >= e.range_min_rad && p.start_angle_rad <= e.range_max_rad)) {
-    throw outOfRange(ctx, "start_angle_deg", start_deg,
-                     "[" + formatNumber(e.range_min_rad * 180 / M_PI) + ", " +
-                         formatNumber(e.range_max_rad * 180 / M_PI) +
+    throw outOfRange(ctx, "start_angle_deg", p.start_angle_rad * kDegPerRad,
+                     "[" + formatNumber(e.range_min_rad * kDegPerRad) + ", " +
+                         formatNumber(e.range_max_rad * kDegPerRad) +
                          "] deg (the elbow's range in " + model.name + ")");
   }
-  p.duration_s = numberField(j, "duration_s", ctx);
-  if (!(p.duration_s > 0))
-    throw outOfRange(ctx, "duration_s", p.duration_s, "(0, inf) s");
-  p.dt_out_s = numberField(j, "dt_out_s", ctx, 0.001);
-  if (!(p.dt_out_s > 0 && p.dt_out_s <= p.duration_s)) {
+  if (!(p.dt_out_s <= p.duration_s)) {
     throw outOfRange(ctx, "dt_out_s", p.dt_out_s, "(0, duration_s] s");
   }
-  if (j.contains("integrator"))
-    p.integrator = readIntegrator(j["integrator"], ctx + ": integrator");
-  p.setup.hold_until_s = numberField(j, "hold_until_s", ctx, 0.0);
-  if (!(p.setup.hold_until_s >= 0 && p.setup.hold_until_s < p.duration_s)) {
+  if (!(p.setup.hold_until_s < p.duration_s)) {
     throw outOfRange(ctx, "hold_until_s", p.setup.hold_until_s, "[0, duration_s) s");
   }
-  if (j.contains("gravity")) {
-    if (!j["gravity"].is_boolean())
-      throw InputError(ctx + ": field 'gravity' must be true or false");
-    p.setup.gravity = j["gravity"].get<bool>();
-  }
-  if (j.contains("initial_activation")) {
-    const std::string a = stringField(j, "initial_activation", ctx);
-    if (a == "rest") {
-      p.initial_activation = InitialActivation::kRest;
-    } else if (a == "steady") {
-      p.initial_activation = InitialActivation::kSteady;
-    } else {
-      throw InputError(ctx + ": field 'initial_activation' = \"" + a +
-                       "\" is not one of rest, steady");
-    }
-  }
+  validate(p.integrator, ctx + ": integrator");
   p.setup.controllers.assign(model.muscles.size(), ControllerParameters{});
-  std::vector<std::string> assigned_by(model.muscles.size());
-  forEachNamedMuscle(j, "stimulation", model, ctx,
-                     [&](int m, const nlohmann::json& v, const std::string& sctx) {
-                       p.setup.controllers[m].stim_open = curveField(v, sctx);
-                       assigned_by[m] = "stimulation";
+  std::vector<bool> stimulated(model.muscles.size(), false);
+  forEachNamedMuscle(file.stimulation, "stimulation", model, ctx,
+                     [&](int m, const PiecewiseLinear& v, const std::string&) {
+                       p.setup.controllers[m].stim_open = v;
+                       stimulated[m] = true;
                      });
-  forEachNamedMuscle(
-      j, "controllers", model, ctx,
-      [&](int m, const nlohmann::json& v, const std::string& sctx) {
-        if (assigned_by[m] == "stimulation") {
-          throw InputError(sctx + ": muscle " + model.muscles[m].id +
-                           " has both a 'stimulation' and a 'controllers' entry");
-        }
-        p.setup.controllers[m] = readController(v, sctx);
-      });
+  forEachNamedMuscle(file.controllers, "controllers", model, ctx,
+                     [&](int m, const ControllerParameters& c, const std::string& sctx) {
+                       if (stimulated[m]) {
+                         throw InputError(sctx + ": muscle " + model.muscles[m].id +
+                                          " has both a 'stimulation' and a 'controllers' "
+                                          "entry");
+                       }
+                       p.setup.controllers[m] = c;
+                     });
   for (std::size_t m = 0; m < model.muscles.size(); ++m) {
     validate(p.setup.controllers[m], ctx + ": muscle " + model.muscles[m].id);
-  }
-  if (j.contains("loads")) {
-    if (!j["loads"].is_array())
-      throw InputError(ctx + ": field 'loads' must be an array");
-    for (std::size_t i = 0; i < j["loads"].size(); ++i) {
-      p.setup.loads.push_back(
-          readLoad(j["loads"][i], ctx + ": loads[" + std::to_string(i) + "]"));
-    }
   }
   return p;
 }

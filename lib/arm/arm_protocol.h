@@ -1,31 +1,11 @@
 #pragma once
 // The protocol file of `ehtm simulate` (JSON, SI units; degrees only in
-// fields named *_deg):
-//   start_angle_deg     elbow flexion at t = 0 (inside the model's range)
-//   duration_s, dt_out_s
-//   integrator          {"name": rk_merson | rk3 | rk_feldberg | cpodes |
-//                        semi_explicit_euler2 | explicit_euler,
-//                        "accuracy", "max_step_s", "fixed_step_s"}
-//   hold_until_s        the elbow is locked until then (settling), default 0
-//   gravity             true (default) or false
-//   initial_activation  "rest" (default: q0 / gamma = 0) or "steady" (the
-//                        activation each muscle's STIM(0) settles to)
-//   stimulation         {"<muscle id or group>": number | "t:v,..."}, values
-//                        in [0, 1]: an open-loop (alpha) controller; muscles
-//                        not named get STIM 0; a muscle id overrides its group
-//   controllers         {"<muscle id or group>": {"type": alpha | lambda |
-//                        hybrid_kistemaker | hybrid_standard | reflex,
-//                        "stim_open", "lambda_m" [m], "kp" [-], "kd_s" [s],
-//                        "delay_s" [s], "feedback_only_when_stretched",
-//                        "omega" [-], "t_contr_s" [s], "tau_s" [s],
-//                        "reflex_hold_while_stretched", "external"}}
-//                        (control/controller.h); schedules are numbers or
-//                        "t:v,..." strings; a muscle may not appear in both
-//                        stimulation and controllers
-//   loads               [{"type": "elbow_torque", "schedule": "t:N m,..."},
-//                        {"type": "forearm_force", "point_m": [x,y,z] (forearm
-//                         frame), "direction": [x,y,z] (upper-arm frame),
-//                         "schedule": "t:N,..."}]
+// fields named *_deg). Its fields, their units, defaults and ranges are
+// declared once, in the table of arm_protocol.cpp (`ehtm formats` prints it,
+// and the README's format section is that output): the start angle, duration
+// and output interval, the integrator block (sim/integrator_settings.h), a
+// hold, gravity, the initial activation, open-loop stimulations and
+// controllers (control/controller.h) per muscle or group, and external loads.
 
 #include <string>
 
@@ -46,6 +26,10 @@ struct ArmProtocol {
   InitialActivation initial_activation{InitialActivation::kRest};
   ArmSetup setup{};  ///< stimulation per muscle of the model, loads, gravity, hold
 };
+
+/// The protocol format's documentation (the protocol, its loads; the
+/// controller and integrator blocks have their own tables).
+std::string armProtocolFormatMarkdown();
 
 /// Reads a protocol for `model`; InputError names the file and the field (an
 /// unknown muscle or group, a value out of range, a start angle outside the

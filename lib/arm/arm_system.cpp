@@ -3,17 +3,15 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "arm/vec3.h"
 #include "arm/via_point_path.h"
 #include "common/input_error.h"
 #include "muscle/activation_dynamics.h"
+#include "common/units.h"
 
 namespace ehtm {
 
 namespace {
-
-SimTK::Vec3 vec(const Vec3d& p) {
-  return {p[0], p[1], p[2]};
-}
 
 SimTK::Body::Rigid forearmBody(const ForearmSegment& f) {
   SimTK::Mat33 I;
@@ -22,12 +20,12 @@ SimTK::Body::Rigid forearmBody(const ForearmSegment& f) {
   }
   const SimTK::Inertia about_com(I);
   return SimTK::Body::Rigid(SimTK::MassProperties(
-      f.mass_kg, vec(f.com_m), about_com.shiftFromMassCenter(vec(f.com_m), f.mass_kg)));
+      f.mass_kg, toSimTK(f.com_m), about_com.shiftFromMassCenter(toSimTK(f.com_m), f.mass_kg)));
 }
 
 SimTK::Transform elbowFrame(const ElbowJoint& e) {
-  return SimTK::Transform(SimTK::Rotation(SimTK::UnitVec3(vec(e.axis)), SimTK::ZAxis),
-                          vec(e.location_m));
+  return SimTK::Transform(SimTK::Rotation(SimTK::UnitVec3(toSimTK(e.axis)), SimTK::ZAxis),
+                          toSimTK(e.location_m));
 }
 
 // External loads on the clock: an elbow torque or a force at a forearm point.
@@ -45,7 +43,7 @@ class ScheduledLoads : public SimTK::Force::Custom::Implementation {
       if (load.kind == ExternalLoad::Kind::kElbowTorque) {
         forearm_.applyOneMobilityForce(s, 0, size, mobility_forces);
       } else {
-        forearm_.applyForceToBodyPoint(s, vec(load.point_m), size * vec(load.direction),
+        forearm_.applyForceToBodyPoint(s, toSimTK(load.point_m), size * toSimTK(load.direction),
                                        body_forces);
       }
     }
@@ -118,15 +116,14 @@ ArmSystem::ArmSystem(const ArmModel& model, const ArmSetup& setup)
                                        e.damping_N_m_s_per_rad);
   }
   if (setup.gravity)
-    SimTK::Force::UniformGravity(forces_, matter_, vec(model.gravity_m_s2));
+    SimTK::Force::UniformGravity(forces_, matter_, toSimTK(model.gravity_m_s2));
   for (std::size_t i = 0; i < model.muscles.size(); ++i) {
     const ArmMuscle& m = model.muscles[i];
-    muscles_.push_back(&EhtmMuscleForce::add(
+    muscles_.push_back(&MuscleForce::add(
         forces_, m.id, MuscleModel(m.params, model.name + ": " + m.id),
         std::make_unique<ViaPointPath>(matter_.Ground(), forearm_, m.path,
                                        m.path_length_offset_m, m.wrap_cylinder),
-        setup.controllers[i], clock_,
-        m.type == "hill3" ? MuscleType::kHill3 : MuscleType::kEhtm));
+        setup.controllers[i], clock_, m.type));
   }
   for (const ExternalLoad& load : setup.loads)
     clock_.addBreakpoints(load.schedule.breakpoints());
@@ -149,10 +146,10 @@ SimTK::State ArmSystem::initialState(double angle_rad,
   const ElbowJoint& e = model_.elbow;
   if (!(angle_rad >= e.range_min_rad && angle_rad <= e.range_max_rad)) {
     throw InputError(model_.name + ": start angle " +
-                     formatNumber(angle_rad * 180 / M_PI) +
+                     formatNumber(angle_rad * kDegPerRad) +
                      " deg is outside the elbow's range [" +
-                     formatNumber(e.range_min_rad * 180 / M_PI) + ", " +
-                     formatNumber(e.range_max_rad * 180 / M_PI) + "] deg");
+                     formatNumber(e.range_min_rad * kDegPerRad) + ", " +
+                     formatNumber(e.range_max_rad * kDegPerRad) + "] deg");
   }
   SimTK::State s = system_.getDefaultState();
   s.setTime(0.0);
@@ -165,7 +162,15 @@ SimTK::State ArmSystem::initialState(double angle_rad,
     muscles_[i]->setActivationState(s, state);
   }
   system_.realize(s, SimTK::Stage::Position);
-  for (const EhtmMuscleForce* m : muscles_) m->equilibrateFibre(s);
+  for (const MuscleForce* m : muscles_) {
+    try {
+      m->equilibrateFibre(s);
+    } catch (const InputError& err) {
+      throw InputError(model_.name + " at " + formatNumber(angle_rad * kDegPerRad) +
+                       " deg: " + err.what() +
+                       " (check the muscle's path and path_length_offset_m)");
+    }
+  }
   if (setup_.hold_until_s > 0) {
     forearm_.lock(s);
     system_.realize(s, SimTK::Stage::Position);
@@ -187,15 +192,6 @@ SimulationStats ArmSystem::run(const SimTK::State& initial,
                                const IntegratorSettings& integrator, double end_time_s,
                                double dt_out_s, const OutputCallback& out,
                                SimTK::Stage output_stage) const {
-  IntegratorSettings settings = integrator;
-  for (const EhtmMuscleForce* m : muscles_) {
-    const double delay = historyDelay(m->controller());
-    if (delay > 0) {
-      const double limit = kMaxStepPerDelay * delay;
-      settings.max_step_s =
-          settings.max_step_s > 0 ? std::min(settings.max_step_s, limit) : limit;
-    }
-  }
   const double hold = setup_.hold_until_s;
   RunHooks hooks;
   hooks.on_breakpoint = [this, hold](SimTK::State& s, double t) {
@@ -206,10 +202,10 @@ SimulationStats ArmSystem::run(const SimTK::State& initial,
     return SimTK::Stage::Time;
   };
   hooks.sync_scratch = [this](const SimTK::State& from, SimTK::State& to) {
-    for (const EhtmMuscleForce* m : muscles_) m->copyHistory(from, to);
+    for (const MuscleForce* m : muscles_) m->copyHistory(from, to);
   };
   hooks.output_stage = output_stage;
-  return runSimulation(system_, initial, clock_, settings, end_time_s, dt_out_s, out,
+  return runSimulation(system_, initial, clock_, integrator, end_time_s, dt_out_s, out,
                        hooks);
 }
 

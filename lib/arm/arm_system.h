@@ -3,7 +3,7 @@
 // fixed in space, paper appendix D.2), the forearm+hand one rigid body on a
 // Pin at the elbow (flexion q = 0 at full extension, positive = flexion),
 // soft joint limits (MobilityLinearStop), optional passive damping, gravity,
-// one EhtmMuscleForce per muscle on a ViaPointPath, and scheduled external
+// one MuscleForce per muscle on a ViaPointPath, and scheduled external
 // loads. Each ArmSystem owns its MultibodySystem; simulations on separate
 // ArmSystems may run on separate threads.
 
@@ -17,7 +17,7 @@
 #include "arm/arm_model.h"
 #include "common/piecewise_linear.h"
 #include "control/controller.h"
-#include "sim/ehtm_muscle_force.h"
+#include "sim/muscle_force.h"
 #include "sim/run_simulation.h"
 #include "sim/schedule_clock.h"
 
@@ -86,7 +86,7 @@ class ArmSystem {
   double angle(const SimTK::State& s) const { return forearm_.getOneQ(s, 0); }
   double angularSpeed(const SimTK::State& s) const { return forearm_.getOneU(s, 0); }
   int muscleCount() const { return static_cast<int>(muscles_.size()); }
-  const EhtmMuscleForce& muscle(int i) const { return *muscles_[i]; }
+  const MuscleForce& muscle(int i) const { return *muscles_[i]; }
   /// The elbow torque per newton of tension in muscle i (its moment arm, +
   /// flexion) from the forces its path applies. Needs Stage::Position.
   double momentArm(const SimTK::State& s, int i) const;
@@ -111,7 +111,7 @@ class ArmSystem {
   SimTK::GeneralForceSubsystem forces_;
   ScheduleClock clock_;
   SimTK::MobilizedBody::Pin forearm_;
-  std::vector<const EhtmMuscleForce*> muscles_;
+  std::vector<const MuscleForce*> muscles_;
   const SimTK::Force::Custom::Implementation* restraints_{nullptr};  // owned by forces_
 };
 

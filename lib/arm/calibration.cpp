@@ -7,6 +7,7 @@
 #include "arm/torque_angle.h"
 #include "muscle/parallel_elastic_element.h"
 #include "muscle/serial_elastic_element.h"
+#include "common/units.h"
 
 namespace ehtm {
 
@@ -59,7 +60,7 @@ CalibrationResult calibratePathOffsets(const ArmModel& model, double target_peak
   CalibrationResult r{model, 0, 0, 0, 0};
   double score_f = std::numeric_limits<double>::infinity(), score_e = score_f;
   for (int theta = 40; theta <= 200; ++theta) {
-    const Peaks p = peaksWith(model, theta * M_PI / 180.0);
+    const Peaks p = peaksWith(model, theta * kRadPerDeg);
     // Primary: distance of the peak from the target; secondary: of theta_c.
     const double tie = 1e-3 * std::fabs(theta - target_peak_deg);
     const double sf = std::fabs(p.flexor_deg - target_peak_deg) + tie;
@@ -73,7 +74,7 @@ CalibrationResult calibratePathOffsets(const ArmModel& model, double target_peak
     const bool flexor = model.muscles[i].function == MuscleFunction::kFlexor;
     const double theta = flexor ? r.theta_c_flexor_deg : r.theta_c_extensor_deg;
     r.model.muscles[i].path_length_offset_m =
-        calibrationOffset(model, static_cast<int>(i), theta * M_PI / 180.0);
+        calibrationOffset(model, static_cast<int>(i), theta * kRadPerDeg);
   }
   return r;
 }

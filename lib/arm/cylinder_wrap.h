@@ -16,9 +16,9 @@
 
 #include <Eigen/Core>
 
-namespace ehtm {
+#include "arm/arm_model.h"  // WrapSense
 
-enum class WrapSense { kShorter, kPositive, kNegative };
+namespace ehtm {
 
 struct WrapCylinder {
   Eigen::Vector3d center_m{Eigen::Vector3d::Zero()};

@@ -6,6 +6,7 @@
 #include "muscle/hill3_muscle.h"
 #include "muscle/initial_equilibrium.h"
 #include "muscle/serial_elastic_element.h"
+#include "common/units.h"
 
 namespace ehtm {
 
@@ -27,17 +28,11 @@ std::vector<TorqueAngleRow> torqueAngle(const ArmModel& model, double from_deg,
   const int n = static_cast<int>(std::floor((to_deg - from_deg) / step_deg + 1e-9));
   for (int k = 0; k <= n; ++k) {
     TorqueAngleRow row{from_deg + k * step_deg, {}, {}, {}, 0.0, 0.0};
-    arm.forearm().setOneQ(s, 0, row.angle_deg * M_PI / 180.0);
+    arm.forearm().setOneQ(s, 0, row.angle_deg * kRadPerDeg);
     arm.system().realize(s, SimTK::Stage::Position);
     for (int i = 0; i < arm.muscleCount(); ++i) {
       const double l_MTU = arm.muscle(i).path().length(s);
-      double F = 0.0;
-      if (model.muscles[i].type == "hill3") {  // rigid tendon: the fibre follows the MTU
-        F = hill3Forces(active[i], l_MTU - active[i].params().l_SEE0, 0.0, 1.0).F_MTU;
-      } else {
-        const FibreEquilibrium eq = solveFibreEquilibrium(active[i], l_MTU, 1.0);
-        F = serialElasticForce(active[i], l_MTU - eq.l_CE);
-      }
+      const double F = restingMuscle(active[i], model.muscles[i].type, l_MTU, 1.0).F_MTU;
       const double r = arm.momentArm(s, i);
       row.force_N.push_back(F);
       row.moment_arm_m.push_back(r);

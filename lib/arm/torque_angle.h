@@ -18,6 +18,11 @@ struct TorqueAngleRow {
   double flexor_torque_N_m, extensor_torque_N_m;
 };
 
+/// The angles of `ehtm torque-angle` [deg].
+struct TorqueAngleRange {
+  double from_deg{0.0}, to_deg{150.0}, step_deg{5.0};
+};
+
 std::vector<TorqueAngleRow> torqueAngle(const ArmModel& model, double from_deg,
                                         double to_deg, double step_deg);
 

@@ -1,5 +1,8 @@
 #include "arm/via_point_path.h"
 
+#include "arm/vec3.h"
+#include "common/input_error.h"
+
 namespace ehtm {
 
 namespace {
@@ -15,25 +18,29 @@ ViaPointPath::ViaPointPath(const SimTK::MobilizedBody& upper_arm,
       forearm_index_(forearm.getMobilizedBodyIndex()),
       constant_length_m_(offset_m) {
   if (wrap) {
-    const auto e = [](const Vec3d& v) { return Eigen::Vector3d(v[0], v[1], v[2]); };
-    const WrapSense sense = wrap->sense == "positive"   ? WrapSense::kPositive
-                            : wrap->sense == "negative" ? WrapSense::kNegative
-                                                        : WrapSense::kShorter;
-    wrap_ = WrapCylinder{e(wrap->center_m), e(wrap->axis), wrap->radius_m, sense};
+    wrap_ = WrapCylinder{toEigen(wrap->center_m), toEigen(wrap->axis), wrap->radius_m,
+                         wrap->sense};
   }
   const auto body = [&](ArmBody b) {
     return b == ArmBody::kUpperArm ? &upper_arm : &forearm;
   };
-  const auto vec = [](const Vec3d& p) { return SimTK::Vec3(p[0], p[1], p[2]); };
   for (std::size_t i = 0; i + 1 < points.size(); ++i) {
     const PathPoint& a = points[i];
     const PathPoint& b = points[i + 1];
     if (a.body == b.body) {
-      constant_length_m_ += (vec(b.p_m) - vec(a.p_m)).norm();
+      constant_length_m_ += (toSimTK(b.p_m) - toSimTK(a.p_m)).norm();
     } else {
-      crossings_.push_back({body(a.body), vec(a.p_m), body(b.body), vec(b.p_m),
+      crossings_.push_back({body(a.body), toSimTK(a.p_m), body(b.body), toSimTK(b.p_m),
                             body(a.body)->isGround(), body(b.body)->isGround()});
     }
+  }
+  // Each crossing applies at most two body forces; PathGeometry holds a fixed
+  // number (no allocation per realization). The model reader admits at most
+  // kMaxElbowCrossings; a path built in code is checked here.
+  static_assert(2 * kMaxElbowCrossings <= PathGeometry::kMaxForces);
+  if (crossings_.size() > static_cast<std::size_t>(kMaxElbowCrossings)) {
+    throw InputError("muscle path: " + std::to_string(crossings_.size()) +
+                     " elbow crossings, at most " + std::to_string(kMaxElbowCrossings));
   }
 }
 
@@ -52,11 +59,10 @@ PathGeometry ViaPointPath::geometry(const SimTK::State& s) const {
       g.length += len;
       u_start = u_end = d / len;
     } else {
-      const WrappedSegment w = wrapSegment(*wrap_, Eigen::Vector3d(a[0], a[1], a[2]),
-                                           Eigen::Vector3d(b[0], b[1], b[2]));
+      const WrappedSegment w = wrapSegment(*wrap_, toEigen(a), toEigen(b));
       g.length += w.length_m;
-      u_start = SimTK::Vec3(w.u_start[0], w.u_start[1], w.u_start[2]);
-      u_end = SimTK::Vec3(w.u_end[0], w.u_end[1], w.u_end[2]);
+      u_start = toSimTK(w.u_start);
+      u_end = toSimTK(w.u_end);
     }
     // The tension pulls the proximal end along u_start and the distal end back along
     // u_end.

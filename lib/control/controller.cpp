@@ -7,20 +7,51 @@
 
 namespace ehtm {
 
+const EnumNames<ControllerType>& controllerTypeNames() {
+  static const EnumNames<ControllerType> names{
+      {"alpha", ControllerType::kAlpha},
+      {"lambda", ControllerType::kLambda},
+      {"hybrid_kistemaker", ControllerType::kHybridKistemaker},
+      {"hybrid_standard", ControllerType::kHybridStandard},
+      {"reflex", ControllerType::kReflex}};
+  return names;
+}
+
 const char* controllerTypeName(ControllerType type) {
-  switch (type) {
-    case ControllerType::kAlpha:
-      return "alpha";
-    case ControllerType::kLambda:
-      return "lambda";
-    case ControllerType::kHybridKistemaker:
-      return "hybrid_kistemaker";
-    case ControllerType::kHybridStandard:
-      return "hybrid_standard";
-    case ControllerType::kReflex:
-      return "reflex";
-  }
-  return "unknown";
+  return controllerTypeNames().name(type);
+}
+
+const FieldTable<ControllerParameters>& controllerTable() {
+  using C = ControllerParameters;
+  static const FieldTable<C> table = [] {
+    FieldTable<C> t("Controller",
+                    "One entry of a protocol's `controllers` (control/controller.h, the "
+                    "paper's Eqs. 3-9). Schedules are numbers or \"t:v,...\" strings.");
+    t.choice("type", &C::type, controllerTypeNames(),
+             "alpha (Eq. 3), lambda (Eq. 4), hybrids (Eqs. 5, 6), stretch reflex (Eqs. 7-9)")
+        .required()
+        .schedule("stim_open", &C::stim_open, "-", Range::unitClosed(),
+                  "open-loop stimulation STIM_open(t)")
+        .schedule("lambda_m", &C::lambda_m, "m", Range::any(),
+                  "target fibre length lambda(t), > 0 (required by lambda and the hybrids)")
+        .number("kp", &C::kp, "-", Range::any(), "position gain of Eq. 4")
+        .number("kd_s", &C::kd_s, "s", Range::any(), "speed gain of Eq. 4")
+        .number("delay_s", &C::delay_s, "s", Range::nonNegative(),
+                "neural delay of the length feedback: 0 or at least 0.001")
+        .boolean("feedback_only_when_stretched", &C::feedback_only_when_stretched,
+                 "umat41's gating: L acts only while l_del > lambda")
+        .number("omega", &C::omega, "-", Range::nonNegative(), "reflex strain threshold")
+        .number("t_contr_s", &C::t_contr_s, "s", Range::any(),
+                "reflex start, where l_CEref is taken")
+        .number("tau_s", &C::tau_s, "s", Range::nonNegative(),
+                "reflex delay: 0 or at least 0.001")
+        .boolean("reflex_hold_while_stretched", &C::reflex_hold_while_stretched,
+                 "umat41's latch: the reflex stays on while stretched")
+        .schedule("external", &C::external, "-", Range::unitClosed(),
+                  "input of a higher control layer, added before clipping");
+    return t;
+  }();
+  return table;
 }
 
 double clamp01(double x) {
@@ -38,33 +69,18 @@ bool usesLambda(ControllerType t) {
          t == ControllerType::kHybridStandard;
 }
 
-void checkUnitRange(const PiecewiseLinear& curve, const std::string& context,
-                    const char* field) {
-  if (curve.minValue() < 0.0 || curve.maxValue() > 1.0) {
-    throw InputError(context + ": field '" + field + "' has values in [" +
-                     formatNumber(curve.minValue()) + ", " +
-                     formatNumber(curve.maxValue()) +
-                     "], outside the allowed range [0, 1]");
-  }
-}
-
 }  // namespace
 
 void validate(const ControllerParameters& c, const std::string& context) {
   const std::string ctx = context + " (" + controllerTypeName(c.type) + " controller)";
-  checkUnitRange(c.stim_open, ctx, "stim_open");
-  checkUnitRange(c.external, ctx, "external");
-  if (!std::isfinite(c.kp)) throw outOfRange(ctx, "kp", c.kp, "(-inf, inf)");
-  if (!std::isfinite(c.kd_s)) throw outOfRange(ctx, "kd_s", c.kd_s, "(-inf, inf) s");
-  if (!(c.delay_s >= 0.0 && std::isfinite(c.delay_s))) {
-    throw outOfRange(ctx, "delay_s", c.delay_s, "[0, inf) s");
+  controllerTable().validate(c, ctx);
+  for (const auto& [field, delay] : {std::pair{"delay_s", c.delay_s}, {"tau_s", c.tau_s}}) {
+    if (delay > 0 && delay < kMinDelay_s) {
+      throw outOfRange(ctx, field, delay,
+                       "0 or [" + formatNumber(kMinDelay_s) + ", inf) s (the step is "
+                       "limited to the delay)");
+    }
   }
-  if (!(c.omega >= 0.0 && std::isfinite(c.omega)))
-    throw outOfRange(ctx, "omega", c.omega, "[0, inf)");
-  if (!(c.tau_s >= 0.0 && std::isfinite(c.tau_s)))
-    throw outOfRange(ctx, "tau_s", c.tau_s, "[0, inf) s");
-  if (!std::isfinite(c.t_contr_s))
-    throw outOfRange(ctx, "t_contr_s", c.t_contr_s, "(-inf, inf) s");
   if (usesLambda(c.type) && !(c.lambda_m.minValue() > 0.0)) {
     throw outOfRange(ctx, "lambda_m", c.lambda_m.minValue(), "(0, inf) m");
   }

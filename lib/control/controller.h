@@ -20,6 +20,8 @@
 
 #include <string>
 
+#include "common/enum_names.h"
+#include "common/field_table.h"
 #include "common/piecewise_linear.h"
 #include "control/delay_line.h"
 
@@ -33,7 +35,9 @@ enum class ControllerType {
   kReflex
 };
 
-const char* controllerTypeName(ControllerType type);  ///< "alpha", "lambda", ...
+/// "alpha", "lambda", "hybrid_kistemaker", "hybrid_standard", "reflex".
+const EnumNames<ControllerType>& controllerTypeNames();
+const char* controllerTypeName(ControllerType type);
 
 struct ControllerParameters {
   ControllerType type{ControllerType::kAlpha};
@@ -53,8 +57,18 @@ struct ControllerParameters {
       PiecewiseLinear::constant(0.0);  ///< parallel input [-], in [0, 1]
 };
 
-/// InputError naming `context` and the field (gains not finite, delays < 0,
-/// omega < 0, schedules outside [0, 1], lambda <= 0 where used).
+/// The shortest neural delay [s] a controller may have (0 is no delay). The
+/// integrator's step is limited to the delay (kMaxStepPerDelay), so a delay
+/// of a nanosecond would take 3e9 steps for 3 s: an input error instead.
+/// Physiological delays are 10-50 ms.
+constexpr double kMinDelay_s = 1e-3;
+
+/// The controller block of a protocol (`controllers` entries), one table.
+const FieldTable<ControllerParameters>& controllerTable();
+
+/// InputError naming `context` and the field (the table's ranges: gains not
+/// finite, schedules outside [0, 1]; delays neither 0 nor at least
+/// kMinDelay_s; lambda <= 0 where used).
 void validate(const ControllerParameters& c, const std::string& context);
 
 /// A simulation with delayed feedback limits the integrator's step to this

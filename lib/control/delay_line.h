@@ -6,7 +6,7 @@
 // extrapolates: before its first sample it returns the first sample (the
 // initial value), and a query later than its last sample returns the last
 // one. Samples are added by the simulation on accepted integrator steps only
-// (sim/ehtm_muscle_force.h), so the line holds the trajectory, never a trial
+// (sim/muscle_force.h), so the line holds the trajectory, never a trial
 // stage.
 
 #include <vector>

@@ -1,34 +1,25 @@
 #include "experiment/kistemaker_study.h"
 
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
+#include <tuple>
 
 #include "arm/arm_system.h"
+#include <algorithm>
+
+#include "common/field_table.h"
 #include "common/input_error.h"
-#include "common/json_fields.h"
+#include "common/output_file.h"
+#include "common/simulation_error.h"
+#include "common/units.h"
 #include "muscle/activation_dynamics.h"
-#include "muscle/muscle_file.h"
 
 namespace ehtm {
 
 namespace {
-constexpr double kDeg = M_PI / 180.0;
-
-std::vector<double> numberArray(const nlohmann::json& j, const char* key,
-                                const std::string& ctx) {
-  const nlohmann::json& a = requireField(j, key, ctx);
-  if (!a.is_array() || a.empty())
-    throw InputError(ctx + ": field '" + key + "' must be a non-empty array of numbers");
-  std::vector<double> out;
-  for (const auto& v : a) {
-    if (!v.is_number())
-      throw InputError(ctx + ": field '" + key + "' must hold numbers, got " + v.dump());
-    out.push_back(v.get<double>());
-  }
-  return out;
-}
 
 const EquilibriumPoint& equilibriumAt(const EpsFile& eps, double angle_deg) {
   for (const EquilibriumPoint& p : eps.equilibria) {
@@ -69,25 +60,120 @@ std::vector<double> KistemakerProtocol::equilibriumAngles() const {
   return a;
 }
 
-KistemakerProtocol readKistemakerProtocol(const std::string& path) {
-  const nlohmann::json j = readJsonFile(path);
-  checkFields(j,
-              {"description", "start_angle_deg", "target_angles_deg", "switch_times_s",
-               "end_time_s", "dt_out_s", "kp", "kd_s", "delay_s", "movement_duration_s",
-               "lambda_shift_duration_s", "lambda_shift_source",
-               "movement_duration_source", "settling_band_deg", "score_dt_s",
-               "optimisation", "transfer_iterations", "integrator"},
-              path);
-  KistemakerProtocol p;
-  p.start_angle_deg = numberField(j, "start_angle_deg", path);
-  p.target_angles_deg = numberArray(j, "target_angles_deg", path);
-  p.switch_times_s = numberArray(j, "switch_times_s", path);
+namespace {
+
+const FieldTable<KistemakerArm>& armTable() {
+  static const FieldTable<KistemakerArm> table = [] {
+    FieldTable<KistemakerArm> t("Kistemaker protocol: arm",
+                                "`source_arm` (optimised) and `target_arm` (transferred to).");
+    t.string("label", &KistemakerArm::label, "the arm's name in file names and tables")
+        .required();
+    t.numberMap("paper_mse_deg2", &KistemakerArm::paper_mse_deg2, "deg^2",
+                Range::nonNegative(),
+                "the paper's published MSE per controller name (section 3.2)");
+    return t;
+  }();
+  return table;
+}
+
+FieldTable<KistemakerProtocol>::Field controllerListField() {
+  FieldTable<KistemakerProtocol>::Field f;
+  f.name = "controllers";
+  f.type = "array of strings";
+  f.unit = "-";
+  f.allowed = "alpha, lambda, hybrid_kistemaker, hybrid_standard; each once";
+  f.default_text = "all four";
+  f.doc = "the controllers simulated on each arm, in the table's order";
+  f.read = [](const nlohmann::json& v, KistemakerProtocol& p, const std::string& ctx) {
+    if (!v.is_array() || v.empty())
+      throw wrongType(ctx, "controllers", "a non-empty array of controller names", v);
+    p.controllers.clear();
+    for (const auto& name : v) {
+      if (!name.is_string()) throw wrongType(ctx, "controllers", "controller names", v);
+      const ControllerType c =
+          controllerTypeNames().parse(name.get<std::string>(), ctx, "controllers");
+      if (c == ControllerType::kReflex ||
+          std::find(p.controllers.begin(), p.controllers.end(), c) != p.controllers.end()) {
+        throw InputError(ctx + ": field 'controllers' = " + v.dump() +
+                         ": each of alpha, lambda, hybrid_kistemaker, hybrid_standard at "
+                         "most once");
+      }
+      p.controllers.push_back(c);
+    }
+  };
+  f.write = [](const KistemakerProtocol& p, nlohmann::json& j) {
+    j["controllers"] = nlohmann::json::array();
+    for (ControllerType c : p.controllers) j["controllers"].push_back(controllerTypeName(c));
+  };
+  return f;
+}
+
+const FieldTable<KistemakerProtocol>& protocolTable() {
+  using P = KistemakerProtocol;
+  static const FieldTable<P> table = [] {
+    FieldTable<P> t("Kistemaker protocol",
+                    "The study of `ehtm kistemaker` (experiments/kistemaker2006/protocol.json).");
+    t.note("description", "string", "free text");
+    t.note("movement_duration_source", "string", "where movement_duration_s comes from");
+    t.note("lambda_shift_source", "string", "where lambda_shift_duration_s comes from");
+    t.note("paper_mse_source", "string", "where the paper's MSEs come from");
+    t.number("start_angle_deg", &P::start_angle_deg, "deg", Range::from(-180, 180),
+             "the first equilibrium, where the arm rests at t = 0")
+        .required();
+    t.numbers("target_angles_deg", &P::target_angles_deg, "deg", Range::from(-180, 180),
+              "the next equilibria, one per switch")
+        .required();
+    t.numbers("switch_times_s", &P::switch_times_s, "s", Range::nonNegative(),
+              "when the controllers switch to each target; increasing, before end_time_s")
+        .required();
+    t.number("end_time_s", &P::end_time_s, "s", Range::from(0, 100, true),
+             "end of each run")
+        .required();
+    t.number("dt_out_s", &P::dt_out_s, "s", Range::from(1e-5, 1),
+             "output interval of the time series")
+        .number("kp", &P::kp, "-", Range::any(), "position gain of Eq. 4")
+        .number("kd_s", &P::kd_s, "s", Range::any(), "speed gain of Eq. 4")
+        .number("delay_s", &P::delay_s, "s", Range::nonNegative(),
+                "neural delay of the length feedback: 0 or at least 0.001")
+        .number("movement_duration_s", &P::movement_duration_s, "s", Range::positive(),
+                "duration of each minimum-jerk reference step")
+        .number("lambda_shift_duration_s", &P::lambda_shift_duration_s, "s",
+                Range::nonNegative(),
+                "the lambda targets move linearly over this time from each switch; 0: "
+                "they switch")
+        .number("settling_band_deg", &P::settling_band_deg, "deg", Range::positive(),
+                "settling: within this band of the target until the next switch")
+        .number("score_dt_s", &P::score_dt_s, "s", Range::from(1e-5, 1),
+                "grid of the MSE")
+        .object("optimisation", &P::optimisation, searchTable(),
+                "how the source arm's equilibria are found")
+        .integer("transfer_iterations", &P::transfer_iterations, Range::from(1, 100),
+                 "hybrid iterations of the transfer to the target arm (section 4.4)")
+        .object("integrator", &P::integrator, integratorTable(), "the integrator of every run")
+        .object("source_arm", &P::source_arm, armTable(), "the optimised arm")
+        .required()
+        .object("target_arm", &P::target_arm, armTable(), "the arm transferred to")
+        .required();
+    t.custom(controllerListField());
+    return t;
+  }();
+  return table;
+}
+
+}  // namespace
+
+std::string kistemakerProtocolFormatMarkdown() {
+  return protocolTable().markdown() + "\n" + armTable().markdown();
+}
+
+KistemakerProtocol kistemakerProtocolFromJson(const nlohmann::json& j,
+                                              const std::string& path) {
+  const KistemakerProtocol p = protocolTable().read(j, path);
   if (p.switch_times_s.size() != p.target_angles_deg.size()) {
     throw InputError(
         path +
         ": fields 'switch_times_s' and 'target_angles_deg' must have the same length");
   }
-  p.end_time_s = numberField(j, "end_time_s", path);
   for (std::size_t k = 0; k < p.switch_times_s.size(); ++k) {
     const double lo = k == 0 ? 0.0 : p.switch_times_s[k - 1];
     if (!(p.switch_times_s[k] >= lo && p.switch_times_s[k] < p.end_time_s)) {
@@ -95,61 +181,45 @@ KistemakerProtocol readKistemakerProtocol(const std::string& path) {
                        "[previous switch, end_time_s) s, increasing from 0");
     }
   }
-  p.dt_out_s = numberField(j, "dt_out_s", path, p.dt_out_s);
-  p.kp = numberField(j, "kp", path, p.kp);
-  p.kd_s = numberField(j, "kd_s", path, p.kd_s);
-  p.delay_s = numberField(j, "delay_s", path, p.delay_s);
-  if (!(p.delay_s >= 0)) throw outOfRange(path, "delay_s", p.delay_s, "[0, inf) s");
-  p.movement_duration_s =
-      numberField(j, "movement_duration_s", path, p.movement_duration_s);
-  if (!(p.movement_duration_s > 0)) {
-    throw outOfRange(path, "movement_duration_s", p.movement_duration_s, "(0, inf) s");
+  if (p.delay_s > 0 && p.delay_s < kMinDelay_s) {
+    throw outOfRange(path, "delay_s", p.delay_s,
+                     "0 or [" + formatNumber(kMinDelay_s) + ", inf) s");
   }
-  p.lambda_shift_duration_s =
-      numberField(j, "lambda_shift_duration_s", path, p.lambda_shift_duration_s);
+  for (const auto& [field, dt] : {std::pair{"dt_out_s", p.dt_out_s}, {"score_dt_s", p.score_dt_s}}) {
+    if (!(dt <= p.end_time_s)) throw outOfRange(path, field, dt, "(0, end_time_s] s");
+  }
   for (std::size_t k = 0; k < p.switch_times_s.size(); ++k) {
     const double next =
         k + 1 < p.switch_times_s.size() ? p.switch_times_s[k + 1] : p.end_time_s;
-    if (!(p.lambda_shift_duration_s >= 0 &&
-          p.switch_times_s[k] + p.lambda_shift_duration_s <= next)) {
+    if (!(p.switch_times_s[k] + p.lambda_shift_duration_s <= next)) {
       throw outOfRange(path, "lambda_shift_duration_s", p.lambda_shift_duration_s,
                        "[0, time to the next switch or the end] s");
     }
   }
-  p.settling_band_deg = numberField(j, "settling_band_deg", path, p.settling_band_deg);
-  p.score_dt_s = numberField(j, "score_dt_s", path, p.score_dt_s);
-  p.transfer_iterations =
-      static_cast<int>(numberField(j, "transfer_iterations", path, 3));
-  if (j.contains("optimisation")) {
-    const std::string ctx = path + ": optimisation";
-    const nlohmann::json& o = j["optimisation"];
-    checkFields(o, {"criterion", "seed", "starts", "t1_s"}, ctx);
-    if (o.contains("criterion"))
-      p.criterion = criterionFromName(stringField(o, "criterion", ctx), ctx);
-    p.seed = static_cast<unsigned>(numberField(o, "seed", ctx, p.seed));
-    p.starts = static_cast<int>(numberField(o, "starts", ctx, p.starts));
-    p.t1_s = numberField(o, "t1_s", ctx, p.t1_s);
+  validate(p.integrator, path + ": integrator");
+  for (const KistemakerArm* arm : {&p.source_arm, &p.target_arm}) {
+    for (const auto& item : arm->paper_mse_deg2)
+      controllerTypeNames().parse(item.first, path + ": " + arm->label, "paper_mse_deg2");
   }
-  if (j.contains("integrator")) {
-    const nlohmann::json& in = j["integrator"];
-    const std::string ctx = path + ": integrator";
-    checkFields(in, {"name", "accuracy", "max_step_s"}, ctx);
-    if (in.contains("name"))
-      p.integrator.kind = integratorFromName(stringField(in, "name", ctx), ctx);
-    p.integrator.accuracy = numberField(in, "accuracy", ctx, p.integrator.accuracy);
-    p.integrator.max_step_s = numberField(in, "max_step_s", ctx, p.integrator.max_step_s);
-    validate(p.integrator, ctx);
+  if (p.source_arm.label == p.target_arm.label) {
+    throw InputError(path + ": source_arm and target_arm have the same label '" +
+                     p.source_arm.label + "' (it names their files)");
   }
   return p;
 }
 
-SearchOptions kistemakerSearchOptions(const KistemakerProtocol& p) {
-  SearchOptions s;
-  s.criterion = p.criterion;
-  s.seed = p.seed;
-  s.starts = p.starts;
-  s.t1_s = p.t1_s;
-  return s;
+KistemakerProtocol readKistemakerProtocol(const std::string& path) {
+  return kistemakerProtocolFromJson(readJsonFile(path), path);
+}
+
+TransferSettings kistemakerTransferSettings(const KistemakerProtocol& p) {
+  TransferSettings t;
+  t.iterations = p.transfer_iterations;
+  t.kp = p.kp;
+  t.kd_s = p.kd_s;
+  t.delay_s = p.delay_s;
+  t.integrator = p.integrator;
+  return t;
 }
 
 MinimumJerkTrajectory referenceTrajectory(const KistemakerProtocol& p) {
@@ -183,20 +253,18 @@ Signal readReferenceCsv(const std::string& path) {
   int row = 1;
   while (std::getline(in, line)) {
     ++row;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
-    std::stringstream ss(line);
-    std::string a, b;
-    std::getline(ss, a, ',');
-    std::getline(ss, b, ',');
-    try {
-      s.t.push_back(std::stod(a));
-      s.value.push_back(std::stod(b));
-    } catch (const std::exception&) {
+    const std::size_t comma = line.find(',');
+    if (comma == std::string::npos || line.find(',', comma + 1) != std::string::npos) {
       throw InputError(path + ": row " + std::to_string(row) +
-                       " is not 't,angle_deg' numbers: " + line);
+                       " must be two numbers 't,angle_deg', got: " + line);
     }
+    const std::string ctx = path + ": row " + std::to_string(row);
+    s.t.push_back(parseFiniteNumber(line.substr(0, comma), ctx + ", column t"));
+    s.value.push_back(parseFiniteNumber(line.substr(comma + 1), ctx + ", column angle_deg"));
     if (s.t.size() > 1 && !(s.t.back() > s.t[s.t.size() - 2])) {
-      throw InputError(path + ": row " + std::to_string(row) + ": times must increase");
+      throw InputError(ctx + ": times must increase");
     }
   }
   if (s.t.size() < 2) throw InputError(path + ": the reference needs at least two rows");
@@ -204,12 +272,10 @@ Signal readReferenceCsv(const std::string& path) {
 }
 
 void writeReferenceCsv(const Signal& reference, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw InputError(path + ": cannot open the file for writing");
-  out << "t,angle_deg\n";
-  out.precision(10);
+  CsvFile out(path, {"t", "angle_deg"});
   for (std::size_t i = 0; i < reference.t.size(); ++i)
-    out << reference.t[i] << "," << reference.value[i] << "\n";
+    out.row({reference.t[i], reference.value[i]});
+  out.commit();
 }
 
 ArmSetup kistemakerSetup(const ArmModel& model, const EpsFile& eps, ControllerType type,
@@ -255,13 +321,13 @@ KistemakerRun runKistemaker(
   }
   KistemakerRun run;
   run.stats = arm.run(
-      arm.initialState(p.start_angle_deg * kDeg, activation), p.integrator, p.end_time_s,
+      arm.initialState(p.start_angle_deg * kRadPerDeg, activation), p.integrator, p.end_time_s,
       p.dt_out_s,
       [&](const SimTK::State& s) {
         run.angle_deg.t.push_back(s.getTime());
-        run.angle_deg.value.push_back(arm.angle(s) / kDeg);
+        run.angle_deg.value.push_back(arm.angle(s) * kDegPerRad);
         run.omega_deg_s.t.push_back(s.getTime());
-        run.omega_deg_s.value.push_back(arm.angularSpeed(s) / kDeg);
+        run.omega_deg_s.value.push_back(arm.angularSpeed(s) * kDegPerRad);
         if (row) row(arm, s);
       },
       // Without rows only q and u are read.
@@ -283,6 +349,242 @@ KistemakerScore scoreRun(const KistemakerRun& run, const Signal& reference,
         settlingTime(run.angle_deg, p.target_angles_deg[k], p.settling_band_deg, t0, t1));
   }
   return s;
+}
+
+namespace {
+
+bool hasAngles(const EpsFile& eps, const std::vector<double>& angles) {
+  for (double a : angles) {
+    bool found = false;
+    for (const auto& p : eps.equilibria) found = found || std::fabs(p.target_deg - a) < 1e-9;
+    if (!found) return false;
+  }
+  return true;
+}
+
+bool exists(const std::string& path) {
+  return std::ifstream(path).good();
+}
+
+std::string cell(double v, const char* fmt) {
+  if (std::isnan(v)) return "";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+
+// Steps 1 and 2 have columns; a protocol with fewer steps leaves them empty.
+double step(const std::vector<double>& v, std::size_t k) {
+  return k < v.size() ? v[k] : NAN;
+}
+double settling(const KistemakerScore& s, std::size_t k) {
+  const double t = step(s.settling_time_s, k);
+  return t < 0 ? NAN : t;
+}
+
+std::vector<std::string> seriesColumns(const ArmModel& model) {
+  std::vector<std::string> cols{"t", "angle_deg", "omega_deg_s", "reference_deg"};
+  for (const ArmMuscle& m : model.muscles) {
+    for (const char* c : {"stim", "q", "l_CE", "F_MTU"}) cols.push_back(m.id + "_" + c);
+  }
+  return cols;
+}
+
+}  // namespace
+
+EpsFile kistemakerSourceEquilibria(const KistemakerProtocol& p, const ArmModel& source,
+                                   const KistemakerStudyOptions& o, bool* fresh_out) {
+  bool fresh_local = true;
+  bool* fresh = fresh_out ? fresh_out : &fresh_local;
+  const std::vector<double> angles = p.equilibriumAngles();
+  const std::string path =
+      o.out_dir.empty() ? "" : o.out_dir + "/" + p.source_arm.label + "_eps.json";
+  *fresh = path.empty() || o.reoptimise || !exists(path);
+  EpsFile eps;
+  if (!*fresh) {
+    eps = readEpsFile(path, source);
+    *fresh = !hasAngles(eps, angles);
+  }
+  const auto progress = [&](const std::string& line) {
+    if (o.progress) o.progress(line);
+  };
+  if (!*fresh) {
+    progress("equilibria of " + source.name + " from " + path + " (--reoptimise to redo)");
+    return eps;
+  }
+  progress("optimising the equilibria of " + source.name + " (" +
+           criterionName(p.optimisation.criterion) + ", seed " +
+           std::to_string(p.optimisation.seed) + ")");
+  SearchOptions s = p.optimisation;
+  s.threads = o.threads;
+  s.quiet = !o.progress;
+  const SearchReport r = findEquilibria(source, angles, s, "the protocol's angles");
+  if (!r.all_verified)
+    throw SimulationError("an equilibrium of " + source.name + " did not hold");
+  if (!path.empty()) writeEpsFile(r.eps, path);
+  progress("  " + std::to_string(r.evaluations) + " static evaluations, " +
+           std::to_string(r.simulations) + " simulations, " + cell(r.wall_time_s, "%.2f") +
+           " s");
+  return r.eps;
+}
+
+namespace {
+
+std::string tableMarkdown(const KistemakerStudyResult& r, const KistemakerProtocol& p,
+                          const KistemakerStudyOptions& o) {
+  std::string md =
+      "# Kistemaker et al. (2006) fast elbow movements: scores\n\n"
+      "MSE of the elbow angle over 0-" +
+      cell(p.end_time_s, "%g") + " s on a " + cell(1000 * p.score_dt_s, "%g") +
+      " ms grid, in deg^2. **Ours are measured against " +
+      (o.reference ? "the reference " + o.reference_name
+                   : std::string("the reconstructed minimum-jerk reference "
+                                 "(experiments/kistemaker2006/README.md), not against "
+                                 "Kistemaker's measured trajectories")) +
+      "**; the paper's values (its section 3.2) were measured against the experiment. "
+      "Peak angular velocity per step; settling time into a " +
+      cell(p.settling_band_deg, "%g") +
+      " deg band around the step's target, held until the next switch (empty: never).\n\n"
+      "| arm | controller | MSE (deg^2) | paper MSE (deg^2) | peak velocity step 1 "
+      "(deg/s) | "
+      "peak velocity step 2 (deg/s) | settling step 1 (s) | settling step 2 (s) |\n"
+      "|---|---|---|---|---|---|---|---|\n";
+  std::string ratios;
+  for (const KistemakerArmResult& arm : r.arms) {
+    std::array<double, 2> alpha_peak{NAN, NAN}, hybrid_peak{NAN, NAN};
+    for (const KistemakerControllerResult& c : arm.runs) {
+      const KistemakerScore& sc = c.score;
+      const double peak1 = step(sc.peak_velocity_deg_s, 0);
+      const double peak2 = step(sc.peak_velocity_deg_s, 1);
+      md += "| " + arm.label + " | " + controllerTypeName(c.controller) + " | " +
+            cell(sc.mse_deg2, "%.2f") + " | " + cell(c.paper_mse_deg2, "%.2f") + " | " +
+            cell(peak1, "%.1f") + " | " + cell(peak2, "%.1f") + " | " +
+            cell(settling(sc, 0), "%.3f") + " | " + cell(settling(sc, 1), "%.3f") + " |\n";
+      if (c.controller == ControllerType::kAlpha) alpha_peak = {peak1, peak2};
+      if (c.controller == ControllerType::kHybridKistemaker) hybrid_peak = {peak1, peak2};
+    }
+    if (std::isfinite(alpha_peak[1]) && std::isfinite(hybrid_peak[1])) {
+      ratios += "- " + arm.label + ": hybrid (Kistemaker) / alpha peak velocity on step 2 = " +
+                cell(hybrid_peak[1] / alpha_peak[1], "%.2f") +
+                " (the paper reports more than 2.5); on step 1 = " +
+                cell(hybrid_peak[0] / alpha_peak[0], "%.2f") + "\n";
+    }
+  }
+  return md + "\n" + ratios;
+}
+
+}  // namespace
+
+std::string kistemakerTableCsv(const KistemakerStudyResult& result) {
+  std::string csv =
+      "arm,controller,mse_deg2,paper_mse_deg2,peak_velocity_step1_deg_s,"
+      "peak_velocity_step2_deg_s,settling_time_step1_s,settling_time_step2_s\n";
+  for (const KistemakerArmResult& arm : result.arms) {
+    for (const KistemakerControllerResult& c : arm.runs) {
+      const KistemakerScore& sc = c.score;
+      csv += arm.label + "," + controllerTypeName(c.controller) + "," +
+             cell(sc.mse_deg2, "%.4f") + "," + cell(c.paper_mse_deg2, "%.2f") + "," +
+             cell(step(sc.peak_velocity_deg_s, 0), "%.2f") + "," +
+             cell(step(sc.peak_velocity_deg_s, 1), "%.2f") + "," +
+             cell(settling(sc, 0), "%.3f") + "," + cell(settling(sc, 1), "%.3f") + "\n";
+    }
+  }
+  return csv;
+}
+
+KistemakerStudyResult runKistemakerStudy(const KistemakerProtocol& p,
+                                         const ArmModel& source, const ArmModel& target,
+                                         const KistemakerStudyOptions& o) {
+  const auto progress = [&](const std::string& line) {
+    if (o.progress) o.progress(line);
+  };
+  const bool writing = !o.out_dir.empty();
+  if (writing) makeOutputFolder(o.out_dir);
+  const auto file = [&](const std::string& name) { return o.out_dir + "/" + name; };
+  KistemakerStudyResult result;
+
+  // 1. The source arm's equilibria (cached).
+  bool fresh = true;
+  const EpsFile source_eps = kistemakerSourceEquilibria(p, source, o, &fresh);
+
+  // 2. Transfer to the target arm (cached with the source's file).
+  const std::string target_eps_path = writing ? file(p.target_arm.label + "_eps.json") : "";
+  EpsFile target_eps;
+  if (!fresh && exists(target_eps_path)) {
+    target_eps = readEpsFile(target_eps_path, target);
+    progress("transferred equilibria of " + target.name + " from " + target_eps_path);
+  } else {
+    progress("transferring to " + target.name + " (" + std::to_string(p.transfer_iterations) +
+             " hybrid iterations)");
+    const TransferResult r =
+        transferEquilibria(source, source_eps, target, kistemakerTransferSettings(p));
+    target_eps = r.eps;
+    if (writing) writeEpsFile(target_eps, target_eps_path);
+    result.transfer_error_deg = r.angle_error_deg;
+    for (std::size_t k = 0; k < r.angle_error_deg.size(); ++k) {
+      std::string line = "  iteration " + std::to_string(k + 1) + " angle errors (deg):";
+      for (double e : r.angle_error_deg[k]) line += " " + cell(e, "%.3f");
+      progress(line);
+    }
+  }
+
+  // 3. The reference.
+  result.reference = o.reference ? *o.reference : referenceSignal(p);
+  if (writing) writeReferenceCsv(result.reference, file("reference.csv"));
+
+  // 4. Every arm and controller; each run's series is written as it ends.
+  for (const auto& [arm, model, eps] :
+       {std::tuple<const KistemakerArm&, const ArmModel&, const EpsFile&>{p.source_arm, source,
+                                                                          source_eps},
+        std::tuple<const KistemakerArm&, const ArmModel&, const EpsFile&>{p.target_arm, target,
+                                                                          target_eps}}) {
+    KistemakerArmResult& arm_result = result.arms.emplace_back();
+    arm_result.label = arm.label;
+    arm_result.eps = eps;
+    for (ControllerType type : p.controllers) {
+      progress("simulating " + arm.label + " with " + controllerTypeName(type));
+      KistemakerControllerResult c;
+      c.controller = type;
+      c.series.columns = seriesColumns(model);
+      c.run = runKistemaker(
+          model, eps, type, p, [&](const ArmSystem& a, const SimTK::State& s) {
+            std::vector<double> r{s.getTime(), a.angle(s) * kDegPerRad,
+                                  a.angularSpeed(s) * kDegPerRad,
+                                  sampleAt(result.reference, s.getTime())};
+            for (int i = 0; i < a.muscleCount(); ++i) {
+              const MuscleOutputs& m = a.muscle(i).outputs(s);
+              r.insert(r.end(), {m.stim.total, m.q, m.l_CE, m.forces.F_MTU});
+            }
+            c.series.rows.push_back(std::move(r));
+          });
+      const std::string base = file(arm.label + "_" + controllerTypeName(type));
+      if (writing) {
+        writeCsv(c.series, base + ".csv");
+        writeSto(c.series, arm.label + "_" + controllerTypeName(type), base + ".sto");
+      }
+      if (c.run.stats.failed) {
+        throw SimulationError(arm.label + " " + controllerTypeName(type) + ": " +
+                                  c.run.stats.failure +
+                                  (writing ? " (rows up to then are in " + base + ".csv)" : ""),
+                              c.run.stats.simulated_time_s);
+      }
+      c.score = scoreRun(c.run, result.reference, p);
+      const auto paper = arm.paper_mse_deg2.find(controllerTypeName(type));
+      c.paper_mse_deg2 = paper == arm.paper_mse_deg2.end() ? NAN : paper->second;
+      arm_result.runs.push_back(std::move(c));
+    }
+  }
+  result.markdown = tableMarkdown(result, p, o);
+  if (writing) {
+    OutputFile csv(file("table.csv"));
+    csv.stream() << kistemakerTableCsv(result);
+    csv.commit();
+    OutputFile md(file("table.md"));
+    md.stream() << result.markdown;
+    md.commit();
+  }
+  progress("done; results in " + (writing ? o.out_dir : std::string("memory")));
+  return result;
 }
 
 }  // namespace ehtm

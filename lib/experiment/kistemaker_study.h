@@ -11,18 +11,30 @@
 // gives measured data.
 
 #include <functional>
+#include <map>
+#include <nlohmann/json_fwd.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "arm/arm_model.h"
+#include "common/time_series.h"
 #include "control/controller.h"
 #include "experiment/minimum_jerk.h"
 #include "experiment/scores.h"
 #include "optimise/eps_file.h"
 #include "optimise/equilibrium_search.h"
+#include "optimise/transfer.h"
 #include "sim/run_simulation.h"
 
 namespace ehtm {
+
+/// One of the study's two arms: its name in file names and tables, and the
+/// paper's published MSEs for it (section 3.2; by controller name, deg^2).
+struct KistemakerArm {
+  std::string label;
+  std::map<std::string, double> paper_mse_deg2;
+};
 
 struct KistemakerProtocol {
   double start_angle_deg{45};
@@ -40,28 +52,36 @@ struct KistemakerProtocol {
   double lambda_shift_duration_s{0.0};
   double settling_band_deg{2.0};
   double score_dt_s{0.001};  ///< MSE grid
-  Criterion criterion{Criterion::kStiffness};
-  unsigned seed{1};
-  int starts{6};
-  double t1_s{1.0};
+  SearchOptions optimisation{};  ///< the source arm's equilibria
   int transfer_iterations{3};
   IntegratorSettings integrator{};
+  KistemakerArm source_arm;  ///< optimised (required in a file)
+  KistemakerArm target_arm;  ///< transferred to, no optimiser (required in a file)
+  /// The controllers simulated on each arm, in the table's order.
+  std::vector<ControllerType> controllers{
+      ControllerType::kAlpha, ControllerType::kLambda, ControllerType::kHybridKistemaker,
+      ControllerType::kHybridStandard};
 
   /// start, then the targets: the equilibria the study needs.
   std::vector<double> equilibriumAngles() const;
 };
 
+/// The protocol format (its field tables as Markdown).
+std::string kistemakerProtocolFormatMarkdown();
 /// InputError naming the file and the field.
 KistemakerProtocol readKistemakerProtocol(const std::string& path);
+KistemakerProtocol kistemakerProtocolFromJson(const nlohmann::json& j,
+                                              const std::string& context);
 
-/// The optimisation of the study's equilibria as the protocol sets it
-/// (criterion, seed, starts, t1); threads and progress are the caller's.
-SearchOptions kistemakerSearchOptions(const KistemakerProtocol& p);
+/// The transfer as the protocol sets it: its iterations, gains, delay and
+/// integrator.
+TransferSettings kistemakerTransferSettings(const KistemakerProtocol& p);
 
 MinimumJerkTrajectory referenceTrajectory(const KistemakerProtocol& p);
 /// The reference sampled on the protocol's output grid.
 Signal referenceSignal(const KistemakerProtocol& p);
-/// A measured reference, CSV with a header and columns t [s], angle_deg.
+/// A measured reference, CSV with a header and columns t [s], angle_deg:
+/// finite numbers, increasing times; InputError naming the file and row.
 Signal readReferenceCsv(const std::string& path);
 void writeReferenceCsv(const Signal& reference, const std::string& path);
 
@@ -88,5 +108,60 @@ struct KistemakerScore {
 
 KistemakerScore scoreRun(const KistemakerRun& run, const Signal& reference,
                          const KistemakerProtocol& p);
+
+// The whole study ------------------------------------------------------------
+
+struct KistemakerStudyOptions {
+  /// Output folder: equilibrium files (a cache: reused unless reoptimise),
+  /// reference.csv, each run's time series as it finishes, table.md and
+  /// table.csv. Empty: nothing is written and nothing is cached.
+  std::string out_dir;
+  /// A measured reference (replaces the reconstruction), and what to call it.
+  std::optional<Signal> reference;
+  std::string reference_name;
+  bool reoptimise{false};
+  int threads{2};  ///< for the optimisation
+  /// Progress lines (empty: none).
+  std::function<void(const std::string&)> progress;
+};
+
+struct KistemakerControllerResult {
+  ControllerType controller;
+  KistemakerRun run;
+  TimeSeries series;  ///< t, angle_deg, omega_deg_s, reference_deg, per muscle stim, q, l_CE, F_MTU
+  KistemakerScore score;
+  double paper_mse_deg2;  ///< NaN: the paper gives none
+};
+
+struct KistemakerArmResult {
+  std::string label;
+  EpsFile eps;
+  std::vector<KistemakerControllerResult> runs;
+};
+
+struct KistemakerStudyResult {
+  Signal reference;
+  std::vector<KistemakerArmResult> arms;  ///< source, then target
+  /// The transfer's angle error per iteration and equilibrium [deg] (empty if
+  /// the cached equilibria were used).
+  std::vector<std::vector<double>> transfer_error_deg;
+  std::string markdown;  ///< table.md
+};
+
+/// The study's first stage: the source arm's equilibria, from the cache in
+/// out_dir unless reoptimise (or unfit), else optimised as the protocol says
+/// and verified (SimulationError if one does not hold); written to the cache.
+EpsFile kistemakerSourceEquilibria(const KistemakerProtocol& p, const ArmModel& source,
+                                   const KistemakerStudyOptions& options, bool* fresh = nullptr);
+
+/// Optimises (or reuses) the source arm's equilibria, transfers them to the
+/// target arm, runs every controller on both, scores them. InputError for bad
+/// input; SimulationError when a run fails (its rows are written first).
+KistemakerStudyResult runKistemakerStudy(const KistemakerProtocol& p,
+                                         const ArmModel& source, const ArmModel& target,
+                                         const KistemakerStudyOptions& options);
+
+/// table.csv's text: one row per arm and controller.
+std::string kistemakerTableCsv(const KistemakerStudyResult& result);
 
 }  // namespace ehtm

@@ -11,9 +11,11 @@
 // bang-bang reflex can make the arm bounce and fall again), their times, and
 // when the reflex first fired.
 
+#include <string>
 #include <vector>
 
 #include "arm/arm_model.h"
+#include "common/field_table.h"
 #include "experiment/scores.h"
 #include "sim/run_simulation.h"
 
@@ -24,6 +26,9 @@ struct ReflexSettings {
   double release_s{0.3};
   double end_s{1.0};
   double tau_s{0.02};
+  /// The thresholds omega of the reflex runs (the paper's 5, 3 and 2 %), each
+  /// beside one passive run.
+  std::vector<double> thresholds{0.05, 0.03, 0.02};
   /// umat41's variant: once fired, the reflex stays on while the strain is
   /// positive (no chatter around the threshold).
   bool hold_while_stretched{false};
@@ -42,6 +47,25 @@ struct ReflexRun {
   std::vector<std::vector<double>> stim, q;
 };
 
+/// The settings of `ehtm reflex`, one table.
+const FieldTable<ReflexSettings>& reflexTable();
+/// The table's ranges, 0 < release_s < end_s, tau_s 0 or at least kMinDelay_s.
+void validate(const ReflexSettings& settings, const std::string& context);
+
 ReflexRun runReflex(const ArmModel& model, double omega, const ReflexSettings& settings);
+
+/// "passive" (omega < 0) or "omega_<percent>pct": the run's name in files.
+std::string reflexRunName(double omega);
+
+struct ReflexStudy {
+  std::vector<ReflexRun> runs;  ///< passive, then each threshold
+  std::string markdown;         ///< reflex.md
+};
+
+/// The passive run and one per threshold; with `out_dir`, writes
+/// reflex_<run>.csv (each as it ends: a failed run keeps its rows),
+/// reflex.csv and reflex.md. SimulationError if a run fails.
+ReflexStudy runReflexStudy(const ArmModel& model, const ReflexSettings& settings,
+                           const std::string& out_dir);
 
 }  // namespace ehtm

@@ -8,6 +8,7 @@
 
 #include "common/input_error.h"
 #include "muscle/activation_dynamics.h"
+#include "muscle/hill3_muscle.h"
 #include "muscle/isometric_force_length.h"
 #include "muscle/parallel_elastic_element.h"
 #include "muscle/serial_elastic_element.h"
@@ -35,7 +36,7 @@ FibreEquilibrium solveFibreEquilibrium(const MuscleModel& muscle, double l_MTU,
   const double r_lo = residual(lo);
   const double r_hi = residual(hi);
   if (!(l_MTU > 0.0) || !(r_lo > 0.0) || !(r_hi < 0.0)) {
-    throw std::runtime_error(
+    throw NoFibreEquilibrium(
         "no fibre force equilibrium for l_MTU = " + formatNumber(l_MTU) +
         " m: the residual F_SEE - F_CE - F_PEE does not change sign on [0, l_MTU] (" +
         formatNumber(r_lo) + " N to " + formatNumber(r_hi) +
@@ -51,6 +52,18 @@ FibreEquilibrium solveFibreEquilibrium(const MuscleModel& muscle, double l_MTU,
   const double r_b = residual(bracket.second);
   const double l_CE = std::fabs(r_a) <= std::fabs(r_b) ? bracket.first : bracket.second;
   return {l_CE, q_at(l_CE), residual(l_CE)};
+}
+
+RestingMuscle restingMuscle(const MuscleModel& muscle, MuscleType type, double l_MTU,
+                            double activation_state) {
+  const MuscleParameters& p = muscle.params();
+  if (type == MuscleType::kHill3) {
+    const double l_CE = l_MTU - p.l_SEE0;
+    const double q = activity(p.activation, activation_state, l_CE / p.l_CEopt);
+    return {l_CE, hill3Forces(muscle, l_CE, 0.0, q).F_MTU};
+  }
+  const FibreEquilibrium eq = solveFibreEquilibrium(muscle, l_MTU, activation_state);
+  return {eq.l_CE, serialElasticForce(muscle, l_MTU - eq.l_CE)};
 }
 
 }  // namespace ehtm

@@ -8,9 +8,18 @@
 // on the ascending limb; on the descending limb several roots can exist and
 // the solver returns one of them.
 
+#include <stdexcept>
+
 #include "muscle/muscle_model.h"
 
 namespace ehtm {
+
+/// The MTU is so short that the tendon is slack at every fibre length: no
+/// force equilibrium exists (a configuration, not a numerical failure).
+class NoFibreEquilibrium : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 struct FibreEquilibrium {
   double l_CE;      ///< fibre length [m]
@@ -23,9 +32,21 @@ double isometricBalanceResidual(const MuscleModel& muscle, double l_CE, double l
                                 double q);
 
 /// Solves for l_CE at a given activation state (q0 / gamma; ignored for the
-/// constant model). Throws std::runtime_error when the MTU is so short that
+/// constant model). Throws NoFibreEquilibrium when the MTU is so short that
 /// no root exists (the tendon is slack at every fibre length).
 FibreEquilibrium solveFibreEquilibrium(const MuscleModel& muscle, double l_MTU,
                                        double activation_state);
+
+/// A muscle at rest (v_CE = v_MTU = 0) at an MTU length and activation
+/// state, for either contraction model: its fibre length [m] and the force
+/// the MTU pulls with [N]. The EHTM's fibre is in force equilibrium
+/// (NoFibreEquilibrium if the MTU is slack); the three-element muscle's fibre
+/// follows its rigid tendon, l_CE = l_MTU - l_SEE0.
+struct RestingMuscle {
+  double l_CE;
+  double F_MTU;
+};
+RestingMuscle restingMuscle(const MuscleModel& muscle, MuscleType type, double l_MTU,
+                            double activation_state);
 
 }  // namespace ehtm

@@ -8,6 +8,11 @@
 
 namespace ehtm {
 
+/// The contraction model of a muscle element: the four-element EHTM, or the
+/// three-element Hill baseline on a rigid tendon (muscle/hill3_muscle.h),
+/// which has no fibre state: l_CE = l_MTU - l_SEE0.
+enum class MuscleType { kEhtm, kHill3 };
+
 enum class ActivationModel {
   kZajac,            ///< Zajac (1989) with floor q0, state q (Eq. C14)
   kHatze,            ///< Hatze (1977), state gamma, length-dependent rho (Eqs. C15-C17)

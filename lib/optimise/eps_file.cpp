@@ -1,100 +1,104 @@
 #include "optimise/eps_file.h"
 
-#include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "common/field_table.h"
 #include "common/input_error.h"
-#include "common/json_fields.h"
-#include "muscle/muscle_file.h"
+#include "common/output_file.h"
+#include "common/units.h"
 
 namespace ehtm {
 
 namespace {
 
-std::map<std::string, double> readMap(const nlohmann::json& j, const char* key,
-                                      const std::string& ctx) {
-  const nlohmann::json& m = requireField(j, key, ctx);
-  if (!m.is_object()) throw InputError(ctx + ": field '" + key + "' must be an object");
-  std::map<std::string, double> out;
-  for (const auto& [k, v] : m.items())
-    out[k] = numberField(m, k.c_str(), ctx + ": " + key);
-  return out;
+const FieldTable<EquilibriumPoint>& pointTable() {
+  using P = EquilibriumPoint;
+  static const FieldTable<P> table = [] {
+    FieldTable<P> t("Equilibrium file: equilibrium", "One entry of `equilibria`.");
+    t.number("target_deg", &P::target_deg, "deg", Range::from(-180, 180),
+             "the elbow angle it holds, inside the model's range")
+        .required();
+    t.numberMap("group_stimulation", &P::group_stimulation, "-", Range::unitClosed(),
+                "STIM per optimisation group");
+    t.numberMap("stimulation", &P::stimulation, "-", Range::unitClosed(),
+                "STIM per muscle id, every muscle of the model")
+        .required();
+    t.numberMap("lambda_m", &P::lambda_m, "m", Range::positive(),
+                "lambda target (equilibrium fibre length, Eq. 14) per muscle id")
+        .required();
+    t.number("achieved_angle_deg", &P::achieved_angle_deg, "deg", Range::any(),
+             "simulated angle at t1")
+        .number("achieved_speed_deg_s", &P::achieved_speed_deg_s, "deg/s", Range::any(),
+                "simulated speed at t1")
+        .number("disturbance_displacement_deg", &P::disturbance_displacement_deg, "deg",
+                Range::any(), "displacement under the disturbance after t1 (Eq. 13)")
+        .number("static_stiffness_N_m_per_rad", &P::static_stiffness_N_m_per_rad,
+                "N m/rad", Range::any(), "-d torque / d angle at rest");
+    return t;
+  }();
+  return table;
+}
+
+const FieldTable<EpsFile>& epsTable() {
+  static const FieldTable<EpsFile> table = [] {
+    FieldTable<EpsFile> t("Equilibrium file",
+                          "Written by `ehtm optimise` and `ehtm transfer` (eps.json); read "
+                          "back by the Kistemaker study and `ehtm transfer`.");
+    t.string("model", &EpsFile::model, "the arm model's name").required();
+    t.string("criterion", &EpsFile::criterion, "stiffness, effort or transfer").required();
+    t.integer("seed", &EpsFile::seed, Range::from(0, 4294967295.0),
+              "seed of the optimisation's random starts");
+    t.number("t1_s", &EpsFile::t1_s, "s", Range::positive(),
+             "time at which the posture was checked (Eqs. 10, 11)")
+        .required();
+    t.boolean("gravity", &EpsFile::gravity, "whether the equilibria hold under gravity");
+    t.objects("equilibria", &EpsFile::equilibria, pointTable(), "the equilibria", 1)
+        .required();
+    return t;
+  }();
+  return table;
 }
 
 }  // namespace
 
+std::string epsFormatMarkdown() {
+  return epsTable().markdown() + "\n" + pointTable().markdown();
+}
+
 void writeEpsFile(const EpsFile& eps, const std::string& path) {
-  nlohmann::json j;
-  j["model"] = eps.model;
-  j["criterion"] = eps.criterion;
-  j["seed"] = eps.seed;
-  j["t1_s"] = eps.t1_s;
-  j["gravity"] = eps.gravity;
-  j["equilibria"] = nlohmann::json::array();
-  for (const EquilibriumPoint& p : eps.equilibria) {
-    j["equilibria"].push_back(
-        {{"target_deg", p.target_deg},
-         {"group_stimulation", p.group_stimulation},
-         {"stimulation", p.stimulation},
-         {"lambda_m", p.lambda_m},
-         {"achieved_angle_deg", p.achieved_angle_deg},
-         {"achieved_speed_deg_s", p.achieved_speed_deg_s},
-         {"disturbance_displacement_deg", p.disturbance_displacement_deg},
-         {"static_stiffness_N_m_per_rad", p.static_stiffness_N_m_per_rad}});
+  OutputFile out(path);
+  out.stream() << epsTable().write(eps).dump(1) << "\n";
+  out.commit();
+}
+
+EpsFile epsFromJson(const nlohmann::json& j, const ArmModel& model, const std::string& path) {
+  const EpsFile eps = epsTable().read(j, path);
+  for (std::size_t i = 0; i < eps.equilibria.size(); ++i) {
+    const EquilibriumPoint& p = eps.equilibria[i];
+    const std::string ctx = path + ": equilibria[" + std::to_string(i) + "]";
+    const double lo = model.elbow.range_min_rad * kDegPerRad;
+    const double hi = model.elbow.range_max_rad * kDegPerRad;
+    if (!(p.target_deg >= lo && p.target_deg <= hi)) {
+      throw outOfRange(ctx, "target_deg", p.target_deg,
+                       "[" + formatNumber(lo) + ", " + formatNumber(hi) +
+                           "] deg (the elbow's range in " + model.name + ")");
+    }
+    for (const auto& [field, values] :
+         {std::pair{"stimulation", &p.stimulation}, {"lambda_m", &p.lambda_m}}) {
+      for (const auto& item : *values) {
+        if (model.muscleIndex(item.first) < 0) {
+          throw InputError(ctx + ": " + field + " names \"" + item.first +
+                           "\", not a muscle of " + model.name);
+        }
+      }
+      perMuscle(*values, model, ctx + ": " + field);
+    }
   }
-  std::ofstream out(path);
-  if (!out) throw InputError(path + ": cannot open the file for writing");
-  out << j.dump(1) << "\n";
+  return eps;
 }
 
 EpsFile readEpsFile(const std::string& path, const ArmModel& model) {
-  const nlohmann::json j = readJsonFile(path);
-  checkFields(j, {"model", "criterion", "seed", "t1_s", "gravity", "equilibria"}, path);
-  EpsFile eps;
-  eps.model = stringField(j, "model", path);
-  eps.criterion = stringField(j, "criterion", path);
-  eps.seed = static_cast<unsigned>(numberField(j, "seed", path, 0));
-  eps.t1_s = numberField(j, "t1_s", path);
-  if (j.contains("gravity")) eps.gravity = j["gravity"].get<bool>();
-  const nlohmann::json& list = requireField(j, "equilibria", path);
-  if (!list.is_array()) throw InputError(path + ": field 'equilibria' must be an array");
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const std::string ctx = path + ": equilibria[" + std::to_string(i) + "]";
-    checkFields(list[i],
-                {"target_deg", "group_stimulation", "stimulation", "lambda_m",
-                 "achieved_angle_deg", "achieved_speed_deg_s",
-                 "disturbance_displacement_deg", "static_stiffness_N_m_per_rad"},
-                ctx);
-    EquilibriumPoint p;
-    p.target_deg = numberField(list[i], "target_deg", ctx);
-    p.group_stimulation = readMap(list[i], "group_stimulation", ctx);
-    p.stimulation = readMap(list[i], "stimulation", ctx);
-    p.lambda_m = readMap(list[i], "lambda_m", ctx);
-    p.achieved_angle_deg = numberField(list[i], "achieved_angle_deg", ctx, 0);
-    p.achieved_speed_deg_s = numberField(list[i], "achieved_speed_deg_s", ctx, 0);
-    p.disturbance_displacement_deg =
-        numberField(list[i], "disturbance_displacement_deg", ctx, 0);
-    p.static_stiffness_N_m_per_rad =
-        numberField(list[i], "static_stiffness_N_m_per_rad", ctx, 0);
-    for (const auto& [id, v] : p.stimulation) {
-      if (model.muscleIndex(id) < 0) {
-        throw InputError(ctx + ": stimulation names \"" + id + "\", not a muscle of " +
-                         model.name);
-      }
-      if (!(v >= 0 && v <= 1)) throw outOfRange(ctx + ": stimulation", id, v, "[0, 1]");
-    }
-    for (const auto& [id, v] : p.lambda_m) {
-      if (model.muscleIndex(id) < 0) {
-        throw InputError(ctx + ": lambda_m names \"" + id + "\", not a muscle of " +
-                         model.name);
-      }
-      if (!(v > 0)) throw outOfRange(ctx + ": lambda_m", id, v, "(0, inf) m");
-    }
-    perMuscle(p.stimulation, model, ctx + ": stimulation");
-    perMuscle(p.lambda_m, model, ctx + ": lambda_m");
-    eps.equilibria.push_back(p);
-  }
-  return eps;
+  return epsFromJson(readJsonFile(path), model, path);
 }
 
 std::vector<double> perMuscle(const std::map<std::string, double>& values,

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "arm/arm_model.h"
 
 namespace ehtm {
@@ -32,9 +34,15 @@ struct EpsFile {
   std::vector<EquilibriumPoint> equilibria;
 };
 
+/// The format's documentation (its field tables as Markdown).
+std::string epsFormatMarkdown();
+/// Written under a temporary name and renamed when complete.
 void writeEpsFile(const EpsFile& eps, const std::string& path);
-/// InputError naming the file and field; checks the ids against `model`.
+/// InputError naming the file and field; checks the ids and the angles
+/// against `model`.
 EpsFile readEpsFile(const std::string& path, const ArmModel& model);
+EpsFile epsFromJson(const nlohmann::json& j, const ArmModel& model,
+                    const std::string& context);
 
 /// The per-muscle vector of a per-id map, in the model's order (InputError if
 /// an id is missing).

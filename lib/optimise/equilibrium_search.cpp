@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <limits>
 #include <mutex>
 #include <nlopt.hpp>
@@ -11,25 +12,62 @@
 #include <thread>
 
 #include "common/input_error.h"
+#include "common/units.h"
+#include "common/simulation_error.h"
 #include "muscle/activation_dynamics.h"
+#include "muscle/initial_equilibrium.h"
 #include "optimise/static_arm.h"
 
 namespace ehtm {
 
-const char* criterionName(Criterion c) {
-  return c == Criterion::kStiffness ? "stiffness" : "effort";
+const EnumNames<Criterion>& criterionNames() {
+  static const EnumNames<Criterion> names{{"stiffness", Criterion::kStiffness},
+                                          {"effort", Criterion::kEffort}};
+  return names;
 }
 
-Criterion criterionFromName(const std::string& name, const std::string& context) {
-  if (name == "stiffness") return Criterion::kStiffness;
-  if (name == "effort") return Criterion::kEffort;
-  throw InputError(context + ": criterion \"" + name +
-                   "\" is not one of stiffness, effort");
+const char* criterionName(Criterion c) {
+  return criterionNames().name(c);
+}
+
+const EnumNames<Disturbance>& disturbanceNames() {
+  static const EnumNames<Disturbance> names{{"torque", Disturbance::kElbowTorque},
+                                            {"hand-force", Disturbance::kHandForce}};
+  return names;
+}
+
+const FieldTable<SearchOptions>& searchTable() {
+  using O = SearchOptions;
+  static const FieldTable<O> table = [] {
+    FieldTable<O> t("Optimisation",
+                    "How the equilibria are found (paper section 2.4): the `optimisation` "
+                    "block of the Kistemaker protocol; the options of `ehtm optimise`.");
+    t.choice("criterion", &O::criterion, criterionNames(),
+             "effort (Eq. 12) or stiffness (Eq. 13)")
+        .integer("seed", &O::seed, Range::from(0, 4294967295.0),
+                 "seed of the random starting points (angle i uses seed + i)")
+        .integer("starts", &O::starts, Range::from(0, 1000),
+                 "random starting points per angle, besides a fixed one")
+        .number("t1_s", &O::t1_s, "s", Range::from(0.01, 100),
+                "time at which the posture is checked (Eqs. 10, 11)")
+        .number("eps_angle_deg", &O::eps_angle_deg, "deg", Range::positive(),
+                "allowed |phi(t1) - target| (Eq. 10)")
+        .number("eps_speed_deg_s", &O::eps_speed_deg_s, "deg/s", Range::positive(),
+                "allowed |dphi/dt(t1)| (Eq. 11)")
+        .boolean("gravity", &O::gravity, "with gravity (off: the horizontal plane)")
+        .choice("disturbance", &O::disturbance, disturbanceNames(),
+                "torque (about the elbow, + flexion) or hand-force (at the hand, anterior)")
+        .number("disturbance_size", &O::disturbance_size, "N m or N", Range::any(),
+                "size of the disturbance")
+        .number("disturbance_duration_s", &O::disturbance_duration_s, "s",
+                Range::from(0.001, 100), "held after t1");
+    return t;
+  }();
+  return table;
 }
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 constexpr double kTorqueTolerance = 1e-6;  // N m, the balance (equality constraint)
 
 struct Problem {
@@ -67,7 +105,7 @@ double objective(unsigned n, const double* u, double*, void* data) {
   }
   try {
     return -p->arm->stiffness(stim, p->options->gravity);  // N m/rad
-  } catch (const std::exception&) {
+  } catch (const NoFibreEquilibrium&) {  // a slack muscle: a penalty, not an end
     ++p->failures;
     return 1e6;
   }
@@ -77,7 +115,7 @@ double balance(unsigned, const double* u, double*, void* data) {
   auto* p = static_cast<Problem*>(data);
   try {
     return p->arm->torque(p->muscleStim(u), p->options->gravity);
-  } catch (const std::exception&) {
+  } catch (const NoFibreEquilibrium&) {
     ++p->failures;
     return 1e3;
   }
@@ -87,14 +125,15 @@ struct AngleResult {
   EquilibriumPoint point;
   long evaluations = 0, failures = 0, simulations = 0;
   bool verified = false;
-  std::string error;
+  std::string error;             ///< the search found no balance
+  std::exception_ptr exception;  ///< anything else that went wrong
 };
 
 AngleResult searchAngle(const ArmModel& model, double angle_deg, unsigned seed,
                         const SearchOptions& options, std::mutex& print_mutex,
                         std::chrono::steady_clock::time_point start) {
   AngleResult r;
-  const StaticArm arm(model, angle_deg * kDeg);
+  const StaticArm arm(model, angle_deg * kRadPerDeg);
   const std::vector<std::string> groups = model.groups();
   Problem problem{&model, &arm, &options, {}, {}, {}};
   for (const ArmMuscle& m : model.muscles) {
@@ -186,15 +225,21 @@ bool verifyEquilibrium(const ArmModel& model, const SearchOptions& options,
   }
   ArmSetup setup = ArmSystem::openLoop(curves);
   setup.gravity = options.gravity;
-  ExternalLoad load = options.disturbance;
+  ExternalLoad load;
+  if (options.disturbance == Disturbance::kHandForce) {
+    // At the hand (forearm frame: 0.33 m distal along -y), pushing it into flexion.
+    load.kind = ExternalLoad::Kind::kForearmForce;
+    load.point_m = {0.0, -0.33, 0.0};
+    load.direction = {1.0, 0.0, 0.0};
+  }
   const double t1 = options.t1_s, t2 = t1 + options.disturbance_duration_s;
-  const double size = options.disturbance.schedule.value(0);
-  load.schedule = PiecewiseLinear({{0, 0}, {t1, 0}, {t1, size}}, "disturbance");
+  load.schedule =
+      PiecewiseLinear({{0, 0}, {t1, 0}, {t1, options.disturbance_size}}, "disturbance");
   setup.loads = {load};
   const ArmSystem arm(model, setup);
   double angle_t1 = 0, speed_t1 = 0, angle_t2 = 0;
   const SimulationStats stats = arm.run(
-      arm.initialState(p->target_deg * kDeg, activation), options.integrator, t2, 0.01,
+      arm.initialState(p->target_deg * kRadPerDeg, activation), options.integrator, t2, 0.01,
       [&](const SimTK::State& s) {
         if (std::fabs(s.getTime() - t1) < 1e-9) {
           angle_t1 = arm.angle(s);
@@ -203,23 +248,28 @@ bool verifyEquilibrium(const ArmModel& model, const SearchOptions& options,
         angle_t2 = arm.angle(s);
       },
       SimTK::Stage::Velocity);
-  p->achieved_angle_deg = angle_t1 / kDeg;
-  p->achieved_speed_deg_s = speed_t1 / kDeg;
-  p->disturbance_displacement_deg = (angle_t2 - angle_t1) / kDeg;
+  p->achieved_angle_deg = angle_t1 * kDegPerRad;
+  p->achieved_speed_deg_s = speed_t1 * kDegPerRad;
+  p->disturbance_displacement_deg = (angle_t2 - angle_t1) * kDegPerRad;
   return !stats.failed &&
          std::fabs(p->achieved_angle_deg - p->target_deg) < options.eps_angle_deg &&
          std::fabs(p->achieved_speed_deg_s) < options.eps_speed_deg_s;
 }
 
 SearchReport findEquilibria(const ArmModel& model, const std::vector<double>& angles_deg,
-                            const SearchOptions& options) {
+                            const SearchOptions& options,
+                            const std::string& angles_context) {
   const auto start = std::chrono::steady_clock::now();
+  searchTable().validate(options, "optimisation");
+  if (!(options.threads >= 1)) throw outOfRange("optimisation", "threads", options.threads, "[1, inf)");
+  validate(options.integrator, "optimisation: integrator");
+  if (angles_deg.empty()) throw InputError(angles_context + ": no angle given");
   for (double a : angles_deg) {
-    if (!(a * kDeg >= model.elbow.range_min_rad &&
-          a * kDeg <= model.elbow.range_max_rad)) {
-      throw outOfRange("--angles", "angle", a,
-                       "[" + formatNumber(model.elbow.range_min_rad / kDeg) + ", " +
-                           formatNumber(model.elbow.range_max_rad / kDeg) + "] deg (" +
+    if (!(a * kRadPerDeg >= model.elbow.range_min_rad &&
+          a * kRadPerDeg <= model.elbow.range_max_rad)) {
+      throw outOfRange(angles_context, "angle", a,
+                       "[" + formatNumber(model.elbow.range_min_rad * kDegPerRad) + ", " +
+                           formatNumber(model.elbow.range_max_rad * kDegPerRad) + "] deg (" +
                            model.name + ")");
     }
   }
@@ -255,8 +305,8 @@ SearchReport findEquilibria(const ArmModel& model, const std::vector<double>& an
           results[i] =
               searchAngle(model, angles_deg[i], options.seed + static_cast<unsigned>(i),
                           options, print_mutex, start);
-        } catch (const std::exception& e) {
-          results[i].error = e.what();
+        } catch (...) {  // rethrown, as it was, on the calling thread
+          results[i].exception = std::current_exception();
         }
       }
     });
@@ -270,7 +320,8 @@ SearchReport findEquilibria(const ArmModel& model, const std::vector<double>& an
   report.eps.t1_s = options.t1_s;
   report.eps.gravity = options.gravity;
   for (AngleResult& r : results) {
-    if (!r.error.empty()) throw std::runtime_error(r.error);
+    if (r.exception) std::rethrow_exception(r.exception);
+    if (!r.error.empty()) throw SimulationError(r.error);
     report.evaluations += r.evaluations;
     report.failures += r.failures;
     report.simulations += r.simulations;

@@ -25,14 +25,21 @@
 
 #include "arm/arm_model.h"
 #include "arm/arm_system.h"
+#include "common/enum_names.h"
+#include "common/field_table.h"
 #include "optimise/eps_file.h"
 #include "sim/integrator_settings.h"
 
 namespace ehtm {
 
 enum class Criterion { kStiffness, kEffort };
+const EnumNames<Criterion>& criterionNames();  ///< "stiffness", "effort"
 const char* criterionName(Criterion c);
-Criterion criterionFromName(const std::string& name, const std::string& context);
+
+/// The disturbance of Eq. 13's criterion: a torque about the elbow (+ flexion)
+/// or a force at the hand (0.33 m distal on the forearm, anterior).
+enum class Disturbance { kElbowTorque, kHandForce };
+const EnumNames<Disturbance>& disturbanceNames();  ///< "torque", "hand-force"
 
 struct SearchOptions {
   Criterion criterion{Criterion::kStiffness};
@@ -47,8 +54,8 @@ struct SearchOptions {
   bool quiet{false};  ///< no progress display on stderr
   /// Disturbance after t1: by default a constant 1 N m flexing elbow torque
   /// held 0.5 s (a hand force is the other option).
-  ExternalLoad disturbance{
-      ExternalLoad::Kind::kElbowTorque, PiecewiseLinear::constant(1.0), {}, {0, 0, 1}};
+  Disturbance disturbance{Disturbance::kElbowTorque};
+  double disturbance_size{1.0};  ///< [N m] (torque) or [N] (hand force)
   double disturbance_duration_s{0.5};
   IntegratorSettings integrator{};
   /// Groups held at a given stimulation instead of optimised (InputError for
@@ -65,9 +72,16 @@ struct SearchReport {
   bool all_verified{true};
 };
 
-/// InputError for an angle outside the joint range.
+/// The optimisation settings (the `optimisation` block of the Kistemaker
+/// protocol, the options of `ehtm optimise`), one table; threads and quiet
+/// are run options, not part of it.
+const FieldTable<SearchOptions>& searchTable();
+
+/// InputError for an angle outside the joint range (naming `angles_context`,
+/// where the angles came from), or settings out of range.
 SearchReport findEquilibria(const ArmModel& model, const std::vector<double>& angles_deg,
-                            const SearchOptions& options);
+                            const SearchOptions& options,
+                            const std::string& angles_context = "angles");
 
 /// Simulates the muscles' stimulations (alpha control) at the target: fills
 /// achieved angle and speed at t1 and the disturbance displacement. Returns

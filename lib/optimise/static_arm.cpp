@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "arm/arm_system.h"
+#include "arm/vec3.h"
 #include "muscle/activation_dynamics.h"
 #include "muscle/initial_equilibrium.h"
 #include "muscle/serial_elastic_element.h"
@@ -26,12 +27,10 @@ StaticArm::StaticArm(const ArmModel& model, double angle_rad)
     }
     // Gravity torque: r_com x (m g) about the elbow axis, from Simbody's
     // mobility force of the gravity field on the forearm.
-    const SimTK::Vec3 g(model.gravity_m_s2[0], model.gravity_m_s2[1],
-                        model.gravity_m_s2[2]);
+    const SimTK::Vec3 g = toSimTK(model.gravity_m_s2);
     SimTK::Vector_<SimTK::SpatialVec> body_forces(
         arm.matter().getNumBodies(), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
-    const SimTK::Vec3 com(model.forearm.com_m[0], model.forearm.com_m[1],
-                          model.forearm.com_m[2]);
+    const SimTK::Vec3 com = toSimTK(model.forearm.com_m);
     arm.forearm().applyForceToBodyPoint(s, com, model.forearm.mass_kg * g, body_forces);
     SimTK::Vector generalized;
     arm.matter().multiplyBySystemJacobianTranspose(s, body_forces, generalized);
@@ -43,8 +42,8 @@ double StaticArm::torqueAt(int k, const std::vector<double>& stim, bool gravity)
   double torque = gravity ? gravity_torque_[k] : 0.0;
   for (std::size_t i = 0; i < muscles_.size(); ++i) {
     const double state = steadyActivationState(muscles_[i].params().activation, stim[i]);
-    const FibreEquilibrium eq = solveFibreEquilibrium(muscles_[i], l_MTU_[k][i], state);
-    torque += serialElasticForce(muscles_[i], l_MTU_[k][i] - eq.l_CE) * moment_arm_[k][i];
+    torque += restingMuscle(muscles_[i], model_.muscles[i].type, l_MTU_[k][i], state).F_MTU *
+              moment_arm_[k][i];
   }
   return torque;
 }
@@ -62,7 +61,7 @@ std::vector<double> StaticArm::fibreLengths(const std::vector<double>& stim) con
   std::vector<double> l;
   for (std::size_t i = 0; i < muscles_.size(); ++i) {
     const double state = steadyActivationState(muscles_[i].params().activation, stim[i]);
-    l.push_back(solveFibreEquilibrium(muscles_[i], l_MTU_[1][i], state).l_CE);
+    l.push_back(restingMuscle(muscles_[i], model_.muscles[i].type, l_MTU_[1][i], state).l_CE);
   }
   return l;
 }

@@ -1,5 +1,7 @@
 #pragma once
-// The arm at rest, algebraically: with every fibre in force equilibrium
+// The arm at rest, algebraically, for either muscle type (each muscle as its
+// model file says: an EHTM or the three-element baseline, restingMuscle()):
+// with every fibre in force equilibrium
 // (v_CE = v_MTU = 0) at the steady activation of its STIM, the elbow's muscle
 // torque at an angle is a function of the stimulations alone; no time
 // integration. Its negative slope (fibres re-equilibrated at each angle, the
@@ -19,7 +21,7 @@ class StaticArm {
   StaticArm(const ArmModel& model, double angle_rad);
 
   /// The muscles' elbow torque [N m] (+ flexion) at STIM per muscle; with
-  /// gravity, plus the forearm's gravity torque. std::runtime_error if a
+  /// gravity, plus the forearm's gravity torque. NoFibreEquilibrium if a
   /// muscle has no fibre equilibrium.
   double torque(const std::vector<double>& stim, bool gravity) const;
   /// -d torque / d angle [N m/rad].

@@ -4,13 +4,11 @@
 
 #include "arm/arm_system.h"
 #include "common/input_error.h"
+#include "common/simulation_error.h"
+#include "common/units.h"
 #include "muscle/activation_dynamics.h"
 
 namespace ehtm {
-
-namespace {
-constexpr double kDeg = M_PI / 180.0;
-}
 
 double lambdaScale(const ArmMuscle& from, const ArmMuscle& to) {
   return (to.params.l_CEopt + to.params.l_SEE0) /
@@ -20,7 +18,9 @@ double lambdaScale(const ArmMuscle& from, const ArmMuscle& to) {
 TransferResult transferEquilibria(const ArmModel& from, const EpsFile& eps,
                                   const ArmModel& to, const TransferSettings& settings) {
   if (settings.iterations < 1)
-    throw outOfRange("--iterations", "iterations", settings.iterations, "[1, inf)");
+    throw outOfRange("transfer", "iterations", settings.iterations, "[1, inf)");
+  validate(settings.integrator, "transfer: integrator");
+  if (!(eps.t1_s > 0)) throw outOfRange("transfer: " + eps.model, "t1_s", eps.t1_s, "(0, inf) s");
   for (const ArmMuscle& m : to.muscles) {
     if (from.muscleIndex(m.id) < 0) {
       throw InputError(to.name + ": muscle " + m.id + " has no counterpart in " +
@@ -58,15 +58,19 @@ TransferResult transferEquilibria(const ArmModel& from, const EpsFile& eps,
       const ArmSystem arm(to, setup);
       SimTK::State end;
       const SimulationStats stats = arm.run(
-          arm.initialState(p.target_deg * kDeg, activation), settings.integrator,
+          arm.initialState(p.target_deg * kRadPerDeg, activation), settings.integrator,
           eps.t1_s, eps.t1_s, [&](const SimTK::State& s) { end = s; },
           SimTK::Stage::Velocity);  // only the end state is used
-      if (stats.failed) throw std::runtime_error("transfer: " + stats.failure);
+      if (stats.failed) {
+        throw SimulationError("transfer to " + to.name + " at " + formatNumber(p.target_deg) +
+                                  " deg: " + stats.failure,
+                              stats.simulated_time_s);
+      }
       arm.system().realize(end, SimTK::Stage::Dynamics);
       for (int i = 0; i < arm.muscleCount(); ++i)
         stim[i] = arm.muscle(i).outputs(end).stim.total;
-      p.achieved_angle_deg = arm.angle(end) / kDeg;
-      p.achieved_speed_deg_s = arm.angularSpeed(end) / kDeg;
+      p.achieved_angle_deg = arm.angle(end) * kDegPerRad;
+      p.achieved_speed_deg_s = arm.angularSpeed(end) * kDegPerRad;
       result.angle_error_deg[k].push_back(std::fabs(p.achieved_angle_deg - p.target_deg));
     }
     for (std::size_t i = 0; i < to.muscles.size(); ++i) {

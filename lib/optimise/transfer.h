@@ -35,6 +35,8 @@ struct TransferResult {
 /// l_MTU,opt(to) / l_MTU,opt(from) of one muscle.
 double lambdaScale(const ArmMuscle& from, const ArmMuscle& to);
 
+/// InputError for settings out of range or muscles without a counterpart;
+/// SimulationError if a run on the target arm fails.
 TransferResult transferEquilibria(const ArmModel& from, const EpsFile& eps,
                                   const ArmModel& to, const TransferSettings& settings);
 

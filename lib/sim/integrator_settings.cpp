@@ -6,51 +6,42 @@
 
 namespace ehtm {
 
-namespace {
-constexpr IntegratorKind kAllKinds[] = {
-    IntegratorKind::kRungeKuttaMerson,   IntegratorKind::kRungeKutta3,
-    IntegratorKind::kRungeKuttaFeldberg, IntegratorKind::kCPodes,
-    IntegratorKind::kSemiExplicitEuler2, IntegratorKind::kExplicitEuler};
+const EnumNames<IntegratorKind>& integratorNames() {
+  static const EnumNames<IntegratorKind> names{
+      {"rk_merson", IntegratorKind::kRungeKuttaMerson},
+      {"rk3", IntegratorKind::kRungeKutta3},
+      {"rk_feldberg", IntegratorKind::kRungeKuttaFeldberg},
+      {"cpodes", IntegratorKind::kCPodes},
+      {"semi_explicit_euler2", IntegratorKind::kSemiExplicitEuler2},
+      {"explicit_euler", IntegratorKind::kExplicitEuler}};
+  return names;
 }
 
 const char* integratorName(IntegratorKind kind) {
-  switch (kind) {
-    case IntegratorKind::kRungeKuttaMerson:
-      return "rk_merson";
-    case IntegratorKind::kRungeKutta3:
-      return "rk3";
-    case IntegratorKind::kRungeKuttaFeldberg:
-      return "rk_feldberg";
-    case IntegratorKind::kCPodes:
-      return "cpodes";
-    case IntegratorKind::kSemiExplicitEuler2:
-      return "semi_explicit_euler2";
-    case IntegratorKind::kExplicitEuler:
-      return "explicit_euler";
-  }
-  return "unknown";
+  return integratorNames().name(kind);
 }
 
-IntegratorKind integratorFromName(const std::string& name, const std::string& context) {
-  std::string all;
-  for (IntegratorKind k : kAllKinds) {
-    if (name == integratorName(k)) return k;
-    all += std::string(all.empty() ? "" : ", ") + integratorName(k);
-  }
-  throw InputError(context + ": integrator \"" + name + "\" is not one of " + all);
+const FieldTable<IntegratorSettings>& integratorTable() {
+  using S = IntegratorSettings;
+  static const FieldTable<S> table = [] {
+    FieldTable<S> t("Integrator",
+                    "The `integrator` block of a protocol (Simbody's integrators).");
+    t.choice("name", &S::kind, integratorNames(),
+             "rk_merson: 4th order; rk3; rk_feldberg: 4(5); cpodes: BDF/Newton; "
+             "semi_explicit_euler2; explicit_euler: fixed step, needs fixed_step_s")
+        .number("accuracy", &S::accuracy, "-", Range::from(0, 1, true, true),
+                "relative accuracy of the error control")
+        .number("max_step_s", &S::max_step_s, "s", Range::nonNegative(),
+                "largest step; 0: no limit (a delayed controller limits it to its delay)")
+        .number("fixed_step_s", &S::fixed_step_s, "s", Range::nonNegative(),
+                "> 0: fixed steps of this size; 0: error-controlled steps");
+    return t;
+  }();
+  return table;
 }
 
 void validate(const IntegratorSettings& s, const std::string& context) {
-  if (!(s.accuracy > 0.0 && s.accuracy < 1.0)) {
-    throw outOfRange(context, "accuracy", s.accuracy, "(0, 1)");
-  }
-  if (!(s.max_step_s >= 0.0 && std::isfinite(s.max_step_s))) {
-    throw outOfRange(context, "max_step_s", s.max_step_s, "[0, inf) (0: no limit)");
-  }
-  if (!(s.fixed_step_s >= 0.0 && std::isfinite(s.fixed_step_s))) {
-    throw outOfRange(context, "fixed_step_s", s.fixed_step_s,
-                     "[0, inf) (0: variable step)");
-  }
+  integratorTable().validate(s, context);
   if (s.kind == IntegratorKind::kExplicitEuler && !(s.fixed_step_s > 0.0)) {
     throw InputError(context + ": integrator explicit_euler needs fixed_step_s > 0");
   }

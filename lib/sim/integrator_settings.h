@@ -6,6 +6,9 @@
 #include <memory>
 #include <string>
 
+#include "common/enum_names.h"
+#include "common/field_table.h"
+
 namespace ehtm {
 
 enum class IntegratorKind {
@@ -24,10 +27,14 @@ struct IntegratorSettings {
   double fixed_step_s{0.0};  ///< > 0: take fixed steps of this size [s]
 };
 
+/// The integrators' names in files: rk_merson, rk3, ...
+const EnumNames<IntegratorKind>& integratorNames();
 const char* integratorName(IntegratorKind kind);
-/// InputError naming `context` for an unknown name.
-IntegratorKind integratorFromName(const std::string& name, const std::string& context);
-/// InputError naming `context` for values out of range.
+/// The integrator block of every protocol, one table: name, accuracy,
+/// max_step_s, fixed_step_s.
+const FieldTable<IntegratorSettings>& integratorTable();
+/// InputError naming `context` for values out of range (the table's checks,
+/// and explicit_euler's need of a fixed step).
 void validate(const IntegratorSettings& settings, const std::string& context);
 
 std::unique_ptr<SimTK::Integrator> makeIntegrator(const SimTK::System& system,

@@ -37,6 +37,26 @@ void hermite(const StepEnd& a, const StepEnd& b, double t, SimTK::Vector& y) {
   for (int i = 0; i < y.size(); ++i) y[i] = p.value(a.y[i], a.ydot[i], b.y[i], b.ydot[i]);
 }
 
+// An integration failure: the only kind of exception that ends a run as a
+// failed simulation (everything else propagates: bad input, bugs).
+class IntegrationFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Runs a step of the integrator's own work; what it throws is an integration
+// failure, except an input error (a configuration found unusable).
+template <class F>
+void integrate(F f) {
+  try {
+    f();
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw IntegrationFailure(e.what());
+  }
+}
+
 bool sameTime(double a, double b) {
   return std::fabs(a - b) <= 1e-12 * std::max(1.0, std::fabs(a));
 }
@@ -50,7 +70,12 @@ SimulationStats runSimulation(const SimTK::MultibodySystem& system,
                               const RunHooks& hooks) {
   const auto start = std::chrono::steady_clock::now();
   SimulationStats stats;
-  const auto integ = makeIntegrator(system, settings);
+  IntegratorSettings limited = settings;
+  if (clock.maxStep() > 0) {  // the delay line's contract (ScheduleClock::limitStep)
+    limited.max_step_s = settings.max_step_s > 0 ? std::min(settings.max_step_s, clock.maxStep())
+                                                 : clock.maxStep();
+  }
+  const auto integ = makeIntegrator(system, limited);
   integ->setReturnEveryInternalStep(true);
   // Never step past a breakpoint and interpolate back: CPodes would otherwise
   // leave its advanced state beyond the breakpoint, where the new schedule
@@ -63,27 +88,30 @@ SimulationStats runSimulation(const SimTK::MultibodySystem& system,
   try {
     SimTK::State s0 = initial;
     clock.setActiveTime(s0, t0);
-    integ->initialize(s0);
-    system.realize(integ->getState(), SimTK::Stage::Dynamics);
+    integrate([&] {
+      integ->initialize(s0);
+      system.realize(integ->getState(), SimTK::Stage::Dynamics);
+    });
     out(integ->getState());
 
     SimTK::State scratch = integ->getState();  // the one copy; reused for every output
     StepEnd previous, current;
-    system.realize(integ->getState(), SimTK::Stage::Acceleration);
+    integrate([&] { system.realize(integ->getState(), SimTK::Stage::Acceleration); });
     previous.take(integ->getState());
     SimTK::Vector y_out(previous.y.size());
 
     while (k <= n_out) {
       const double t_break =
           std::min(clock.nextBreakpoint(integ->getTime(), false), end_time_s);
-      const auto status = integ->stepTo(t_break, t_break);
+      SimTK::Integrator::SuccessfulStepStatus status{};
+      integrate([&] { status = integ->stepTo(t_break, t_break); });
       if (status == SimTK::Integrator::EndOfSimulation) {
-        throw std::runtime_error("the integrator ended the simulation early");
+        throw IntegrationFailure("the integrator ended the simulation early");
       }
       const SimTK::State& s = integ->getState();
-      if (!allFinite(s.getY())) throw std::runtime_error("the state is no longer finite");
+      if (!allFinite(s.getY())) throw IntegrationFailure("the state is no longer finite");
       if (s.getTime() <= previous.t) continue;  // start of an interval: no step taken
-      system.realize(s, SimTK::Stage::Acceleration);
+      integrate([&] { system.realize(s, SimTK::Stage::Acceleration); });
       current.take(s);
       const bool at_break = sameTime(current.t, t_break) && t_break < end_time_s;
       // Outputs inside the step (and at its end unless a switch happens there).
@@ -100,7 +128,7 @@ SimulationStats runSimulation(const SimTK::MultibodySystem& system,
         scratch.updY() = y_out;
         clock.setActiveTime(scratch, clock.activeTime(s));
         if (hooks.sync_scratch) hooks.sync_scratch(s, scratch);
-        system.realize(scratch, hooks.output_stage);
+        integrate([&] { system.realize(scratch, hooks.output_stage); });
         out(scratch);
       }
       if (at_break) {
@@ -109,18 +137,20 @@ SimulationStats runSimulation(const SimTK::MultibodySystem& system,
         SimTK::Stage changed = SimTK::Stage::Time;
         if (hooks.on_breakpoint)
           changed = std::min(changed, hooks.on_breakpoint(advanced, t_break));
-        integ->reinitialize(changed, false);
-        if (k <= n_out && sameTime(outputTime(k), t_break)) {
+        integrate([&] {
+          integ->reinitialize(changed, false);
           system.realize(integ->getState(), SimTK::Stage::Dynamics);
+        });
+        if (k <= n_out && sameTime(outputTime(k), t_break)) {
           out(integ->getState());
           ++k;
         }
-        system.realize(integ->getState(), SimTK::Stage::Acceleration);
+        integrate([&] { system.realize(integ->getState(), SimTK::Stage::Acceleration); });
         current.take(integ->getState());
       }
       std::swap(previous, current);
     }
-  } catch (const std::exception& e) {
+  } catch (const IntegrationFailure& e) {
     stats.failed = true;
     stats.failure =
         "simulation failed at t = " + formatNumber(integ->getTime()) + " s: " + e.what();

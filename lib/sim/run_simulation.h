@@ -1,8 +1,12 @@
 #pragma once
 // Runs a prepared system from an initial state to an end time, reporting the
 // state at every output time (row 0 at the start). A failure of the
-// integrator, or a non-finite state, ends the run: the rows reported before it
-// stand, and the returned stats say when and why.
+// integrator (anything its steps and the system's realizations throw, but an
+// InputError), or a non-finite state, ends the run: the rows reported before
+// it stand, and the returned stats say when and why. Anything else (an
+// exception from the output callback or a hook, an InputError) propagates:
+// it is not a failed simulation. The step is limited as the clock says
+// (ScheduleClock::limitStep).
 
 #include <Simbody.h>
 

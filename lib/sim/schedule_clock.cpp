@@ -32,6 +32,11 @@ class ScheduleClock::Impl : public SimTK::Force::Custom::Implementation {
     breakpoints_.insert(breakpoints_.end(), times.begin(), times.end());
   }
 
+  void limitStep(double max_step_s) {
+    max_step_ = max_step_ > 0 ? std::min(max_step_, max_step_s) : max_step_s;
+  }
+  double maxStep() const { return max_step_; }
+
   double activeTime(const SimTK::State& s) const {
     return valueOf<double>(forces_.getDiscreteVariable(s, index_));
   }
@@ -49,6 +54,7 @@ class ScheduleClock::Impl : public SimTK::Force::Custom::Implementation {
   const SimTK::GeneralForceSubsystem& forces_;
   mutable std::vector<double> breakpoints_;
   mutable bool topology_realized_ = false;
+  double max_step_ = 0.0;
   mutable SimTK::DiscreteVariableIndex index_;
 };
 
@@ -63,6 +69,15 @@ double ScheduleClock::nextBreakpoint(double t, bool include_t) const {
 
 void ScheduleClock::addBreakpoints(const std::vector<double>& times) {
   impl_->add(times);
+}
+
+void ScheduleClock::limitStep(double max_step_s) {
+  if (!(max_step_s > 0)) throw std::logic_error("ScheduleClock: step limit must be > 0");
+  impl_->limitStep(max_step_s);
+}
+
+double ScheduleClock::maxStep() const {
+  return impl_->maxStep();
 }
 
 double ScheduleClock::activeTime(const SimTK::State& s) const {

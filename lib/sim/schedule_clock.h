@@ -1,5 +1,6 @@
 #pragma once
-// The simulation's clock for time schedules (piecewise-linear curves): a
+// The simulation's clock for time schedules, and the keeper of the step
+// limit that elements with delayed signals need (piecewise-linear curves): a
 // discrete variable t_active, the last breakpoint passed. Curves are evaluated
 // on the piece in force at t_active (PiecewiseLinear::valueOnPiece), so the
 // integrator never straddles a kink or a step: runSimulation ends a step at
@@ -19,6 +20,13 @@ class ScheduleClock {
   explicit ScheduleClock(SimTK::GeneralForceSubsystem& forces);
 
   void addBreakpoints(const std::vector<double>& times);
+
+  /// Limits every run's integrator step to at most this [s] (the delay
+  /// line's contract, kMaxStepPerDelay: elements that read delayed signals
+  /// register it when they are added). The smallest limit wins.
+  void limitStep(double max_step_s);
+  /// The step limit [s]; 0: none.
+  double maxStep() const;
 
   /// The breakpoint time that the curves are currently evaluated after.
   double activeTime(const SimTK::State& s) const;

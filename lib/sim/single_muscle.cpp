@@ -5,7 +5,8 @@
 #include <stdexcept>
 
 #include "common/input_error.h"
-#include "sim/ehtm_muscle_force.h"
+#include "common/output_file.h"
+#include "sim/muscle_force.h"
 #include "sim/prescribed_length_path.h"
 #include "sim/schedule_clock.h"
 
@@ -15,26 +16,51 @@ const char* singleMuscleCsvHeader() {
   return "t,stim,q,l_CE,v_CE,l_MTU,v_MTU,F_MTU,F_CE,F_PEE,F_SEE,F_SDE";
 }
 
+SimulationStats runSingleMuscleCsv(const MuscleParameters& params,
+                                   const SingleMuscleProtocol& protocol,
+                                   const std::string& path) {
+  CsvFile csv(path, {singleMuscleCsvHeader()});
+  const SimulationStats stats = runSingleMuscle(params, protocol, [&](const SingleMuscleRow& r) {
+    csv.row({r.t, r.stim, r.q, r.l_CE, r.v_CE, r.l_MTU, r.v_MTU, r.F_MTU, r.F_CE, r.F_PEE,
+             r.F_SEE, r.F_SDE});
+  });
+  csv.commit();
+  return stats;
+}
+
+const FieldTable<SingleMuscleProtocol>& singleMuscleTable() {
+  using P = SingleMuscleProtocol;
+  static const FieldTable<P> table = [] {
+    FieldTable<P> t("Single-muscle settings",
+                    "The settings of `ehtm muscle`: one MTU at a prescribed length.");
+    t.schedule("l_MTU_m", &P::l_MTU_m, "m", Range::positive(),
+               "MTU length over time (constant: isometric)")
+        .schedule("stim", &P::stim, "-", Range::unitClosed(), "open-loop stimulation STIM")
+        .number("duration_s", &P::duration_s, "s", Range::from(0, 1000, true),
+                "simulated time")
+        .number("dt_out_s", &P::dt_out_s, "s", Range::from(1e-6, 1000),
+                "output interval, at most duration_s")
+        .object("integrator", &P::integrator, integratorTable(), "the integrator");
+    return t;
+  }();
+  return table;
+}
+
 SimulationStats runSingleMuscle(const MuscleParameters& params,
                                 const SingleMuscleProtocol& protocol,
                                 const std::function<void(const SingleMuscleRow&)>& row) {
-  if (!(protocol.duration_s > 0.0 && std::isfinite(protocol.duration_s))) {
-    throw outOfRange("protocol", "duration", protocol.duration_s, "(0, inf) s");
+  singleMuscleTable().validate(protocol, "protocol");
+  if (!(protocol.dt_out_s <= protocol.duration_s)) {
+    throw outOfRange("protocol", "dt_out_s", protocol.dt_out_s, "(0, duration_s] s");
   }
-  if (!(protocol.dt_out_s > 0.0 && protocol.dt_out_s <= protocol.duration_s)) {
-    throw outOfRange("protocol", "dt_out", protocol.dt_out_s, "(0, duration] s");
-  }
-  if (!(protocol.l_MTU_m.minValue() > 0.0)) {
-    throw outOfRange("protocol", "lmtu", protocol.l_MTU_m.minValue(), "(0, inf) m");
-  }
-  validate(protocol.integrator, "protocol");
+  validate(protocol.integrator, "protocol: integrator");
 
   SimTK::MultibodySystem system;
   SimTK::SimbodyMatterSubsystem matter(system);
   SimTK::GeneralForceSubsystem forces(system);
   forces.setNumberOfThreads(1);
   ScheduleClock clock(forces);
-  const EhtmMuscleForce& muscle = EhtmMuscleForce::add(
+  const MuscleForce& muscle = MuscleForce::add(
       forces, "muscle", MuscleModel(params),
       std::make_unique<PrescribedLengthPath>(protocol.l_MTU_m, clock),
       [&] {
@@ -48,7 +74,12 @@ SimulationStats runSingleMuscle(const MuscleParameters& params,
   state.setTime(0.0);
   clock.setActiveTime(state, 0.0);
   system.realize(state, SimTK::Stage::Position);
-  muscle.equilibrateFibre(state);
+  try {
+    muscle.equilibrateFibre(state);
+  } catch (const InputError& e) {
+    throw InputError("protocol: field 'l_MTU_m' = " + formatNumber(protocol.l_MTU_m.value(0)) +
+                     " m at t = 0: " + e.what());
+  }
 
   return runSimulation(
       system, state, clock, protocol.integrator, protocol.duration_s, protocol.dt_out_s,
@@ -58,10 +89,6 @@ SimulationStats runSingleMuscle(const MuscleParameters& params,
         const SingleMuscleRow r{s.getTime(), o.stim.total, o.q,     o.l_CE,
                                 f.v_CE,      o.l_MTU,      o.v_MTU, f.F_MTU,
                                 f.F_CE,      f.F_PEE,      f.F_SEE, f.F_SDE};
-        for (double v : {r.stim, r.q, r.l_CE, r.v_CE, r.F_MTU, r.F_CE, r.F_SDE}) {
-          if (!std::isfinite(v))
-            throw std::runtime_error("a muscle output is not finite");
-        }
         row(r);
       });
 }

@@ -1,11 +1,12 @@
 #pragma once
 // One muscle-tendon unit with a prescribed MTU length l_MTU(t) and an
 // open-loop stimulation STIM(t), integrated by the same Simbody machinery as
-// the arm (EhtmMuscleForce, ScheduleClock, runSimulation). Row 0 is the
+// the arm (MuscleForce, ScheduleClock, runSimulation). Row 0 is the
 // initial equilibrium at t = 0 (v_CE = 0, activation at rest).
 
 #include <functional>
 
+#include "common/field_table.h"
 #include "common/piecewise_linear.h"
 #include "muscle/muscle_parameters.h"
 #include "sim/integrator_settings.h"
@@ -21,6 +22,9 @@ struct SingleMuscleProtocol {
   IntegratorSettings integrator{};
 };
 
+/// The settings of `ehtm muscle`, one table (each is an option).
+const FieldTable<SingleMuscleProtocol>& singleMuscleTable();
+
 struct SingleMuscleRow {
   double t, stim, q, l_CE, v_CE, l_MTU, v_MTU, F_MTU, F_CE, F_PEE, F_SEE, F_SDE;
 };
@@ -28,10 +32,16 @@ struct SingleMuscleRow {
 /// The CSV header of SingleMuscleRow, in order (SI units).
 const char* singleMuscleCsvHeader();
 
-/// InputError for a bad protocol (names the field); std::runtime_error if the
-/// MTU is slack at t = 0. A failure during the run is reported in the stats.
+/// InputError for a bad protocol (names the field), also if the MTU is slack
+/// at t = 0. A failure during the run is reported in the stats.
 SimulationStats runSingleMuscle(const MuscleParameters& params,
                                 const SingleMuscleProtocol& protocol,
                                 const std::function<void(const SingleMuscleRow&)>& row);
+
+/// Runs and writes every row as CSV (singleMuscleCsvHeader()); the file is
+/// opened first (InputError naming it) and keeps the rows of a run that fails.
+SimulationStats runSingleMuscleCsv(const MuscleParameters& params,
+                                   const SingleMuscleProtocol& protocol,
+                                   const std::string& path);
 
 }  // namespace ehtm

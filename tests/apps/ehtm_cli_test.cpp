@@ -139,7 +139,8 @@ TEST(EhtmCli, ShortKistemakerStudyWritesTableAndTimeSeries) {
   const std::string dir = tempPath("kistemaker_short");
   const std::string protocol = tempPath("kistemaker_short.json");
   std::ofstream(protocol) << R"({"start_angle_deg": 45, "target_angles_deg": [95],
-      "switch_times_s": [0.0], "end_time_s": 0.5, "optimisation": {"starts": 1}})";
+      "switch_times_s": [0.0], "end_time_s": 0.5, "optimisation": {"starts": 1},
+      "source_arm": {"label": "viva_female"}, "target_arm": {"label": "thums_v3_male"}})";
   const std::string args = "kistemaker --protocol " + protocol + " --out " + dir +
                            " --female-model " + EHTM_SOURCE_DIR +
                            "/models/viva_female_arm.json" + " --male-model " +
@@ -191,13 +192,15 @@ TEST(EhtmCli, IsometricRejectsABadIntegratorChoice) {
   Result r =
       runEhtm("isometric --model " + model + " --out " + out + " --integrator foo");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("--integrator: integrator \"foo\" is not one of rk_merson"),
+  EXPECT_NE(r.output.find("--integrator: field 'name' = \"foo\" is not one of rk_merson"),
             std::string::npos)
       << r.output;
   r = runEhtm("isometric --model " + model + " --out " + out +
               " --integrator explicit_euler");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("--fixed-step sets fixed_step_s"), std::string::npos)
+  EXPECT_NE(r.output.find("(--integrator, --accuracy, --fixed-step): integrator "
+                          "explicit_euler needs fixed_step_s > 0"),
+            std::string::npos)
       << r.output;
   r = runEhtm("isometric --model " + model + " --out " + out + " --accuracy 2");
   EXPECT_EQ(r.exit_code, 2);

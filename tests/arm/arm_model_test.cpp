@@ -51,7 +51,7 @@ TEST(ArmModel, BadInputNamesTheFileAndField) {
   j = good;
   j["muscles"][1]["path"] = nlohmann::json::array({j["muscles"][1]["path"][0]});
   e = modelErrorOf(j);
-  EXPECT_NE(e.find("muscles[1] (BISH): field 'path' must list at least two points"),
+  EXPECT_NE(e.find("muscles[1] (BISH): field 'path' must be an array of at least 2 objects"),
             std::string::npos)
       << e;
 
@@ -94,8 +94,8 @@ TEST(ArmProtocol, BadInputNamesTheField) {
   j = good;
   j["stimulation"] = {{"BILH", 1.2}};
   EXPECT_NE(protocolErrorOf(j).find(
-                "p.json: muscle BILH (alpha controller): field 'stim_open' has "
-                "values in [1.2, 1.2], outside the allowed range [0, 1]"),
+                "p.json: stimulation.BILH: field 'stimulation' = 1.2 is outside the "
+                "allowed range [0, 1]"),
             std::string::npos)
       << protocolErrorOf(j);
   j = good;

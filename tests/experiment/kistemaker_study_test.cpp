@@ -94,7 +94,8 @@ TEST(KistemakerStudy, ShiftLongerThanTheStepIsAnErrorNamingTheField) {
   const std::string path = testing::TempDir() + "/kistemaker_bad_shift.json";
   std::ofstream(path) << R"({"start_angle_deg": 45, "target_angles_deg": [95, 145],
       "switch_times_s": [0.0, 1.5], "end_time_s": 3.0,
-      "lambda_shift_duration_s": 2.0})";
+      "lambda_shift_duration_s": 2.0, "source_arm": {"label": "a"},
+      "target_arm": {"label": "b"}})";
   try {
     readKistemakerProtocol(path);
     FAIL() << "a shift past the next switch was accepted";

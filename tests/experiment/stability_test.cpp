@@ -15,8 +15,8 @@ const std::string kModel = std::string(EHTM_SOURCE_DIR) + "/models/viva_female_a
 
 TEST(IsometricStudy, BothMuscleModelsPlateauAlikeAndTheEhtmBarelyRings) {
   const ArmModel model = readArmModel(kModel);
-  const IsometricRun ehtm = runIsometric(model, "ehtm", IsometricSettings{});
-  const IsometricRun hill3 = runIsometric(model, "hill3", IsometricSettings{});
+  const IsometricRun ehtm = runIsometric(model, MuscleType::kEhtm, IsometricSettings{});
+  const IsometricRun hill3 = runIsometric(model, MuscleType::kHill3, IsometricSettings{});
   ASSERT_FALSE(ehtm.stats.failed) << ehtm.stats.failure;
   ASSERT_FALSE(hill3.stats.failed) << hill3.stats.failure;
   // Same F_max and curves: plateaus of the same order (the EHTM's tendon
@@ -49,7 +49,7 @@ TEST(IsometricStudy, TheEhtmRingingIsTheLockOscillatorAndConverged) {
   // The DFT over the 0.3 s after the ramp resolves 1 / 0.3 s = 3.3 Hz.
   const double resolution_Hz = 1.0 / 0.3;
   IsometricSettings st;
-  const IsometricRun base = runIsometric(model, "ehtm", st);
+  const IsometricRun base = runIsometric(model, MuscleType::kEhtm, st);
   ASSERT_FALSE(base.stats.failed) << base.stats.failure;
   const double f0 = std::sqrt(st.lock.stiffness_N_m_per_rad / I) / (2 * M_PI);
   EXPECT_NEAR(lockNaturalFrequencyHz(model, st.lock), f0, 1e-12 * f0);
@@ -57,12 +57,12 @@ TEST(IsometricStudy, TheEhtmRingingIsTheLockOscillatorAndConverged) {
 
   IsometricSettings stiff = st;
   stiff.lock.stiffness_N_m_per_rad *= 4;
-  const IsometricRun stiffer = runIsometric(model, "ehtm", stiff);
+  const IsometricRun stiffer = runIsometric(model, MuscleType::kEhtm, stiff);
   EXPECT_NEAR(stiffer.calm.dominant_frequency_Hz, 2 * f0, 0.6 * resolution_Hz);
 
   IsometricSettings tight = st;
   tight.integrator.accuracy = st.integrator.accuracy / 100;
-  const IsometricRun converged = runIsometric(model, "ehtm", tight);
+  const IsometricRun converged = runIsometric(model, MuscleType::kEhtm, tight);
   EXPECT_NEAR(base.calm.ringing_peak_to_peak / converged.calm.ringing_peak_to_peak, 1.0,
               0.1);
   std::printf(

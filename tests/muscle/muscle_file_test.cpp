@@ -97,7 +97,7 @@ TEST(MuscleFile, ActivationModelAndItsFields) {
   j["activation"] = {{"tau_q", 0.03}};
   EXPECT_NE(errorOf(j).find("'model' is required"), std::string::npos);
   j["activation"] = {{"model", "constant"}};
-  EXPECT_NE(errorOf(j).find("'q' is required"), std::string::npos);
+  EXPECT_NE(errorOf(j).find("required field 'q' is missing"), std::string::npos);
   j["activation"] = {{"model", "constant"}, {"q", 0.0}};
   EXPECT_NE(errorOf(j).find("'q' = 0 is outside the allowed range (0, 1]"),
             std::string::npos);

@@ -119,7 +119,7 @@ TEST(EquilibriumSearch, BadInputIsAClearError) {
     EXPECT_NE(std::string(e.what()).find("170"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("[0, 150] deg"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(criterionFromName("comfort", "--criterion"), InputError);
+  EXPECT_THROW(criterionNames().parse("comfort", "--criterion", "criterion"), InputError);
   SearchOptions o = quietOptions();
   o.fixed_groups = {{"DELT", 0.1}};
   EXPECT_THROW(findEquilibria(model, {95}, o), InputError);

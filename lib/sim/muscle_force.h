@@ -1,5 +1,6 @@
 #pragma once
-// The EHTM as a Simbody force element with its own continuous state and its
+// A muscle as a Simbody force element: the EHTM (four elements) or the
+// three-element Hill baseline, selected by MuscleType, with its own continuous state and its
 // own controller (the paper's central idea: the controller lives inside the
 // muscle, with direct access to the muscle's own state).
 //
@@ -35,11 +36,6 @@
 
 namespace ehtm {
 
-/// The contraction model of a muscle element: the four-element EHTM, or the
-/// three-element Hill baseline on a rigid tendon (muscle/hill3_muscle.h),
-/// which has no fibre state: l_CE = l_MTU - l_SEE0.
-enum class MuscleType { kEhtm, kHill3 };
-
 struct MuscleOutputs {
   StimulationParts stim{};     ///< each source and the total STIM [-]
   double activation_state{};   ///< q (Zajac) or gamma (Hatze); q for constant
@@ -47,16 +43,19 @@ struct MuscleOutputs {
   double l_CE{};               ///< [m]
   double l_MTU{};              ///< [m]
   double v_MTU{};              ///< [m/s]
-  ContractionResult forces{};  ///< v_CE and the element forces
+  /// v_CE and the element forces; the three-element muscle has no SEE or SDE
+  /// (both 0) and reports its parallel damper below.
+  ContractionResult forces{};
+  double F_parallel_damping{};  ///< three-element muscle only [N]
   PathGeometry path{};         ///< the path's geometry, for applying F_MTU
 };
 
-class EhtmMuscleForce : public SimTK::Force::Custom::Implementation {
+class MuscleForce : public SimTK::Force::Custom::Implementation {
  public:
   /// Adds itself to `forces` (which owns it) and returns a handle that stays
   /// valid as long as the system. Validates the controller (InputError naming
   /// the muscle) and registers its breakpoints with the clock.
-  static const EhtmMuscleForce& add(SimTK::GeneralForceSubsystem& forces,
+  static const MuscleForce& add(SimTK::GeneralForceSubsystem& forces,
                                     std::string name, MuscleModel muscle,
                                     std::unique_ptr<MusclePath> path,
                                     ControllerParameters controller, ScheduleClock& clock,
@@ -80,8 +79,8 @@ class EhtmMuscleForce : public SimTK::Force::Custom::Implementation {
 
   /// Puts the fibre in force equilibrium (v_CE = v_MTU = 0) at the path's
   /// current length and the state's activation, and starts the history with
-  /// that sample. Needs Stage::Position. std::runtime_error naming the muscle
-  /// if the MTU is slack.
+  /// that sample. Needs Stage::Position. InputError naming the muscle if the
+  /// MTU is slack (no force equilibrium exists).
   void equilibrateFibre(SimTK::State& s) const;
 
   /// Copies the controller's history from one state to another (for states
@@ -99,7 +98,7 @@ class EhtmMuscleForce : public SimTK::Force::Custom::Implementation {
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
 
  private:
-  EhtmMuscleForce(const SimTK::GeneralForceSubsystem& forces, std::string name,
+  MuscleForce(const SimTK::GeneralForceSubsystem& forces, std::string name,
                   MuscleModel muscle, std::unique_ptr<MusclePath> path,
                   ControllerParameters controller, const ScheduleClock& clock,
                   MuscleType type);

@@ -1,6 +1,8 @@
-#include "sim/ehtm_muscle_force.h"
+#include "sim/muscle_force.h"
 
 #include <stdexcept>
+
+#include "common/input_error.h"
 
 #include "muscle/activation_dynamics.h"
 #include "muscle/hill3_muscle.h"
@@ -9,7 +11,7 @@
 
 namespace ehtm {
 
-EhtmMuscleForce::EhtmMuscleForce(const SimTK::GeneralForceSubsystem& forces,
+MuscleForce::MuscleForce(const SimTK::GeneralForceSubsystem& forces,
                                  std::string name, MuscleModel muscle,
                                  std::unique_ptr<MusclePath> path,
                                  ControllerParameters controller,
@@ -25,20 +27,22 @@ EhtmMuscleForce::EhtmMuscleForce(const SimTK::GeneralForceSubsystem& forces,
       activation_offset_(type == MuscleType::kEhtm ? 1 : 0),
       has_history_(needsHistory(controller_)) {}
 
-const EhtmMuscleForce& EhtmMuscleForce::add(SimTK::GeneralForceSubsystem& forces,
+const MuscleForce& MuscleForce::add(SimTK::GeneralForceSubsystem& forces,
                                             std::string name, MuscleModel muscle,
                                             std::unique_ptr<MusclePath> path,
                                             ControllerParameters controller,
                                             ScheduleClock& clock, MuscleType type) {
   validate(controller, "muscle " + name);
   clock.addBreakpoints(controllerBreakpoints(controller));
-  auto* impl = new EhtmMuscleForce(forces, std::move(name), std::move(muscle),
+  // Every delayed query of a trial stage must fall inside the accepted history.
+  if (historyDelay(controller) > 0) clock.limitStep(kMaxStepPerDelay * historyDelay(controller));
+  auto* impl = new MuscleForce(forces, std::move(name), std::move(muscle),
                                    std::move(path), std::move(controller), clock, type);
   SimTK::Force::Custom(forces, impl);  // the subsystem takes ownership
   return *impl;
 }
 
-void EhtmMuscleForce::realizeTopology(SimTK::State& s) const {
+void MuscleForce::realizeTopology(SimTK::State& s) const {
   const MuscleParameters& p = muscle_.params();
   SimTK::Vector z_init(activation_offset_ + (has_activation_state_ ? 1 : 0));
   if (type_ == MuscleType::kEhtm) z_init[0] = 1.0;  // l_CE = l_CEopt until equilibrated
@@ -54,45 +58,46 @@ void EhtmMuscleForce::realizeTopology(SimTK::State& s) const {
   }
 }
 
-double EhtmMuscleForce::fibreLength(const SimTK::State& s) const {
+double MuscleForce::fibreLength(const SimTK::State& s) const {
   if (type_ == MuscleType::kHill3) return path_->length(s) - muscle_.params().l_SEE0;
   return forces_.getZ(s)[z_] * muscle_.params().l_CEopt;
 }
 
-void EhtmMuscleForce::setFibreLength(SimTK::State& s, double l_CE) const {
+void MuscleForce::setFibreLength(SimTK::State& s, double l_CE) const {
   if (type_ == MuscleType::kEhtm) forces_.updZ(s)[z_] = l_CE / muscle_.params().l_CEopt;
 }
 
-double EhtmMuscleForce::activationState(const SimTK::State& s) const {
+double MuscleForce::activationState(const SimTK::State& s) const {
   return has_activation_state_ ? forces_.getZ(s)[z_ + activation_offset_]
                                : muscle_.params().activation.q;
 }
 
-void EhtmMuscleForce::setActivationState(SimTK::State& s, double value) const {
+void MuscleForce::setActivationState(SimTK::State& s, double value) const {
   if (has_activation_state_) forces_.updZ(s)[z_ + activation_offset_] = value;
 }
 
-const MuscleHistory& EhtmMuscleForce::history(const SimTK::State& s) const {
+const MuscleHistory& MuscleForce::history(const SimTK::State& s) const {
   if (!has_history_) return empty_history_;
   return valueOf<MuscleHistory>(forces_.getDiscreteVariable(s, history_index_));
 }
 
-void EhtmMuscleForce::copyHistory(const SimTK::State& from, SimTK::State& to) const {
+void MuscleForce::copyHistory(const SimTK::State& from, SimTK::State& to) const {
   if (!has_history_) return;
   SimTK::Value<MuscleHistory>::updDowncast(
       forces_.updDiscreteVariable(to, history_index_))
       .upd() = history(from);
 }
 
-void EhtmMuscleForce::equilibrateFibre(SimTK::State& s) const {
+void MuscleForce::equilibrateFibre(SimTK::State& s) const {
   const double l_MTU = path_->length(s);
   double l_CE =
       l_MTU - muscle_.params().l_SEE0;  // the three-element muscle's rigid tendon
   if (type_ == MuscleType::kEhtm) {
     try {
       l_CE = solveFibreEquilibrium(muscle_, l_MTU, activationState(s)).l_CE;
-    } catch (const std::runtime_error& e) {
-      throw std::runtime_error("muscle " + name_ + ": " + e.what());
+    } catch (const NoFibreEquilibrium& e) {
+      // The configuration given cannot start: an input error, not a failure.
+      throw InputError("muscle " + name_ + ": " + e.what());
     }
     setFibreLength(s, l_CE);
   }
@@ -105,7 +110,7 @@ void EhtmMuscleForce::equilibrateFibre(SimTK::State& s) const {
   }
 }
 
-MuscleOutputs EhtmMuscleForce::evaluate(const SimTK::State& s) const {
+MuscleOutputs MuscleForce::evaluate(const SimTK::State& s) const {
   const MuscleParameters& p = muscle_.params();
   MuscleOutputs o;
   o.path = path_->geometry(s);
@@ -118,22 +123,24 @@ MuscleOutputs EhtmMuscleForce::evaluate(const SimTK::State& s) const {
   if (type_ == MuscleType::kEhtm) {
     o.forces = contractionDynamics(muscle_, {o.l_CE, o.l_MTU, o.v_MTU, o.q});
   } else {
-    // Rigid tendon: it carries CE + PEE (reported as F_SEE), the damper as F_SDE.
+    // Rigid tendon: no serial elastic or damping element (F_SEE = F_SDE = 0);
+    // the MTU pulls with CE + PEE + the parallel damper.
     const Hill3Result h = hill3Forces(muscle_, o.l_CE, o.v_MTU, o.q);
     o.forces.v_CE = o.v_MTU;
     o.forces.F_isom = h.F_isom;
     o.forces.F_CE = h.F_CE;
     o.forces.F_PEE = h.F_PEE;
-    o.forces.F_SEE = h.F_CE + h.F_PEE;
-    o.forces.F_SDE = h.F_damp;
+    o.forces.F_SEE = 0.0;
+    o.forces.F_SDE = 0.0;
     o.forces.F_MTU = h.F_MTU;
+    o.F_parallel_damping = h.F_damp;
   }
   o.stim = computeStimulation(controller_, s.getTime(), clock_.activeTime(s), history(s),
                               {s.getTime(), o.l_CE, o.forces.v_CE}, p.l_CEopt);
   return o;
 }
 
-void EhtmMuscleForce::calcForce(const SimTK::State& s,
+void MuscleForce::calcForce(const SimTK::State& s,
                                 SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
   MuscleOutputs& o = updValueOf<MuscleOutputs>(forces_.updCacheEntry(s, outputs_index_));
@@ -149,7 +156,7 @@ void EhtmMuscleForce::calcForce(const SimTK::State& s,
   o.path.applyTension(o.forces.F_MTU, body_forces);
 }
 
-void EhtmMuscleForce::realizeAcceleration(const SimTK::State& s) const {
+void MuscleForce::realizeAcceleration(const SimTK::State& s) const {
   if (!has_history_) return;
   const MuscleOutputs& o = outputs(s);
   MuscleHistory& update =
@@ -159,7 +166,7 @@ void EhtmMuscleForce::realizeAcceleration(const SimTK::State& s) const {
   forces_.markDiscreteVarUpdateValueRealized(s, history_index_);
 }
 
-const MuscleOutputs& EhtmMuscleForce::outputs(const SimTK::State& s) const {
+const MuscleOutputs& MuscleForce::outputs(const SimTK::State& s) const {
   return valueOf<MuscleOutputs>(forces_.getCacheEntry(s, outputs_index_));
 }
 

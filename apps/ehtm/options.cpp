@@ -1,0 +1,39 @@
+#include "ehtm/options.h"
+
+#include <sstream>
+
+#include "common/input_error.h"
+
+namespace ehtm::cli {
+
+namespace {
+nlohmann::json scalar(const std::string& text) {
+  if (text == "true") return true;
+  if (text == "false") return false;
+  try {
+    return parseFiniteNumber(text, "");
+  } catch (const InputError&) {
+    return text;  // the table says what it must be
+  }
+}
+}  // namespace
+
+nlohmann::json optionValue(const std::string& text, bool list) {
+  if (!list) return scalar(text);
+  nlohmann::json out = nlohmann::json::array();
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) out.push_back(scalar(item));
+  return out;
+}
+
+std::vector<double> parseNumberList(const std::string& text, const std::string& option) {
+  std::vector<double> values;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) values.push_back(parseFiniteNumber(item, option));
+  if (values.empty()) throw InputError(option + ": no value given");
+  return values;
+}
+
+}  // namespace ehtm::cli

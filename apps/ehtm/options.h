@@ -1,0 +1,49 @@
+#pragma once
+// Command-line options bound to a field of a library table: the option's
+// help (the field's description, unit, default and range) comes from the
+// table, and its value is read through the table, with the same checks and
+// messages as a file, naming the option. Nothing about a field is said twice.
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "common/field_table.h"
+
+namespace ehtm::cli {
+
+/// The JSON value a command-line text stands for: a finite number, true or
+/// false, a comma-separated list of numbers (for list fields), or a string.
+nlohmann::json optionValue(const std::string& text, bool list);
+
+template <class T>
+CLI::Option* addFieldOption(CLI::App* cmd, const std::string& option,
+                            const FieldTable<T>& table, const std::string& field,
+                            T& target) {
+  const auto& f = table.field(field);
+  const bool list = f.type == "array of numbers";
+  std::string help = f.doc + (f.unit == "-" ? "" : " [" + f.unit + "]") + "; " + f.allowed +
+                     "; default " + f.default_text + " (" + f.name + ")";
+  return cmd->add_option_function<std::string>(
+      option,
+      [&table, &target, field, option, list](const std::string& text) {
+        table.readField(field, optionValue(text, list), target, option);
+      },
+      help);
+}
+
+/// A flag that sets a boolean field to true.
+template <class T>
+CLI::Option* addFieldFlag(CLI::App* cmd, const std::string& option,
+                          const FieldTable<T>& table, const std::string& field, T& target) {
+  const auto& f = table.field(field);
+  return cmd->add_flag_callback(
+      option, [&table, &target, field, option] { table.readField(field, true, target, option); },
+      f.doc + " (" + f.name + ")");
+}
+
+/// "45,95,145" -> numbers; InputError naming `option` otherwise.
+std::vector<double> parseNumberList(const std::string& text, const std::string& option);
+
+}  // namespace ehtm::cli

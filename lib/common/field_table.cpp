@@ -1,0 +1,75 @@
+#include "common/field_table.h"
+
+#include <cerrno>
+#include <cstdlib>
+#include <fstream>
+
+namespace ehtm {
+
+std::string Range::text() const {
+  const auto bound = [](double v) {
+    return std::isinf(v) ? std::string(v > 0 ? "inf" : "-inf") : formatNumber(v);
+  };
+  return std::string(lower_open ? "(" : "[") + bound(lower) + ", " + bound(upper) +
+         (upper_open ? ")" : "]");
+}
+
+InputError wrongType(const std::string& context, const std::string& field,
+                     const std::string& what, const nlohmann::json& got) {
+  std::string shown = got.dump();
+  if (shown.size() > 60) shown = shown.substr(0, 57) + "...";
+  return InputError(context + ": field '" + field + "' must be " + what + ", got " +
+                    shown);
+}
+
+double jsonNumber(const nlohmann::json& v, const std::string& context,
+                  const std::string& field) {
+  if (!v.is_number()) throw wrongType(context, field, "a number", v);
+  const double x = v.get<double>();
+  if (!std::isfinite(x)) throw wrongType(context, field, "a finite number", v);
+  return x;
+}
+
+PiecewiseLinear jsonSchedule(const nlohmann::json& v, const std::string& context,
+                             const std::string& field) {
+  if (v.is_number()) return PiecewiseLinear::constant(jsonNumber(v, context, field));
+  if (v.is_string()) {
+    return PiecewiseLinear::parse(v.get<std::string>(),
+                                  context + ": field '" + field + "'");
+  }
+  throw wrongType(context, field, "a number or a \"t:value,...\" string", v);
+}
+
+double parseFiniteNumber(const std::string& text, const std::string& context) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const double x = std::strtod(begin, &end);
+  const bool whole = end != begin && *end == '\0';
+  if (!whole || errno == ERANGE || !std::isfinite(x)) {
+    throw InputError(context + ": '" + text + "' is not a finite number");
+  }
+  return x;
+}
+
+nlohmann::json readJsonFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open the file for reading");
+  // The parser tells each key it reads: an error in a value can then name
+  // the field it belongs to.
+  std::string last_key;
+  const nlohmann::json::parser_callback_t track =
+      [&](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+        if (event == nlohmann::json::parse_event_t::key) last_key = parsed.get<std::string>();
+        return true;
+      };
+  try {
+    return nlohmann::json::parse(in, track);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path + ": not valid JSON" +
+                     (last_key.empty() ? "" : " (at field '" + last_key + "')") + ": " +
+                     e.what());
+  }
+}
+
+}  // namespace ehtm

@@ -1,0 +1,36 @@
+#include "experiment/formats.h"
+
+#include "arm/arm_model.h"
+#include "arm/arm_protocol.h"
+#include "control/controller.h"
+#include "experiment/isometric_study.h"
+#include "experiment/kistemaker_study.h"
+#include "experiment/reflex_study.h"
+#include "muscle/muscle_file.h"
+#include "optimise/eps_file.h"
+#include "optimise/equilibrium_search.h"
+#include "sim/integrator_settings.h"
+#include "sim/single_muscle.h"
+
+namespace ehtm {
+
+std::string allFormatsMarkdown() {
+  std::string md =
+      "Every file is JSON in SI units (degrees only where a name ends in `_deg`). A field "
+      "the format does not know, a missing required field, a value of the wrong type, "
+      "a NaN or infinite number, or a value outside its range is an error that names "
+      "the file, the field, the value and the allowed range (exit 2). Schedules are a "
+      "number (constant) or a string `\"t:v,t:v,...\"` [s:unit]: piecewise linear, "
+      "two points at one time make a step.\n\n";
+  for (const std::string& part :
+       {muscleFormatMarkdown(), armModelFormatMarkdown(), armProtocolFormatMarkdown(),
+        controllerTable().markdown(), integratorTable().markdown(),
+        kistemakerProtocolFormatMarkdown(), searchTable().markdown(), epsFormatMarkdown(),
+        singleMuscleTable().markdown(), isometricTable().markdown(),
+        reflexTable().markdown()}) {
+    md += part + "\n";
+  }
+  return md;
+}
+
+}  // namespace ehtm

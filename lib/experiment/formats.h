@@ -1,0 +1,12 @@
+#pragma once
+// Every input format's documentation, from the formats' own field tables:
+// what `ehtm formats` prints and the README's "Input formats" section holds
+// (a test fails when they differ).
+
+#include <string>
+
+namespace ehtm {
+
+std::string allFormatsMarkdown();
+
+}  // namespace ehtm
