@@ -5,7 +5,8 @@ include(GoogleTest)
 function(ehtm_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                             ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main ehtm_warnings)
   target_compile_definitions(${name} PRIVATE EHTM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
@@ -47,3 +48,8 @@ ehtm_test(experiment_tests
           experiment/stability_test.cpp experiment/integrator_accuracy_test.cpp
           experiment/kistemaker_study_test.cpp
   LIBS ehtm_experiment)
+
+# The main job's outputs, bit for bit, against the reference run.
+add_test(NAME MainJob.TableAndTimeSeriesAreBitIdenticalToTheReferenceRun
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/main_job_identity.sh $<TARGET_FILE:ehtm>
+                 ${PROJECT_SOURCE_DIR})

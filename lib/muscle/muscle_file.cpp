@@ -110,7 +110,7 @@ FieldTable<MuscleParameters> makeMuscleTable() {
   a.name = "activation";
   a.type = "object";
   a.unit = "-";
-  a.allowed = "see Activation: <model>";
+  a.allowed = "see the Activation table of its model";
   a.default_text = "hatze_simplified, Table 1";
   a.doc = "the activation dynamics and their fields";
   a.read = [](const json& j, P& p, const std::string& ctx) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_support.h"
+
 #include <sys/wait.h>
 #include <array>
 #include <cstdio>
@@ -12,6 +14,9 @@
 #include <vector>
 
 namespace {
+
+namespace test = ehtm::test;
+using test::tempPath;
 
 struct Result {
   int exit_code;
@@ -29,12 +34,8 @@ Result runEhtm(const std::string& args) {
   return {WEXITSTATUS(status), output};
 }
 
-std::string tempPath(const std::string& name) {
-  return ::testing::TempDir() + "/" + name;
-}
-
 const std::string kMuscle =
-    std::string(EHTM_SOURCE_DIR) + "/models/muscles/viva_bilh.json";
+    test::sourcePath("models/muscles/viva_bilh.json");
 
 TEST(EhtmCli, MuscleWritesTheDocumentedColumns) {
   const std::string out = tempPath("muscle.csv");
@@ -87,9 +88,8 @@ TEST(EhtmCli, SimulateRunsBothArmsAndWritesPerMuscleColumns) {
   for (const char* arm : {"viva_female_arm", "thums_v3_male_arm"}) {
     const std::string out = tempPath(std::string(arm) + "_sim.csv");
     const Result r =
-        runEhtm("simulate --model " + std::string(EHTM_SOURCE_DIR) + "/models/" + arm +
-                ".json --protocol " + std::string(EHTM_SOURCE_DIR) +
-                "/experiments/examples/flexion_step.json --out " + out);
+        runEhtm("simulate --model " + test::sourcePath("models/") + arm +
+                ".json --protocol " + test::sourcePath("experiments/examples/flexion_step.json --out ") + out);
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find("steps"), std::string::npos);
     std::ifstream in(out);
@@ -110,14 +110,14 @@ TEST(EhtmCli, SimulateRunsBothArmsAndWritesPerMuscleColumns) {
 TEST(EhtmCli, SimulateRunsEachControllerTypeOnBothArms) {
   for (const char* arm : {"viva", "thums"}) {
     const std::string model =
-        std::string(EHTM_SOURCE_DIR) + "/models/" +
+        test::sourcePath("models/") +
         (std::string(arm) == "viva" ? "viva_female_arm" : "thums_v3_male_arm") + ".json";
     for (const char* protocol :
          {"cocontraction_hold_90deg", "lambda_hold_90deg", "hybrid_kistemaker_hold_90deg",
           "hybrid_standard_hold_90deg", "reflex_drop"}) {
       const std::string out = tempPath(std::string(protocol) + "_" + arm + ".csv");
       const Result r = runEhtm("simulate --model " + model + " --protocol " +
-                               std::string(EHTM_SOURCE_DIR) + "/experiments/examples/" +
+                               test::sourcePath("experiments/examples/") +
                                protocol + "_" + arm + ".json --out " + out);
       EXPECT_EQ(r.exit_code, 0) << protocol << " " << arm << ": " << r.output;
       std::ifstream in(out);
@@ -142,9 +142,8 @@ TEST(EhtmCli, ShortKistemakerStudyWritesTableAndTimeSeries) {
       "switch_times_s": [0.0], "end_time_s": 0.5, "optimisation": {"starts": 1},
       "source_arm": {"label": "viva_female"}, "target_arm": {"label": "thums_v3_male"}})";
   const std::string args = "kistemaker --protocol " + protocol + " --out " + dir +
-                           " --female-model " + EHTM_SOURCE_DIR +
-                           "/models/viva_female_arm.json" + " --male-model " +
-                           EHTM_SOURCE_DIR + "/models/thums_v3_male_arm.json";
+                           " --female-model " + test::sourcePath(test::kFemaleArm) +
+                           " --male-model " + test::sourcePath(test::kMaleArm);
   Result r = runEhtm(args + " --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   r = runEhtm(args);
@@ -187,7 +186,7 @@ TEST(EhtmCli, ShortKistemakerStudyWritesTableAndTimeSeries) {
 }
 
 TEST(EhtmCli, IsometricRejectsABadIntegratorChoice) {
-  const std::string model = std::string(EHTM_SOURCE_DIR) + "/models/viva_female_arm.json";
+  const std::string model = test::sourcePath(test::kFemaleArm);
   const std::string out = tempPath("iso_bad");
   Result r =
       runEhtm("isometric --model " + model + " --out " + out + " --integrator foo");
@@ -208,8 +207,7 @@ TEST(EhtmCli, IsometricRejectsABadIntegratorChoice) {
 }
 
 TEST(EhtmCli, TorqueAnglePrintsPeaks) {
-  const Result r = runEhtm("torque-angle --model " + std::string(EHTM_SOURCE_DIR) +
-                           "/models/thums_v3_male_arm.json --out " + tempPath("ta.csv"));
+  const Result r = runEhtm("torque-angle --model " + test::sourcePath("models/thums_v3_male_arm.json --out ") + tempPath("ta.csv"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("peak flexor torque"), std::string::npos) << r.output;
 }
@@ -218,8 +216,7 @@ TEST(EhtmCli, SimulateBadProtocolExitsTwo) {
   const std::string bad = tempPath("bad_protocol.json");
   std::ofstream(bad)
       << R"({"start_angle_deg": 90, "duration_s": 1, "stimulation": {"DELT": 0.2}})";
-  const Result r = runEhtm("simulate --model " + std::string(EHTM_SOURCE_DIR) +
-                           "/models/viva_female_arm.json --protocol " + bad + " --out " +
+  const Result r = runEhtm("simulate --model " + test::sourcePath("models/viva_female_arm.json --protocol ") + bad + " --out " +
                            tempPath("y.csv"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("\"DELT\""), std::string::npos) << r.output;

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "arm_fixtures.h"
+#include "common/units.h"
+
 #include <cmath>
 #include <string>
 #include <vector>
@@ -13,8 +16,6 @@
 namespace ehtm {
 namespace {
 
-const std::string kRoot = EHTM_SOURCE_DIR;
-constexpr double kDeg = M_PI / 180.0;
 
 struct Posture {
   ArmModel model;
@@ -27,9 +28,9 @@ struct Posture {
 // off), and the fibre lengths it settles to: the lambda targets of this posture.
 Posture ninetyDegrees() {
   Posture p;
-  p.model = readArmModel(kRoot + "/models/viva_female_arm.json");
+  p.model = test::femaleArm();
   const ArmProtocol protocol = readArmProtocol(
-      kRoot + "/experiments/examples/cocontraction_hold_90deg_viva.json", p.model);
+      test::sourcePath("experiments/examples/cocontraction_hold_90deg_viva.json"), p.model);
   for (const ControllerParameters& c : protocol.setup.controllers)
     p.stim.push_back(c.stim_open.value(0));
   p.activation = initialActivationStates(p.model, protocol);
@@ -37,7 +38,7 @@ Posture ninetyDegrees() {
   setup.hold_until_s = 10.0;  // locked: the fibres settle at exactly 90 deg
   const ArmSystem arm(p.model, setup);
   SimTK::State end;
-  arm.run(arm.initialState(90 * kDeg, p.activation), protocol.integrator, 1.0, 0.1,
+  arm.run(arm.initialState(90 * kRadPerDeg, p.activation), protocol.integrator, 1.0, 0.1,
           [&](const SimTK::State& s) { end = s; });
   arm.system().realize(end, SimTK::Stage::Dynamics);
   for (int i = 0; i < arm.muscleCount(); ++i)
@@ -75,14 +76,14 @@ double displacementUnderTorque(const Posture& p, ArmSetup setup) {
   double before = 0, after = 0;
   IntegratorSettings integrator;
   const SimulationStats stats =
-      arm.run(arm.initialState(90 * kDeg, p.activation), integrator, 1.5, 0.01,
+      arm.run(arm.initialState(90 * kRadPerDeg, p.activation), integrator, 1.5, 0.01,
               [&](const SimTK::State& s) {
                 if (std::fabs(s.getTime() - 0.5) < 1e-9) before = arm.angle(s);
                 after = arm.angle(s);
               });
   EXPECT_FALSE(stats.failed) << stats.failure;
-  EXPECT_NEAR(before, 90 * kDeg, 0.2 * kDeg);  // the posture holds before the load
-  return (after - before) / kDeg;
+  EXPECT_NEAR(before, 90 * kRadPerDeg, 0.2 * kRadPerDeg);  // the posture holds before the load
+  return (after - before) / kRadPerDeg;
 }
 
 TEST(ArmControllers, ClosedLoopIsStifferThanOpenLoop) {
@@ -114,7 +115,7 @@ TEST(ArmControllers, DelayedHybridOnAllNineMusclesIsFiniteAndBitIdenticalTwice) 
     const ArmSystem arm(p.model, setup);
     std::vector<double> trace;
     const SimulationStats stats =
-        arm.run(arm.initialState(90 * kDeg, p.activation), IntegratorSettings{}, 3.0,
+        arm.run(arm.initialState(90 * kRadPerDeg, p.activation), IntegratorSettings{}, 3.0,
                 0.001, [&](const SimTK::State& s) {
                   trace.push_back(arm.angle(s));
                   for (int i = 0; i < arm.muscleCount(); ++i) {
@@ -150,8 +151,8 @@ TEST(ArmControllers, DelayedFeedbackDoesNotDependOnTheStepLimit) {
   const auto trace = [&](const IntegratorSettings& settings, long* steps) {
     std::vector<double> angle;
     const SimulationStats stats =
-        arm.run(arm.initialState(90 * kDeg, p.activation), settings, 1.2, 0.001,
-                [&](const SimTK::State& s) { angle.push_back(arm.angle(s) / kDeg); });
+        arm.run(arm.initialState(90 * kRadPerDeg, p.activation), settings, 1.2, 0.001,
+                [&](const SimTK::State& s) { angle.push_back(arm.angle(s) / kRadPerDeg); });
     EXPECT_FALSE(stats.failed) << stats.failure;
     *steps = stats.steps;
     return angle;
@@ -177,7 +178,7 @@ TEST(ArmControllers, DelayedFeedbackDoesNotDependOnTheStepLimit) {
 }
 
 TEST(ArmControllers, ReflexFiresAfterStartPlusDelayAndActivationRisesSmoothly) {
-  const ArmModel model = readArmModel(kRoot + "/models/viva_female_arm.json");
+  const ArmModel model = test::femaleArm();
   ArmSetup setup;
   for (const ArmMuscle& m : model.muscles) {
     ControllerParameters c;
@@ -193,7 +194,7 @@ TEST(ArmControllers, ReflexFiresAfterStartPlusDelayAndActivationRisesSmoothly) {
   double first_fire = -1, largest_q_step = 0, longest_fibre_rel = 0;
   std::vector<double> q_prev(9, -1);
   const SimulationStats stats =
-      arm.run(arm.initialState(100 * kDeg), IntegratorSettings{}, 0.6, 0.001,
+      arm.run(arm.initialState(100 * kRadPerDeg), IntegratorSettings{}, 0.6, 0.001,
               [&](const SimTK::State& s) {
                 for (int i = 0; i < arm.muscleCount(); ++i) {
                   const MuscleOutputs& o = arm.muscle(i).outputs(s);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "arm_fixtures.h"
+
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -13,7 +15,7 @@
 namespace ehtm {
 namespace {
 
-const std::string kModel = std::string(EHTM_SOURCE_DIR) + "/models/viva_female_arm.json";
+const std::string kModel = test::sourcePath(test::kFemaleArm);
 
 std::string modelErrorOf(nlohmann::json j) {
   const std::string path = ::testing::TempDir() + "/bad_arm.json";
@@ -35,7 +37,7 @@ TEST(ArmModel, BundledModelsRead) {
   EXPECT_EQ(m.groupMembers("BEF").size(), 2u);
   EXPECT_EQ(m.groups().size(), 6u);  // BEF, BRAC, BRAD, TRLO, MEE, MEF
   const ArmModel male =
-      readArmModel(std::string(EHTM_SOURCE_DIR) + "/models/thums_v3_male_arm.json");
+      test::maleArm();
   EXPECT_DOUBLE_EQ(male.muscles[2].params.F_max, 987.0);  // Table 6 BRAC
 }
 

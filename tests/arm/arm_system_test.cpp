@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "arm_fixtures.h"
+#include "common/units.h"
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -15,15 +18,6 @@
 namespace ehtm {
 namespace {
 
-const std::string kRoot = EHTM_SOURCE_DIR;
-constexpr double kDeg = M_PI / 180.0;
-
-ArmModel viva() {
-  return readArmModel(kRoot + "/models/viva_female_arm.json");
-}
-ArmModel thums() {
-  return readArmModel(kRoot + "/models/thums_v3_male_arm.json");
-}
 
 ArmSetup quiet(const ArmModel& model) {
   return ArmSystem::openLoop(
@@ -31,12 +25,12 @@ ArmSetup quiet(const ArmModel& model) {
 }
 
 TEST(ArmSystem, ForearmSwingingUnderGravityConservesEnergy) {
-  ArmModel model = viva();
+  ArmModel model = test::femaleArm();
   model.muscles.clear();
-  model.elbow.range_min_rad = -170 * kDeg;  // keep the limits out of the swing
-  model.elbow.range_max_rad = 170 * kDeg;
+  model.elbow.range_min_rad = -170 * kRadPerDeg;  // keep the limits out of the swing
+  model.elbow.range_max_rad = 170 * kRadPerDeg;
   const ArmSystem arm(model, quiet(model));
-  const SimTK::State s0 = arm.initialState(60 * kDeg);
+  const SimTK::State s0 = arm.initialState(60 * kRadPerDeg);
   arm.system().realize(s0, SimTK::Stage::Dynamics);
   const double e0 = arm.system().calcEnergy(s0);
   IntegratorSettings tight;
@@ -47,13 +41,13 @@ TEST(ArmSystem, ForearmSwingingUnderGravityConservesEnergy) {
     min_angle = std::min(min_angle, arm.angle(s));
   });
   ASSERT_FALSE(stats.failed) << stats.failure;
-  EXPECT_LT(min_angle, -50 * kDeg);  // it really swung through the hanging posture
+  EXPECT_LT(min_angle, -50 * kRadPerDeg);  // it really swung through the hanging posture
   // Energy scale: m g r ~ 1.2 kg * 9.81 m/s^2 * 0.16 m ~ 1.9 J.
   EXPECT_LT(worst, 1e-6) << "energy drift " << worst << " J";
 }
 
 TEST(ArmSystem, MomentArmFromForcesMatchesPathLengthDerivative) {
-  for (const ArmModel& model : {viva(), thums()}) {
+  for (const ArmModel& model : {test::femaleArm(), test::maleArm()}) {
     const ArmSystem arm(model, quiet(model));
     SimTK::State s = arm.system().getDefaultState();
     for (double deg = 10; deg <= 145; deg += 15) {
@@ -64,8 +58,8 @@ TEST(ArmSystem, MomentArmFromForcesMatchesPathLengthDerivative) {
           arm.system().realize(s, SimTK::Stage::Position);
           return arm.muscle(i).path().length(s);
         };
-        const double fd = -(length(deg * kDeg + h) - length(deg * kDeg - h)) / (2 * h);
-        length(deg * kDeg);
+        const double fd = -(length(deg * kRadPerDeg + h) - length(deg * kRadPerDeg - h)) / (2 * h);
+        length(deg * kRadPerDeg);
         const double r = arm.momentArm(s, i);
         EXPECT_NEAR(r, fd, 1e-6 * std::fabs(fd) + 1e-12)
             << model.name << " " << model.muscles[i].id << " at " << deg << " deg";
@@ -75,9 +69,9 @@ TEST(ArmSystem, MomentArmFromForcesMatchesPathLengthDerivative) {
 }
 
 TEST(ArmSystem, MusclePowerEqualsMinusTorqueTimesSpeed) {
-  const ArmModel model = viva();
+  const ArmModel model = test::femaleArm();
   const ArmProtocol protocol =
-      readArmProtocol(kRoot + "/experiments/examples/flexion_step.json", model);
+      readArmProtocol(test::sourcePath("experiments/examples/flexion_step.json"), model);
   const ArmSystem arm(model, protocol.setup);
   int checked = 0;
   const SimulationStats stats = arm.run(
@@ -108,7 +102,7 @@ TEST(ArmSystem, MusclePowerEqualsMinusTorqueTimesSpeed) {
 // model flips sign (its cylinder takes the shorter way round past ~147 deg,
 // an artefact the shared README describes); ours keeps the posterior side.
 TEST(ArmSystem, MomentArmsMatchTheSharedGeometryTable) {
-  std::ifstream in(kRoot + "/models/reference/holzbaur2005_moment_arms.csv");
+  std::ifstream in(test::sourcePath("models/reference/holzbaur2005_moment_arms.csv"));
   ASSERT_TRUE(in.good());
   std::string line;
   std::getline(in, line);
@@ -122,12 +116,12 @@ TEST(ArmSystem, MomentArmsMatchTheSharedGeometryTable) {
   }
   ASSERT_EQ(table.size(), 31u);
   for (const auto& [model, scale] :
-       {std::pair{thums(), 1.0}, std::pair{viva(), 0.919538}}) {
+       {std::pair{test::maleArm(), 1.0}, std::pair{test::femaleArm(), 0.919538}}) {
     const ArmSystem arm(model, quiet(model));
     SimTK::State s = arm.system().getDefaultState();
     for (const auto& row : table) {
       const double deg = row[0];
-      arm.forearm().setOneQ(s, 0, deg * kDeg);
+      arm.forearm().setOneQ(s, 0, deg * kRadPerDeg);
       arm.system().realize(s, SimTK::Stage::Position);
       for (int i = 0; i < 9; ++i) {
         const ArmMuscle& m = model.muscles[i];
@@ -158,20 +152,20 @@ std::vector<std::pair<double, double>> runProtocol(const ArmModel& model,
                                                    const std::string& file,
                                                    SimulationStats* stats) {
   const ArmProtocol protocol =
-      readArmProtocol(kRoot + "/experiments/examples/" + file, model);
+      readArmProtocol(test::sourcePath("experiments/examples/") + file, model);
   const ArmSystem arm(model, protocol.setup);
   std::vector<std::pair<double, double>> angle_speed;
   *stats =
       arm.run(arm.initialState(protocol.start_angle_rad,
                                initialActivationStates(model, protocol)),
               protocol.integrator, protocol.duration_s, 0.01, [&](const SimTK::State& s) {
-                angle_speed.emplace_back(arm.angle(s) / kDeg, arm.angularSpeed(s) / kDeg);
+                angle_speed.emplace_back(arm.angle(s) / kRadPerDeg, arm.angularSpeed(s) / kRadPerDeg);
               });
   return angle_speed;
 }
 
 TEST(ArmSystem, RelaxedArmSettlesToAPassiveEquilibrium) {
-  for (const ArmModel& model : {viva(), thums()}) {
+  for (const ArmModel& model : {test::femaleArm(), test::maleArm()}) {
     SimulationStats stats;
     const auto a = runProtocol(model, "relaxed_3s.json", &stats);
     ASSERT_FALSE(stats.failed) << stats.failure;
@@ -188,8 +182,8 @@ TEST(ArmSystem, RelaxedArmSettlesToAPassiveEquilibrium) {
 
 TEST(ArmSystem, HandFoundCocontractionHoldsTheElbowAtNinetyDegrees) {
   for (const auto& [model, file] :
-       {std::pair{viva(), "cocontraction_hold_90deg_viva.json"},
-        std::pair{thums(), "cocontraction_hold_90deg_thums.json"}}) {
+       {std::pair{test::femaleArm(), "cocontraction_hold_90deg_viva.json"},
+        std::pair{test::maleArm(), "cocontraction_hold_90deg_thums.json"}}) {
     SimulationStats stats;
     const auto a = runProtocol(model, file, &stats);
     ASSERT_FALSE(stats.failed) << stats.failure;
@@ -199,7 +193,7 @@ TEST(ArmSystem, HandFoundCocontractionHoldsTheElbowAtNinetyDegrees) {
 }
 
 TEST(ArmSystem, TorqueAnglePeaks) {
-  for (const ArmModel& model : {viva(), thums()}) {
+  for (const ArmModel& model : {test::femaleArm(), test::maleArm()}) {
     const auto rows = torqueAngle(model, 0, 150, 5);
     double flex = 0, ext = 0, flex_at = 0, ext_at = 0;
     for (const auto& r : rows) {
@@ -216,21 +210,21 @@ TEST(ArmSystem, TorqueAnglePeaks) {
 // The same muscle, fibre and stimulation in the arm (elbow locked) and alone
 // at the path length of that angle: the same numbers within the accuracy.
 TEST(ArmSystem, LockedArmMuscleEqualsSingleMuscleAtThatLength) {
-  const ArmModel model = viva();
+  const ArmModel model = test::femaleArm();
   ArmSetup setup = quiet(model);
   const PiecewiseLinear stim =
       PiecewiseLinear::parse("0:0,0.05:0,0.05:1,0.4:1,0.4:0", "stim");
   setup.controllers[0].stim_open = stim;  // BILH
   setup.hold_until_s = 10.0;              // locked throughout
   const ArmSystem arm(model, setup);
-  const SimTK::State s0 = arm.initialState(80 * kDeg);
+  const SimTK::State s0 = arm.initialState(80 * kRadPerDeg);
   const double l_MTU = arm.muscle(0).path().length(s0);
   IntegratorSettings tight;
   tight.accuracy = 1e-9;
   std::vector<double> arm_l_CE;
   ASSERT_FALSE(arm.run(s0, tight, 0.6, 0.01,
                        [&](const SimTK::State& s) {
-                         EXPECT_NEAR(arm.angle(s), 80 * kDeg, 1e-12);
+                         EXPECT_NEAR(arm.angle(s), 80 * kRadPerDeg, 1e-12);
                          arm_l_CE.push_back(arm.muscle(0).outputs(s).l_CE);
                        })
                    .failed);

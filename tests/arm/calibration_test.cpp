@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "arm_fixtures.h"
+
 #include <cmath>
 #include <string>
 
@@ -16,7 +18,7 @@ namespace {
 // in equilibrium sits at l_CEopt.
 TEST(Calibration, BundledOffsetsFollowTheRule) {
   const ArmModel model =
-      readArmModel(std::string(EHTM_SOURCE_DIR) + "/models/viva_female_arm.json");
+      test::femaleArm();
   const CalibrationResult r = calibratePathOffsets(model);
   EXPECT_GE(r.peak_flexor_deg, 80);
   EXPECT_LE(r.peak_flexor_deg, 100);

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "arm_fixtures.h"
+
 #include <cmath>
 #include <string>
 
@@ -11,12 +13,11 @@
 namespace ehtm {
 namespace {
 
-const std::string kRoot = EHTM_SOURCE_DIR;
 
 struct Fixture {
-  ArmModel model = readArmModel(kRoot + "/models/viva_female_arm.json");
+  ArmModel model = test::femaleArm();
   KistemakerProtocol protocol =
-      readKistemakerProtocol(kRoot + "/experiments/kistemaker2006/protocol.json");
+      readKistemakerProtocol(test::sourcePath("experiments/kistemaker2006/protocol.json"));
   EpsFile eps;
   Fixture() {
     SearchOptions s;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "arm_fixtures.h"
+
 #include <fstream>
 
 #include "arm/arm_model.h"
@@ -10,7 +12,6 @@
 namespace ehtm {
 namespace {
 
-const std::string kSource = EHTM_SOURCE_DIR;
 
 // Two equilibria at 45 and 95 deg with made-up but distinct targets per muscle.
 EpsFile twoEquilibria(const ArmModel& model) {
@@ -40,7 +41,7 @@ KistemakerProtocol oneStep(double shift_s) {
 
 TEST(KistemakerStudy, BundledProtocolShiftsTheTargetsOverThePlannedMovement) {
   const KistemakerProtocol p =
-      readKistemakerProtocol(kSource + "/experiments/kistemaker2006/protocol.json");
+      readKistemakerProtocol(test::sourcePath("experiments/kistemaker2006/protocol.json"));
   EXPECT_DOUBLE_EQ(p.lambda_shift_duration_s, p.movement_duration_s);
   EXPECT_DOUBLE_EQ(p.kp, 3.0);
   EXPECT_DOUBLE_EQ(p.kd_s, 1.0);
@@ -50,7 +51,7 @@ TEST(KistemakerStudy, BundledProtocolShiftsTheTargetsOverThePlannedMovement) {
 // shift, so dlambda/dt is the difference over the duration; the open-loop
 // stimulation still switches at once.
 TEST(KistemakerStudy, LambdaShiftIsALinearRampWithItsSlope) {
-  const ArmModel model = readArmModel(kSource + "/models/viva_female_arm.json");
+  const ArmModel model = test::femaleArm();
   const EpsFile eps = twoEquilibria(model);
   const double T = 0.25, t0 = 0.2;
   const ArmSetup setup =
@@ -80,7 +81,7 @@ TEST(KistemakerStudy, LambdaShiftIsALinearRampWithItsSlope) {
 }
 
 TEST(KistemakerStudy, NoShiftSwitchesTheTargetsAtOnce) {
-  const ArmModel model = readArmModel(kSource + "/models/viva_female_arm.json");
+  const ArmModel model = test::femaleArm();
   const EpsFile eps = twoEquilibria(model);
   const ArmSetup setup =
       kistemakerSetup(model, eps, ControllerType::kLambda, oneStep(0.0));

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_support.h"
+
 #include <cmath>
 #include <string>
 
@@ -11,7 +13,7 @@
 namespace ehtm {
 namespace {
 
-const std::string kModel = std::string(EHTM_SOURCE_DIR) + "/models/viva_female_arm.json";
+const std::string kModel = test::sourcePath(test::kFemaleArm);
 
 TEST(IsometricStudy, BothMuscleModelsPlateauAlikeAndTheEhtmBarelyRings) {
   const ArmModel model = readArmModel(kModel);

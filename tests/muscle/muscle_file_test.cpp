@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_support.h"
+
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -121,7 +123,7 @@ TEST(MuscleFile, RoundTripsEveryField) {
 
 TEST(MuscleFile, BundledExampleReads) {
   const MuscleParameters p =
-      readMuscleFile(std::string(EHTM_SOURCE_DIR) + "/models/muscles/viva_bilh.json");
+      readMuscleFile(test::sourcePath("models/muscles/viva_bilh.json"));
   EXPECT_DOUBLE_EQ(p.F_max, 283.0);
   EXPECT_DOUBLE_EQ(p.l_CEopt, 0.10918);
 }

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "arm_fixtures.h"
+#include "common/units.h"
+
 #include <cmath>
 #include <string>
 
@@ -15,12 +18,6 @@
 namespace ehtm {
 namespace {
 
-const std::string kRoot = EHTM_SOURCE_DIR;
-constexpr double kDeg = M_PI / 180.0;
-
-ArmModel viva() {
-  return readArmModel(kRoot + "/models/viva_female_arm.json");
-}
 
 SearchOptions quietOptions() {
   SearchOptions o;
@@ -35,11 +32,11 @@ SearchOptions quietOptions() {
 // differences of the path lengths, fibre equilibria from lib/muscle, and a
 // bisection on the extensor stimulation.
 TEST(EquilibriumSearch, TwoMuscleToyArmMatchesADirectRootSolve) {
-  ArmModel toy = viva();
+  ArmModel toy = test::femaleArm();
   toy.muscles = {toy.muscles[toy.muscleIndex("BRAC")],
                  toy.muscles[toy.muscleIndex("TRLA")]};
   toy.muscles[1].group = "EXT";
-  const double angle = 80 * kDeg, flexor_stim = 0.2;
+  const double angle = 80 * kRadPerDeg, flexor_stim = 0.2;
 
   const ArmSystem arm(toy, ArmSystem::openLoop({PiecewiseLinear::constant(0),
                                                 PiecewiseLinear::constant(0)}));
@@ -76,7 +73,7 @@ TEST(EquilibriumSearch, TwoMuscleToyArmMatchesADirectRootSolve) {
 }
 
 TEST(EquilibriumSearch, FemaleArmReachesTheThreeAnglesAndTheFileHoldsAgain) {
-  const ArmModel model = viva();
+  const ArmModel model = test::femaleArm();
   const SearchOptions o = quietOptions();
   const SearchReport r = findEquilibria(model, {45, 95, 145}, o);
   ASSERT_TRUE(r.all_verified);
@@ -99,7 +96,7 @@ TEST(EquilibriumSearch, FemaleArmReachesTheThreeAnglesAndTheFileHoldsAgain) {
 }
 
 TEST(EquilibriumSearch, StiffnessCriterionGivesTheSmallerDisturbanceDisplacement) {
-  const ArmModel model = viva();
+  const ArmModel model = test::femaleArm();
   SearchOptions o = quietOptions();
   const double stiff =
       findEquilibria(model, {95}, o).eps.equilibria[0].disturbance_displacement_deg;
@@ -111,7 +108,7 @@ TEST(EquilibriumSearch, StiffnessCriterionGivesTheSmallerDisturbanceDisplacement
 }
 
 TEST(EquilibriumSearch, BadInputIsAClearError) {
-  const ArmModel model = viva();
+  const ArmModel model = test::femaleArm();
   try {
     findEquilibria(model, {170}, quietOptions());
     FAIL();
@@ -133,8 +130,8 @@ TEST(Transfer, ScalesLambdaByTheRatioOfOptimalMtuLengths) {
 }
 
 TEST(Transfer, ThreeIterationsImproveOnTheFirstAtEveryEquilibrium) {
-  const ArmModel female = viva();
-  const ArmModel male = readArmModel(kRoot + "/models/thums_v3_male_arm.json");
+  const ArmModel female = test::femaleArm();
+  const ArmModel male = test::maleArm();
   const SearchReport r = findEquilibria(female, {45, 95, 145}, quietOptions());
   const TransferResult t = transferEquilibria(female, r.eps, male, TransferSettings{});
   ASSERT_EQ(t.angle_error_deg.size(), 3u);
