@@ -208,6 +208,10 @@ KistemakerProtocol kistemakerProtocolFromJson(const nlohmann::json& j,
   return p;
 }
 
+nlohmann::json kistemakerProtocolToJson(const KistemakerProtocol& p) {
+  return protocolTable().write(p);
+}
+
 KistemakerProtocol readKistemakerProtocol(const std::string& path) {
   return kistemakerProtocolFromJson(readJsonFile(path), path);
 }

@@ -73,6 +73,9 @@ KistemakerProtocol readKistemakerProtocol(const std::string& path);
 KistemakerProtocol kistemakerProtocolFromJson(const nlohmann::json& j,
                                               const std::string& context);
 
+/// Every field, as the file format writes it; reads back to the same protocol.
+nlohmann::json kistemakerProtocolToJson(const KistemakerProtocol& p);
+
 /// The transfer as the protocol sets it: its iterations, gains, delay and
 /// integrator.
 TransferSettings kistemakerTransferSettings(const KistemakerProtocol& p);
