@@ -25,9 +25,9 @@ ehtm_test(muscle_tests
     muscle/muscle_file_test.cpp
   LIBS ehtm_muscle)
 
-ehtm_test(sim_tests SOURCES sim/single_muscle_test.cpp LIBS ehtm_sim)
+ehtm_test(sim_tests SOURCES sim/single_muscle_test.cpp sim/run_simulation_test.cpp LIBS ehtm_sim)
 
-ehtm_test(cli_tests SOURCES apps/ehtm_cli_test.cpp LIBS ehtm_common)
+ehtm_test(cli_tests SOURCES apps/ehtm_cli_test.cpp apps/hostile_input_test.cpp LIBS ehtm_common)
 target_compile_definitions(cli_tests PRIVATE EHTM_BINARY="$<TARGET_FILE:ehtm>")
 add_dependencies(cli_tests ehtm)
 

@@ -316,6 +316,7 @@ std::vector<std::string> ArmModel::groups() const {
 
 ArmModel armModelFromJson(const json& j, const std::string& context) {
   ArmModel model = armModelTable().read(j, context);
+  model.source = context;
   if (model.name.empty()) model.name = context;
   for (std::size_t i = 0; i < model.muscles.size(); ++i) {
     const ArmMuscle& m = model.muscles[i];

@@ -166,7 +166,8 @@ SimTK::State ArmSystem::initialState(double angle_rad,
     try {
       m->equilibrateFibre(s);
     } catch (const InputError& err) {
-      throw InputError(model_.name + " at " + formatNumber(angle_rad * kDegPerRad) +
+      throw InputError((model_.source.empty() ? model_.name : model_.source) + " at " +
+                       formatNumber(angle_rad * kDegPerRad) +
                        " deg: " + err.what() +
                        " (check the muscle's path and path_length_offset_m)");
     }

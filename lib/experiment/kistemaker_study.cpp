@@ -422,7 +422,8 @@ EpsFile kistemakerSourceEquilibria(const KistemakerProtocol& p, const ArmModel& 
   SearchOptions s = p.optimisation;
   s.threads = o.threads;
   s.quiet = !o.progress;
-  const SearchReport r = findEquilibria(source, angles, s, "the protocol's angles");
+  const SearchReport r = findEquilibria(source, angles, s,
+                                        "protocol (start_angle_deg, target_angles_deg)");
   if (!r.all_verified)
     throw SimulationError("an equilibrium of " + source.name + " did not hold");
   if (!path.empty()) writeEpsFile(r.eps, path);

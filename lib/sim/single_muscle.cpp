@@ -61,7 +61,7 @@ SimulationStats runSingleMuscle(const MuscleParameters& params,
   forces.setNumberOfThreads(1);
   ScheduleClock clock(forces);
   const MuscleForce& muscle = MuscleForce::add(
-      forces, "muscle", MuscleModel(params),
+      forces, "MTU", MuscleModel(params),
       std::make_unique<PrescribedLengthPath>(protocol.l_MTU_m, clock),
       [&] {
         ControllerParameters alpha;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "run_ehtm.h"
 #include "test_support.h"
 
 #include <sys/wait.h>
@@ -18,21 +19,8 @@ namespace {
 namespace test = ehtm::test;
 using test::tempPath;
 
-struct Result {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
-
-Result runEhtm(const std::string& args) {
-  const std::string command = std::string(EHTM_BINARY) + " " + args + " 2>&1";
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-  std::string output;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe.get()) != nullptr)
-    output += buffer.data();
-  const int status = pclose(pipe.release());
-  return {WEXITSTATUS(status), output};
-}
+using test::Result;
+using test::runEhtm;
 
 const std::string kMuscle =
     test::sourcePath("models/muscles/viva_bilh.json");

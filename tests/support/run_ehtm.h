@@ -1,0 +1,32 @@
+#pragma once
+// Runs the `ehtm` program as a user does (EHTM_BINARY, set by CMake) and
+// collects its exit code and output.
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+namespace ehtm::test {
+
+struct Result {
+  int exit_code;
+  std::string output;  ///< stdout and stderr
+  bool signalled;      ///< ended by a signal (a crash), not an exit
+};
+
+inline Result runEhtm(const std::string& args) {
+  const std::string command = std::string(EHTM_BINARY) + " " + args + " 2>&1";
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
+  std::string output;
+  std::array<char, 4096> buffer{};
+  while (fgets(buffer.data(), buffer.size(), pipe.get()) != nullptr) output += buffer.data();
+  const int status = pclose(pipe.release());
+  // The shell reports a signal as 128 + its number.
+  const int code = WEXITSTATUS(status);
+  return {code, output, WIFSIGNALED(status) || code > 128};
+}
+
+}  // namespace ehtm::test
