@@ -175,10 +175,10 @@ KistemakerProtocol kistemakerProtocolFromJson(const nlohmann::json& j,
         ": fields 'switch_times_s' and 'target_angles_deg' must have the same length");
   }
   for (std::size_t k = 0; k < p.switch_times_s.size(); ++k) {
-    const double lo = k == 0 ? 0.0 : p.switch_times_s[k - 1];
-    if (!(p.switch_times_s[k] >= lo && p.switch_times_s[k] < p.end_time_s)) {
+    const bool after = k == 0 ? p.switch_times_s[k] >= 0 : p.switch_times_s[k] > p.switch_times_s[k - 1];
+    if (!(after && p.switch_times_s[k] < p.end_time_s)) {
       throw outOfRange(path, "switch_times_s", p.switch_times_s[k],
-                       "[previous switch, end_time_s) s, increasing from 0");
+                       "[0, end_time_s) s, strictly increasing");
     }
   }
   if (p.delay_s > 0 && p.delay_s < kMinDelay_s) {
