@@ -2,7 +2,9 @@ add_executable(ehtm
   ehtm/main.cpp
   ehtm/muscle_command.cpp
   ehtm/arm_commands.cpp
-  ehtm/optimise_commands.cpp
+  ehtm/calibrate_command.cpp
+  ehtm/optimise_command.cpp
+  ehtm/transfer_command.cpp
   ehtm/kistemaker_command.cpp
   ehtm/stability_commands.cpp
   ehtm/formats_command.cpp

@@ -1,4 +1,4 @@
-// `ehtm simulate`, `ehtm torque-angle` and `ehtm calibrate`: the nine-muscle arm.
+// `ehtm simulate` and `ehtm torque-angle`: the nine-muscle arm.
 
 #include <cstdio>
 #include <memory>
@@ -12,11 +12,11 @@ namespace ehtm::cli {
 namespace {
 struct ArmOptions {
   std::string model, protocol, out;
-  double target_deg{90.0};
 };
 
 CLI::App* withModel(CLI::App* cmd, ArmOptions& o) {
-  cmd->add_option("--model", o.model, "arm model file (JSON), e.g. models/viva_female_arm.json")
+  cmd->add_option("--model", o.model,
+                  "arm model file (JSON), e.g. models/viva_female_arm.json")
       ->required()
       ->check(CLI::ExistingFile);
   return cmd;
@@ -25,12 +25,14 @@ CLI::App* withModel(CLI::App* cmd, ArmOptions& o) {
 
 void addArmCommands(CLI::App& app) {
   auto o = std::make_shared<ArmOptions>();
-  CLI::App* sim = withModel(app.add_subcommand("simulate",
-                                               "Simulate the arm under a protocol. Writes a "
-                                               "CSV (columns: README, ehtm simulate) and a "
-                                               "summary line on stderr."),
-                            *o);
-  sim->add_option("--protocol", o->protocol, "protocol file (JSON), e.g. experiments/examples/")
+  CLI::App* sim =
+      withModel(app.add_subcommand("simulate",
+                                   "Simulate the arm under a protocol. Writes a "
+                                   "CSV (columns: README, ehtm simulate) and a "
+                                   "summary line on stderr."),
+                *o);
+  sim->add_option("--protocol", o->protocol,
+                  "protocol file (JSON), e.g. experiments/examples/")
       ->required()
       ->check(CLI::ExistingFile);
   sim->add_option("--out", o->out, "output CSV file")->required();
@@ -41,11 +43,12 @@ void addArmCommands(CLI::App& app) {
   });
 
   CLI::App* ta = withModel(
-      app.add_subcommand("torque-angle",
-                         "Isometric elbow torque at full activation over the elbow's angles: "
-                         "per muscle the MTU force [N], moment arm [m] and torque [N m] with "
-                         "the fibre in equilibrium, and the summed flexor and extensor torques "
-                         "[N m]; prints the peaks' angles."),
+      app.add_subcommand(
+          "torque-angle",
+          "Isometric elbow torque at full activation over the elbow's angles: "
+          "per muscle the MTU force [N], moment arm [m] and torque [N m] with "
+          "the fibre in equilibrium, and the summed flexor and extensor torques "
+          "[N m]; prints the peaks' angles."),
       *o);
   ta->add_option("--out", o->out, "output CSV file")->required();
   ta->callback([o] {
@@ -57,31 +60,11 @@ void addArmCommands(CLI::App& app) {
       if (r.extensor_torque_N_m > ext->extensor_torque_N_m) ext = &r;
     }
     std::printf(
-        "%s: peak flexor torque %.1f N m at %.0f deg, peak extensor torque %.1f N m at %.0f "
+        "%s: peak flexor torque %.1f N m at %.0f deg, peak extensor torque %.1f N m at "
+        "%.0f "
         "deg (%s)\n",
         model.name.c_str(), flex->flexor_torque_N_m, flex->angle_deg,
         ext->extensor_torque_N_m, ext->angle_deg, o->out.c_str());
-  });
-
-  CLI::App* cal = withModel(
-      app.add_subcommand("calibrate",
-                         "Set each muscle's path_length_offset_m by the calibration rule "
-                         "(lib/arm/calibration.h): per functional group, fully active fibres "
-                         "at l_CEopt at an angle theta_c chosen so that the group's isometric "
-                         "torque peaks closest to the target angle."),
-      *o);
-  cal->add_option("--out", o->out, "output model file (may be the same file)")->required();
-  cal->add_option("--target-deg", o->target_deg,
-                  "angle of the torque peaks [deg], inside the elbow's range "
-                  "(target_peak_deg)")
-      ->capture_default_str();
-  cal->callback([o] {
-    const CalibrationResult r = writeCalibratedModel(o->model, o->target_deg, o->out);
-    std::printf(
-        "%s: theta_c flexors %.0f deg (torque peak %.0f deg), extensors %.0f deg (peak %.0f "
-        "deg); wrote %s\n",
-        r.model.name.c_str(), r.theta_c_flexor_deg, r.peak_flexor_deg, r.theta_c_extensor_deg,
-        r.peak_extensor_deg, o->out.c_str());
   });
 }
 

@@ -18,7 +18,9 @@ void reportRun(const char* command, const SimulationStats& stats, const std::str
 
 void addMuscleCommand(CLI::App& app);
 void addArmCommands(CLI::App& app);
-void addOptimiseCommands(CLI::App& app);
+void addCalibrateCommand(CLI::App& app);
+void addOptimiseCommand(CLI::App& app);
+void addTransferCommand(CLI::App& app);
 void addKistemakerCommand(CLI::App& app);
 void addStabilityCommands(CLI::App& app);
 void addFormatsCommand(CLI::App& app);

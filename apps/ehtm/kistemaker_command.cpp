@@ -28,21 +28,28 @@ void addKistemakerCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "kistemaker",
       "The fast elbow movements of Kistemaker et al. (2006), end to end: optimise the "
-      "source arm's equilibria, transfer them to the target arm, simulate each controller "
-      "on both, score them against the reference (MSE, peak velocity, settling time) beside "
+      "source arm's equilibria, transfer them to the target arm, simulate each "
+      "controller "
+      "on both, score them against the reference (MSE, peak velocity, settling time) "
+      "beside "
       "the paper's values. Writes table.md, table.csv, <arm>_<controller>.csv/.sto, the "
       "equilibrium files (reused by the next run) and reference.csv into --out.");
   cmd->add_option("--out", o->out, "output folder")->capture_default_str();
-  cmd->add_option("--protocol", o->protocol, "study protocol (JSON)")->capture_default_str();
-  cmd->add_option("--female-model,--source-model", o->source_model, "source arm (optimised)")
+  cmd->add_option("--protocol", o->protocol, "study protocol (JSON)")
       ->capture_default_str();
-  cmd->add_option("--male-model,--target-model", o->target_model, "target arm (transferred to)")
+  cmd->add_option("--female-model,--source-model", o->source_model,
+                  "source arm (optimised)")
       ->capture_default_str();
-  cmd->add_option("--reference", o->reference,
-                  "measured reference trajectory, CSV with t [s], angle_deg (replaces the "
-                  "reconstruction)");
-  cmd->add_option("--write-reference", o->write_reference,
-                  "only write the protocol's reconstructed reference to this CSV and stop");
+  cmd->add_option("--male-model,--target-model", o->target_model,
+                  "target arm (transferred to)")
+      ->capture_default_str();
+  cmd->add_option(
+      "--reference", o->reference,
+      "measured reference trajectory, CSV with t [s], angle_deg (replaces the "
+      "reconstruction)");
+  cmd->add_option(
+      "--write-reference", o->write_reference,
+      "only write the protocol's reconstructed reference to this CSV and stop");
   cmd->add_flag("--reoptimise", o->study.reoptimise,
                 "optimise again even if the equilibrium files exist");
   cmd->add_option("--threads", o->study.threads, "threads for the optimisation")

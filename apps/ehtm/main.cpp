@@ -13,7 +13,8 @@
 
 namespace ehtm::cli {
 
-void reportRun(const char* command, const SimulationStats& stats, const std::string& out) {
+void reportRun(const char* command, const SimulationStats& stats,
+               const std::string& out) {
   std::fprintf(stderr,
                "%s: simulated %.4g s in %.4g s wall (%.0fx real time), %ld steps, %ld "
                "realizations, wrote %s\n",
@@ -37,7 +38,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   ehtm::cli::addMuscleCommand(app);
   ehtm::cli::addArmCommands(app);
-  ehtm::cli::addOptimiseCommands(app);
+  ehtm::cli::addCalibrateCommand(app);
+  ehtm::cli::addOptimiseCommand(app);
+  ehtm::cli::addTransferCommand(app);
   ehtm::cli::addKistemakerCommand(app);
   ehtm::cli::addStabilityCommands(app);
   ehtm::cli::addFormatsCommand(app);

@@ -23,8 +23,10 @@ void addMuscleCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "muscle",
       "One muscle-tendon unit (MTU) with a prescribed length, integrated in time with a "
-      "Simbody integrator. Writes a CSV with the columns t [s], stim [-], q [-], l_CE [m], "
-      "v_CE [m/s], l_MTU [m], v_MTU [m/s], F_MTU, F_CE, F_PEE, F_SEE, F_SDE [N]; row 0 is "
+      "Simbody integrator. Writes a CSV with the columns t [s], stim [-], q [-], l_CE "
+      "[m], "
+      "v_CE [m/s], l_MTU [m], v_MTU [m/s], F_MTU, F_CE, F_PEE, F_SEE, F_SDE [N]; row 0 "
+      "is "
       "the initial force equilibrium at t = 0.");
   cmd->add_option("--params", o->params, "muscle parameter file (JSON, SI units)")
       ->required()
@@ -34,16 +36,19 @@ void addMuscleCommand(CLI::App& app) {
   auto* curve = addFieldOption(cmd, "--lmtu-curve", table, "l_MTU_m", o->protocol);
   lmtu->description("constant (isometric) MTU length [m]");
   curve->description(
-      "piecewise-linear MTU length over time, \"t:L,...\" [s:m]; two pairs at one time make "
+      "piecewise-linear MTU length over time, \"t:L,...\" [s:m]; two pairs at one time "
+      "make "
       "a step");
   lmtu->excludes(curve);
   addFieldOption(cmd, "--duration", table, "duration_s", o->protocol);
   addFieldOption(cmd, "--stim", table, "stim", o->protocol)
       ->description(
-          "piecewise-linear stimulation in [0, 1], \"t:value,...\" [s:-]; two pairs at one "
+          "piecewise-linear stimulation in [0, 1], \"t:value,...\" [s:-]; two pairs at "
+          "one "
           "time make a step, e.g. \"0:0,0.1:0,0.1:1,1.1:1,1.1:0\"; default 0");
   addFieldOption(cmd, "--dt-out", table, "dt_out_s", o->protocol);
-  addFieldOption(cmd, "--accuracy", integratorTable(), "accuracy", o->protocol.integrator);
+  addFieldOption(cmd, "--accuracy", integratorTable(), "accuracy",
+                 o->protocol.integrator);
   addFieldOption(cmd, "--integrator", integratorTable(), "name", o->protocol.integrator);
   cmd->add_option("--out", o->out, "output CSV file")->required();
   cmd->callback([o, lmtu, curve] {

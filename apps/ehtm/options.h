@@ -23,8 +23,8 @@ CLI::Option* addFieldOption(CLI::App* cmd, const std::string& option,
                             T& target) {
   const auto& f = table.field(field);
   const bool list = f.type == "array of numbers";
-  std::string help = f.doc + (f.unit == "-" ? "" : " [" + f.unit + "]") + "; " + f.allowed +
-                     "; default " + f.default_text + " (" + f.name + ")";
+  std::string help = f.doc + (f.unit == "-" ? "" : " [" + f.unit + "]") + "; " +
+                     f.allowed + "; default " + f.default_text + " (" + f.name + ")";
   return cmd->add_option_function<std::string>(
       option,
       [&table, &target, field, option, list](const std::string& text) {
@@ -36,10 +36,12 @@ CLI::Option* addFieldOption(CLI::App* cmd, const std::string& option,
 /// A flag that sets a boolean field to true.
 template <class T>
 CLI::Option* addFieldFlag(CLI::App* cmd, const std::string& option,
-                          const FieldTable<T>& table, const std::string& field, T& target) {
+                          const FieldTable<T>& table, const std::string& field,
+                          T& target) {
   const auto& f = table.field(field);
   return cmd->add_flag_callback(
-      option, [&table, &target, field, option] { table.readField(field, true, target, option); },
+      option,
+      [&table, &target, field, option] { table.readField(field, true, target, option); },
       f.doc + " (" + f.name + ")");
 }
 

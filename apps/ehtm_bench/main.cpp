@@ -198,9 +198,9 @@ int runBench(const std::vector<std::string>& only, const std::string& eps_path) 
   KistemakerProtocol p =
       readKistemakerProtocol("experiments/kistemaker2006/protocol.json");
   // The study's own first stage (optimised and verified), or a given file.
-  const EpsFile eps = eps_path.empty()
-                          ? kistemakerSourceEquilibria(p, female, KistemakerStudyOptions{})
-                          : readEpsFile(eps_path, female);
+  const EpsFile eps =
+      eps_path.empty() ? kistemakerSourceEquilibria(p, female, KistemakerStudyOptions{})
+                       : readEpsFile(eps_path, female);
 
   if (wanted(only, "muscle")) {
     header("Arm");

@@ -88,7 +88,8 @@ void readInertia(const json& v, ForearmSegment& f, const std::string& ctx) {
   Eigen::Matrix3d m;
   if (!v.is_array() || v.size() != 3) throw InputError(ictx + " must be a 3x3 array");
   for (int r = 0; r < 3; ++r) {
-    if (!v[r].is_array() || v[r].size() != 3) throw InputError(ictx + " must be a 3x3 array");
+    if (!v[r].is_array() || v[r].size() != 3)
+      throw InputError(ictx + " must be a 3x3 array");
     for (int c = 0; c < 3; ++c) {
       m(r, c) = jsonNumber(v[r][c], ctx, "inertia_about_com_kg_m2");
       f.inertia_about_com_kg_m2[r][c] = m(r, c);
@@ -97,7 +98,8 @@ void readInertia(const json& v, ForearmSegment& f, const std::string& ctx) {
   if ((m - m.transpose()).cwiseAbs().maxCoeff() > 1e-12 * m.cwiseAbs().maxCoeff()) {
     throw InputError(ictx + " is not symmetric");
   }
-  const Eigen::Vector3d eig = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(m).eigenvalues();
+  const Eigen::Vector3d eig =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(m).eigenvalues();
   if (!(eig.minCoeff() > 0)) {
     throw InputError(ictx + " is not positive definite (smallest eigenvalue " +
                      formatNumber(eig.minCoeff()) + " kg m^2)");
@@ -149,7 +151,8 @@ const FieldTable<CylinderSpec>& cylinderTable() {
     FieldTable<C> t("Arm model: wrap cylinder",
                     "A cylinder on the upper arm that the elbow-crossing segment wraps "
                     "over (`wrap_cylinder` of a muscle).");
-    t.vec3("center_m", &C::center_m, "m", "a point on the axis, upper-arm frame").required();
+    t.vec3("center_m", &C::center_m, "m", "a point on the axis, upper-arm frame")
+        .required();
     t.vec3("axis", &C::axis, "-", "the axis, upper-arm frame", true).required();
     t.number("radius_m", &C::radius_m, "m", Range::positive(), "radius").required();
     t.choice("sense", &C::sense, wrapSenseNames(),
@@ -188,7 +191,9 @@ const FieldTable<ArmMuscle>& armMuscleTable() {
     params.check = [](const M& m, const std::string& ctx) {
       validate(m.params, ctx + ": params");
     };
-    params.write = [](const M& m, json& j) { j["params"] = muscleParametersToJson(m.params); };
+    params.write = [](const M& m, json& j) {
+      j["params"] = muscleParametersToJson(m.params);
+    };
     t.custom(params);
     t.objects("path", &M::path, pathPointTable(),
               "origin, via points, insertion; crosses the elbow 1 to 4 times", 2)
@@ -221,12 +226,13 @@ void completeMuscle(ArmMuscle& m, const std::string& ctx) {
   for (std::size_t i = 1; i < m.path.size(); ++i)
     crossings += m.path[i].body != m.path[i - 1].body;
   if (crossings == 0) {
-    throw InputError(ctx + ": field 'path' never crosses the elbow (all points on one body)");
+    throw InputError(ctx +
+                     ": field 'path' never crosses the elbow (all points on one body)");
   }
   if (crossings > kMaxElbowCrossings) {
-    throw InputError(ctx + ": field 'path' crosses the elbow " + std::to_string(crossings) +
-                     " times, at most " + std::to_string(kMaxElbowCrossings) +
-                     " are allowed");
+    throw InputError(ctx + ": field 'path' crosses the elbow " +
+                     std::to_string(crossings) + " times, at most " +
+                     std::to_string(kMaxElbowCrossings) + " are allowed");
   }
 }
 
@@ -254,12 +260,15 @@ const FieldTable<ArmModel>& armModelTable() {
     muscles.doc = "the muscles";
     // Each muscle's errors name its index and, where it has one, its id.
     muscles.read = [](const json& v, ArmModel& model, const std::string& ctx) {
-      if (!v.is_array() || v.empty()) throw wrongType(ctx, "muscles", "a non-empty array", v);
+      if (!v.is_array() || v.empty())
+        throw wrongType(ctx, "muscles", "a non-empty array", v);
       model.muscles.clear();
       for (std::size_t i = 0; i < v.size(); ++i) {
-        const bool named = v[i].is_object() && v[i].contains("id") && v[i]["id"].is_string();
-        const std::string mctx = ctx + ": muscles[" + std::to_string(i) + "]" +
-                                 (named ? " (" + v[i]["id"].get<std::string>() + ")" : "");
+        const bool named =
+            v[i].is_object() && v[i].contains("id") && v[i]["id"].is_string();
+        const std::string mctx =
+            ctx + ": muscles[" + std::to_string(i) + "]" +
+            (named ? " (" + v[i]["id"].get<std::string>() + ")" : "");
         ArmMuscle m = armMuscleTable().read(v[i], mctx);
         completeMuscle(m, mctx);
         model.muscles.push_back(std::move(m));
@@ -267,11 +276,13 @@ const FieldTable<ArmModel>& armModelTable() {
     };
     muscles.check = [](const ArmModel& model, const std::string& ctx) {
       for (std::size_t i = 0; i < model.muscles.size(); ++i)
-        armMuscleTable().validate(model.muscles[i], ctx + ": muscles[" + std::to_string(i) + "]");
+        armMuscleTable().validate(model.muscles[i],
+                                  ctx + ": muscles[" + std::to_string(i) + "]");
     };
     muscles.write = [](const ArmModel& model, json& j) {
       j["muscles"] = json::array();
-      for (const ArmMuscle& m : model.muscles) j["muscles"].push_back(armMuscleTable().write(m));
+      for (const ArmMuscle& m : model.muscles)
+        j["muscles"].push_back(armMuscleTable().write(m));
     };
     t.custom(muscles);
     return t;

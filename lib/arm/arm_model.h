@@ -76,7 +76,7 @@ struct ForearmSegment {
 
 struct ArmModel {
   std::string name;
-  std::string source;  ///< where it was read from (a file's path), for messages
+  std::string source;    ///< where it was read from (a file's path), for messages
   Vec3d gravity_m_s2{};  ///< gravity in the upper-arm frame [m/s^2]
   ElbowJoint elbow{};
   ForearmSegment forearm{};

@@ -25,22 +25,21 @@ SimulationStats simulateArmCsv(const ArmModel& model, const ArmProtocol& protoco
                                const std::string& path) {
   CsvFile csv(path, armRunColumns(model));
   const ArmSystem arm(model, protocol.setup);
-  const SimTK::State s0 =
-      arm.initialState(protocol.start_angle_rad, initialActivationStates(model, protocol));
+  const SimTK::State s0 = arm.initialState(protocol.start_angle_rad,
+                                           initialActivationStates(model, protocol));
   std::vector<double> row;
-  const SimulationStats stats =
-      arm.run(s0, protocol.integrator, protocol.duration_s, protocol.dt_out_s,
-              [&](const SimTK::State& s) {
-                row = {s.getTime(), arm.angle(s) * kDegPerRad,
-                       arm.angularSpeed(s) * kDegPerRad};
-                for (int i = 0; i < arm.muscleCount(); ++i) {
-                  const MuscleOutputs& m = arm.muscle(i).outputs(s);
-                  row.insert(row.end(), {m.stim.total, m.stim.open_loop, m.stim.feedback,
-                                         m.stim.reflex, m.stim.external, m.q, m.l_CE,
-                                         m.forces.v_CE, m.l_MTU, m.forces.F_MTU});
-                }
-                csv.row(row);
-              });
+  const SimulationStats stats = arm.run(
+      s0, protocol.integrator, protocol.duration_s, protocol.dt_out_s,
+      [&](const SimTK::State& s) {
+        row = {s.getTime(), arm.angle(s) * kDegPerRad, arm.angularSpeed(s) * kDegPerRad};
+        for (int i = 0; i < arm.muscleCount(); ++i) {
+          const MuscleOutputs& m = arm.muscle(i).outputs(s);
+          row.insert(row.end(), {m.stim.total, m.stim.open_loop, m.stim.feedback,
+                                 m.stim.reflex, m.stim.external, m.q, m.l_CE,
+                                 m.forces.v_CE, m.l_MTU, m.forces.F_MTU});
+        }
+        csv.row(row);
+      });
   csv.commit();  // every row whole, also when the run failed part way
   return stats;
 }
@@ -50,11 +49,13 @@ std::vector<TorqueAngleRow> writeTorqueAngleCsv(const ArmModel& model,
                                                 const std::string& path) {
   std::vector<std::string> cols{"angle_deg"};
   for (const ArmMuscle& m : model.muscles) {
-    for (const char* c : {"_F_N", "_moment_arm_m", "_torque_N_m"}) cols.push_back(m.id + c);
+    for (const char* c : {"_F_N", "_moment_arm_m", "_torque_N_m"})
+      cols.push_back(m.id + c);
   }
   cols.insert(cols.end(), {"flexor_torque_N_m", "extensor_torque_N_m"});
   CsvFile csv(path, cols);
-  const std::vector<TorqueAngleRow> rows = torqueAngle(model, range.from_deg, range.to_deg, range.step_deg);
+  const std::vector<TorqueAngleRow> rows =
+      torqueAngle(model, range.from_deg, range.to_deg, range.step_deg);
   for (const TorqueAngleRow& r : rows) {
     std::vector<double> v{r.angle_deg};
     for (std::size_t i = 0; i < r.force_N.size(); ++i)
@@ -66,7 +67,8 @@ std::vector<TorqueAngleRow> writeTorqueAngleCsv(const ArmModel& model,
   return rows;
 }
 
-CalibrationResult writeCalibratedModel(const std::string& model_path, double target_peak_deg,
+CalibrationResult writeCalibratedModel(const std::string& model_path,
+                                       double target_peak_deg,
                                        const std::string& out_path) {
   nlohmann::json file = readJsonFile(model_path);
   const ArmModel model = armModelFromJson(file, model_path);

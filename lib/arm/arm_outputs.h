@@ -36,7 +36,8 @@ std::vector<TorqueAngleRow> writeTorqueAngleCsv(const ArmModel& model,
 /// The model file at `model_path` with each muscle's path_length_offset_m
 /// calibrated (calibration.h) and the calibration recorded in "provenance".
 /// InputError if the target lies outside the elbow's range.
-CalibrationResult writeCalibratedModel(const std::string& model_path, double target_peak_deg,
+CalibrationResult writeCalibratedModel(const std::string& model_path,
+                                       double target_peak_deg,
                                        const std::string& out_path);
 
 }  // namespace ehtm

@@ -38,7 +38,8 @@ const FieldTable<ExternalLoad>& loadTable() {
         .required();
     t.schedule("schedule", &L::schedule, "N m or N", Range::any(), "the load over time")
         .required();
-    t.vec3("point_m", &L::point_m, "m", "forearm_force: point of application, forearm frame");
+    t.vec3("point_m", &L::point_m, "m",
+           "forearm_force: point of application, forearm frame");
     t.vec3("direction", &L::direction, "-",
            "forearm_force: direction, upper-arm frame (normalised)", true);
     return t;
@@ -82,7 +83,8 @@ const FieldTable<ProtocolFile>& protocolTable() {
     t.note("description", "string", "free text");
     t.number(
          "start_angle_deg", [](F& f) -> double& { return f.protocol.start_angle_rad; },
-         "deg", Range::any(), "elbow flexion at t = 0, inside the model's range", kRadPerDeg)
+         "deg", Range::any(), "elbow flexion at t = 0, inside the model's range",
+         kRadPerDeg)
         .required();
     t.number(
          "duration_s", [](F& f) -> double& { return f.protocol.duration_s; }, "s",
@@ -95,8 +97,9 @@ const FieldTable<ProtocolFile>& protocolTable() {
         "integrator", [](F& f) -> IntegratorSettings& { return f.protocol.integrator; },
         integratorTable(), "the integrator");
     t.number(
-        "hold_until_s", [](F& f) -> double& { return f.protocol.setup.hold_until_s; }, "s",
-        Range::nonNegative(), "the elbow is locked until then (settling), below duration_s");
+        "hold_until_s", [](F& f) -> double& { return f.protocol.setup.hold_until_s; },
+        "s", Range::nonNegative(),
+        "the elbow is locked until then (settling), below duration_s");
     t.boolean(
         "gravity", [](F& f) -> bool& { return f.protocol.setup.gravity; }, "gravity on");
     t.choice(
@@ -104,29 +107,30 @@ const FieldTable<ProtocolFile>& protocolTable() {
         [](F& f) -> InitialActivation& { return f.protocol.initial_activation; },
         initialActivationNames(),
         "rest: q0 / gamma = 0; steady: what each muscle's STIM(0) settles to");
-    t.custom(namedMap("stimulation", "object of schedules", &F::stimulation,
-                      "open-loop (alpha) STIM in [0, 1] per muscle or group; others get 0; "
-                      "an id overrides its group",
-                      [](const json& v, const std::string& ctx) {
-                        PiecewiseLinear c = jsonSchedule(v, ctx, "stimulation");
-                        if (!(c.minValue() >= 0 && c.maxValue() <= 1)) {
-                          throw outOfRange(ctx, "stimulation",
-                                           c.minValue() < 0 ? c.minValue() : c.maxValue(),
-                                           "[0, 1]");
-                        }
-                        return c;
-                      }));
-    t.custom(namedMap("controllers", "object of controllers", &F::controllers,
-                      "a controller per muscle or group (see Controller); a muscle may not "
-                      "appear in both stimulation and controllers",
-                      [](const json& v, const std::string& ctx) {
-                        ControllerParameters c = controllerTable().read(v, ctx);
-                        if (c.type != ControllerType::kAlpha &&
-                            c.type != ControllerType::kReflex && !v.contains("lambda_m")) {
-                          throw InputError(ctx + ": required field 'lambda_m' is missing");
-                        }
-                        return c;
-                      }));
+    t.custom(namedMap(
+        "stimulation", "object of schedules", &F::stimulation,
+        "open-loop (alpha) STIM in [0, 1] per muscle or group; others get 0; "
+        "an id overrides its group",
+        [](const json& v, const std::string& ctx) {
+          PiecewiseLinear c = jsonSchedule(v, ctx, "stimulation");
+          if (!(c.minValue() >= 0 && c.maxValue() <= 1)) {
+            throw outOfRange(ctx, "stimulation",
+                             c.minValue() < 0 ? c.minValue() : c.maxValue(), "[0, 1]");
+          }
+          return c;
+        }));
+    t.custom(
+        namedMap("controllers", "object of controllers", &F::controllers,
+                 "a controller per muscle or group (see Controller); a muscle may not "
+                 "appear in both stimulation and controllers",
+                 [](const json& v, const std::string& ctx) {
+                   ControllerParameters c = controllerTable().read(v, ctx);
+                   if (c.type != ControllerType::kAlpha &&
+                       c.type != ControllerType::kReflex && !v.contains("lambda_m")) {
+                     throw InputError(ctx + ": required field 'lambda_m' is missing");
+                   }
+                   return c;
+                 }));
     FieldTable<F>::Field loads;
     loads.name = "loads";
     loads.type = "array of objects";

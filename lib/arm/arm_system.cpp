@@ -6,8 +6,8 @@
 #include "arm/vec3.h"
 #include "arm/via_point_path.h"
 #include "common/input_error.h"
-#include "muscle/activation_dynamics.h"
 #include "common/units.h"
+#include "muscle/activation_dynamics.h"
 
 namespace ehtm {
 
@@ -19,8 +19,9 @@ SimTK::Body::Rigid forearmBody(const ForearmSegment& f) {
     for (int c = 0; c < 3; ++c) I(r, c) = f.inertia_about_com_kg_m2[r][c];
   }
   const SimTK::Inertia about_com(I);
-  return SimTK::Body::Rigid(SimTK::MassProperties(
-      f.mass_kg, toSimTK(f.com_m), about_com.shiftFromMassCenter(toSimTK(f.com_m), f.mass_kg)));
+  return SimTK::Body::Rigid(
+      SimTK::MassProperties(f.mass_kg, toSimTK(f.com_m),
+                            about_com.shiftFromMassCenter(toSimTK(f.com_m), f.mass_kg)));
 }
 
 SimTK::Transform elbowFrame(const ElbowJoint& e) {
@@ -43,8 +44,8 @@ class ScheduledLoads : public SimTK::Force::Custom::Implementation {
       if (load.kind == ExternalLoad::Kind::kElbowTorque) {
         forearm_.applyOneMobilityForce(s, 0, size, mobility_forces);
       } else {
-        forearm_.applyForceToBodyPoint(s, toSimTK(load.point_m), size * toSimTK(load.direction),
-                                       body_forces);
+        forearm_.applyForceToBodyPoint(s, toSimTK(load.point_m),
+                                       size * toSimTK(load.direction), body_forces);
       }
     }
   }
@@ -167,8 +168,7 @@ SimTK::State ArmSystem::initialState(double angle_rad,
       m->equilibrateFibre(s);
     } catch (const InputError& err) {
       throw InputError((model_.source.empty() ? model_.name : model_.source) + " at " +
-                       formatNumber(angle_rad * kDegPerRad) +
-                       " deg: " + err.what() +
+                       formatNumber(angle_rad * kDegPerRad) + " deg: " + err.what() +
                        " (check the muscle's path and path_length_offset_m)");
     }
   }

@@ -5,9 +5,9 @@
 
 #include "arm/arm_system.h"
 #include "arm/torque_angle.h"
+#include "common/units.h"
 #include "muscle/parallel_elastic_element.h"
 #include "muscle/serial_elastic_element.h"
-#include "common/units.h"
 
 namespace ehtm {
 

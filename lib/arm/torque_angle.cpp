@@ -3,10 +3,10 @@
 #include <cmath>
 
 #include "arm/arm_system.h"
+#include "common/units.h"
 #include "muscle/hill3_muscle.h"
 #include "muscle/initial_equilibrium.h"
 #include "muscle/serial_elastic_element.h"
-#include "common/units.h"
 
 namespace ehtm {
 

@@ -34,7 +34,8 @@ class EnumNames {
   /// "a, b, c"
   std::string list(const char* separator = ", ") const {
     std::string out;
-    for (const auto& [n, v] : items_) out += (out.empty() ? "" : separator) + std::string(n);
+    for (const auto& [n, v] : items_)
+      out += (out.empty() ? "" : separator) + std::string(n);
     return out;
   }
   const std::vector<std::pair<const char*, E>>& items() const { return items_; }

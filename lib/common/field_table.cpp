@@ -60,7 +60,8 @@ nlohmann::json readJsonFile(const std::string& path) {
   std::string last_key;
   const nlohmann::json::parser_callback_t track =
       [&](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
-        if (event == nlohmann::json::parse_event_t::key) last_key = parsed.get<std::string>();
+        if (event == nlohmann::json::parse_event_t::key)
+          last_key = parsed.get<std::string>();
         return true;
       };
   try {

@@ -101,12 +101,14 @@ class FieldTable {
     const std::string field = name;
     f.read = [=](const nlohmann::json& v, T& t, const std::string& ctx) {
       const double x = jsonNumber(v, ctx, field);
-      if (!range.contains(x)) throw outOfRange(ctx, field, x, range.text() + unitText(unit));
+      if (!range.contains(x))
+        throw outOfRange(ctx, field, x, range.text() + unitText(unit));
       get(t) = x * scale;
     };
     f.check = [=](const T& t, const std::string& ctx) {
       const double x = get(mut(t)) / scale;
-      if (!range.contains(x)) throw outOfRange(ctx, field, x, range.text() + unitText(unit));
+      if (!range.contains(x))
+        throw outOfRange(ctx, field, x, range.text() + unitText(unit));
     };
     f.write = [=](const T& t, nlohmann::json& j) { j[field] = get(mut(t)) / scale; };
     return add(std::move(f));
@@ -193,7 +195,8 @@ class FieldTable {
     const std::string field = name;
     const auto check = [=](const PiecewiseLinear& c, const std::string& ctx) {
       for (double x : {c.minValue(), c.maxValue()}) {
-        if (!range.contains(x)) throw outOfRange(ctx, field, x, range.text() + unitText(unit));
+        if (!range.contains(x))
+          throw outOfRange(ctx, field, x, range.text() + unitText(unit));
       }
     };
     f.read = [=](const nlohmann::json& v, T& t, const std::string& ctx) {
@@ -217,15 +220,18 @@ class FieldTable {
   FieldTable& numbers(const char* name, Member member, const char* unit, Range each,
                       const char* doc) {
     const auto get = access(member);
-    Field f = base(name, "array of numbers", unit, each.text() + " each, at least one", doc);
+    Field f =
+        base(name, "array of numbers", unit, each.text() + " each, at least one", doc);
     f.default_text = listText(get(prototype_));
     const std::string field = name;
     f.read = [=](const nlohmann::json& v, T& t, const std::string& ctx) {
-      if (!v.is_array() || v.empty()) throw wrongType(ctx, field, "a non-empty array of numbers", v);
+      if (!v.is_array() || v.empty())
+        throw wrongType(ctx, field, "a non-empty array of numbers", v);
       std::vector<double> out;
       for (const auto& x : v) {
         const double d = jsonNumber(x, ctx, field);
-        if (!each.contains(d)) throw outOfRange(ctx, field, d, each.text() + unitText(unit));
+        if (!each.contains(d))
+          throw outOfRange(ctx, field, d, each.text() + unitText(unit));
         out.push_back(d);
       }
       get(mut(t)) = std::move(out);
@@ -246,7 +252,8 @@ class FieldTable {
       std::map<std::string, double> out;
       for (const auto& [key, x] : v.items()) {
         const double d = jsonNumber(x, ctx + ": " + field, key);
-        if (!range.contains(d)) throw outOfRange(ctx + ": " + field, key, d, range.text() + unitText(unit));
+        if (!range.contains(d))
+          throw outOfRange(ctx + ": " + field, key, d, range.text() + unitText(unit));
         out[key] = d;
       }
       get(t) = std::move(out);
@@ -259,17 +266,20 @@ class FieldTable {
   FieldTable& vec3(const char* name, Member member, const char* unit, const char* doc,
                    bool unit_vector = false) {
     const auto get = access(member);
-    Field f = base(name, "[x, y, z]", unit, unit_vector ? "not zero (normalised)" : "any",
-                   doc);
-    f.default_text = listText({get(prototype_)[0], get(prototype_)[1], get(prototype_)[2]});
+    Field f =
+        base(name, "[x, y, z]", unit, unit_vector ? "not zero (normalised)" : "any", doc);
+    f.default_text =
+        listText({get(prototype_)[0], get(prototype_)[1], get(prototype_)[2]});
     const std::string field = name;
     f.read = [=](const nlohmann::json& v, T& t, const std::string& ctx) {
-      if (!v.is_array() || v.size() != 3) throw wrongType(ctx, field, "an array of 3 numbers", v);
+      if (!v.is_array() || v.size() != 3)
+        throw wrongType(ctx, field, "an array of 3 numbers", v);
       std::array<double, 3> out{};
       for (int i = 0; i < 3; ++i) out[i] = jsonNumber(v[i], ctx, field);
       if (unit_vector) {
         const double n = std::sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2]);
-        if (!(n > 1e-9)) throw InputError(ctx + ": field '" + field + "' must not be zero");
+        if (!(n > 1e-9))
+          throw InputError(ctx + ": field '" + field + "' must not be zero");
         for (double& c : out) c /= n;
       }
       get(mut(t)) = out;
@@ -284,7 +294,7 @@ class FieldTable {
     Field f = base(name, "object", "-", "see " + sub.title(), doc);
     f.default_text = "see " + sub.title();
     f.read = [get, &sub, field = std::string(name)](const nlohmann::json& v, T& t,
-                                                   const std::string& ctx) {
+                                                    const std::string& ctx) {
       sub.read(v, get(mut(t)), ctx + ": " + field);
     };
     f.check = [get, &sub, field = std::string(name)](const T& t, const std::string& ctx) {
@@ -299,16 +309,17 @@ class FieldTable {
   FieldTable& objects(const char* name, Member member, const FieldTable<S>& sub,
                       const char* doc, std::size_t min_size = 0) {
     const auto get = access(member);
-    Field f = base(name, "array of objects", "-",
-                    "see " + sub.title() +
-                        (min_size ? ", at least " + std::to_string(min_size) : ""),
-                    doc);
+    Field f = base(
+        name, "array of objects", "-",
+        "see " + sub.title() + (min_size ? ", at least " + std::to_string(min_size) : ""),
+        doc);
     f.default_text = min_size ? "-" : "[]";
     f.read = [get, &sub, min_size, field = std::string(name)](
                  const nlohmann::json& v, T& t, const std::string& ctx) {
       if (!v.is_array() || v.size() < min_size) {
         throw wrongType(ctx, field,
-                        "an array of at least " + std::to_string(min_size) + " objects", v);
+                        "an array of at least " + std::to_string(min_size) + " objects",
+                        v);
       }
       std::vector<S> out;
       for (std::size_t i = 0; i < v.size(); ++i) {
@@ -350,8 +361,8 @@ class FieldTable {
     }
     for (const auto& item : j.items()) {
       if (find(item.key()) == nullptr) {
-        throw InputError(context + ": unknown field '" + item.key() + "' (known: " +
-                         names() + ")");
+        throw InputError(context + ": unknown field '" + item.key() +
+                         "' (known: " + names() + ")");
       }
     }
     for (const Field& f : fields_) {
@@ -412,8 +423,9 @@ class FieldTable {
   std::string markdown() const {
     std::string md = "### " + title_ + "\n\n";
     if (!intro_.empty()) md += intro_ + "\n\n";
-    md += "| field | type | unit | default | allowed | description |\n"
-          "|---|---|---|---|---|---|\n";
+    md +=
+        "| field | type | unit | default | allowed | description |\n"
+        "|---|---|---|---|---|---|\n";
     for (const Field& f : fields_) {
       md += "| `" + f.name + "` | " + f.type + " | " + f.unit + " | " + f.default_text +
             " | " + f.allowed + " | " + f.doc + " |\n";
@@ -438,7 +450,8 @@ class FieldTable {
   }
   static std::string listText(const std::vector<double>& v) {
     std::string out = "[";
-    for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + formatNumber(v[i]);
+    for (std::size_t i = 0; i < v.size(); ++i)
+      out += (i ? ", " : "") + formatNumber(v[i]);
     return out + "]";
   }
   static std::string scheduleText(const PiecewiseLinear& c) {
@@ -461,7 +474,8 @@ class FieldTable {
     return f;
   }
   FieldTable& add(Field f) {
-    if (find(f.name) != nullptr) throw std::logic_error(title_ + ": field twice: " + f.name);
+    if (find(f.name) != nullptr)
+      throw std::logic_error(title_ + ": field twice: " + f.name);
     fields_.push_back(std::move(f));
     return *this;
   }

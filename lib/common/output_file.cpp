@@ -10,7 +10,8 @@
 
 namespace ehtm {
 
-OutputFile::OutputFile(std::string path) : path_(std::move(path)), part_(path_ + ".part") {
+OutputFile::OutputFile(std::string path)
+    : path_(std::move(path)), part_(path_ + ".part") {
   out_.open(part_);
   if (!out_) {
     throw InputError(path_ + ": cannot open the file for writing (" +

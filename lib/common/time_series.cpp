@@ -26,10 +26,12 @@ void writeCsv(const TimeSeries& series, const std::string& path) {
   file.commit();
 }
 
-void writeSto(const TimeSeries& series, const std::string& name, const std::string& path) {
+void writeSto(const TimeSeries& series, const std::string& name,
+              const std::string& path) {
   OutputFile file(path);
   file.stream() << name << "\nversion=1\nnRows=" << series.rows.size()
-                << "\nnColumns=" << series.columns.size() << "\ninDegrees=yes\nendheader\n";
+                << "\nnColumns=" << series.columns.size()
+                << "\ninDegrees=yes\nendheader\n";
   writeRows(series, "time", "\t", file.stream());
   file.commit();
 }

@@ -27,13 +27,15 @@ const FieldTable<ControllerParameters>& controllerTable() {
     FieldTable<C> t("Controller",
                     "One entry of a protocol's `controllers` (control/controller.h, the "
                     "paper's Eqs. 3-9). Schedules are numbers or \"t:v,...\" strings.");
-    t.choice("type", &C::type, controllerTypeNames(),
-             "alpha (Eq. 3), lambda (Eq. 4), hybrids (Eqs. 5, 6), stretch reflex (Eqs. 7-9)")
+    t.choice(
+         "type", &C::type, controllerTypeNames(),
+         "alpha (Eq. 3), lambda (Eq. 4), hybrids (Eqs. 5, 6), stretch reflex (Eqs. 7-9)")
         .required()
         .schedule("stim_open", &C::stim_open, "-", Range::unitClosed(),
                   "open-loop stimulation STIM_open(t)")
-        .schedule("lambda_m", &C::lambda_m, "m", Range::any(),
-                  "target fibre length lambda(t), > 0 (required by lambda and the hybrids)")
+        .schedule(
+            "lambda_m", &C::lambda_m, "m", Range::any(),
+            "target fibre length lambda(t), > 0 (required by lambda and the hybrids)")
         .number("kp", &C::kp, "-", Range::any(), "position gain of Eq. 4")
         .number("kd_s", &C::kd_s, "s", Range::any(), "speed gain of Eq. 4")
         .number("delay_s", &C::delay_s, "s", Range::nonNegative(),
@@ -74,11 +76,13 @@ bool usesLambda(ControllerType t) {
 void validate(const ControllerParameters& c, const std::string& context) {
   const std::string ctx = context + " (" + controllerTypeName(c.type) + " controller)";
   controllerTable().validate(c, ctx);
-  for (const auto& [field, delay] : {std::pair{"delay_s", c.delay_s}, {"tau_s", c.tau_s}}) {
+  for (const auto& [field, delay] :
+       {std::pair{"delay_s", c.delay_s}, {"tau_s", c.tau_s}}) {
     if (delay > 0 && delay < kMinDelay_s) {
       throw outOfRange(ctx, field, delay,
-                       "0 or [" + formatNumber(kMinDelay_s) + ", inf) s (the step is "
-                       "limited to the delay)");
+                       "0 or [" + formatNumber(kMinDelay_s) +
+                           ", inf) s (the step is "
+                           "limited to the delay)");
     }
   }
   if (usesLambda(c.type) && !(c.lambda_m.minValue() > 0.0)) {

@@ -16,7 +16,8 @@ namespace ehtm {
 
 std::string allFormatsMarkdown() {
   std::string md =
-      "Every file is JSON in SI units (degrees only where a name ends in `_deg`). A field "
+      "Every file is JSON in SI units (degrees only where a name ends in `_deg`). A "
+      "field "
       "the format does not know, a missing required field, a value of the wrong type, "
       "a NaN or infinite number, or a value outside its range is an error that names "
       "the file, the field, the value and the allowed range (exit 2). Schedules are a "

@@ -12,14 +12,16 @@
 namespace ehtm {
 
 namespace {
-constexpr double kPlateauWindow_s = 0.1;  // the plateau: the mean over the run's last 0.1 s
+constexpr double kPlateauWindow_s =
+    0.1;  // the plateau: the mean over the run's last 0.1 s
 }
 
 const FieldTable<IsometricSettings>& isometricTable() {
   using S = IsometricSettings;
   static const FieldTable<S> table = [] {
-    FieldTable<S> t("Isometric settings",
-                    "The settings of `ehtm isometric` (paper Fig. 15); each is an option.");
+    FieldTable<S> t(
+        "Isometric settings",
+        "The settings of `ehtm isometric` (paper Fig. 15); each is an option.");
     t.number("angle_deg", &S::angle_deg, "deg", Range::from(-180, 180),
              "elbow angle held by the lock, inside the model's range")
         .number("ramp_start_s", &S::ramp_start_s, "s", Range::positive(),
@@ -46,10 +48,11 @@ const FieldTable<IsometricSettings>& isometricTable() {
 void validate(const IsometricSettings& st, const std::string& context) {
   isometricTable().validate(st, context);
   validate(st.integrator, context + ": integrator");
-  if (!(st.ramp_start_s < st.ramp_end_s && st.ramp_end_s + kPlateauWindow_s <= st.end_s)) {
+  if (!(st.ramp_start_s < st.ramp_end_s &&
+        st.ramp_end_s + kPlateauWindow_s <= st.end_s)) {
     throw InputError(context + ": ramp_start_s = " + formatNumber(st.ramp_start_s) +
-                     ", ramp_end_s = " + formatNumber(st.ramp_end_s) + ", end_s = " +
-                     formatNumber(st.end_s) +
+                     ", ramp_end_s = " + formatNumber(st.ramp_end_s) +
+                     ", end_s = " + formatNumber(st.end_s) +
                      " must satisfy ramp_start_s < ramp_end_s <= end_s - 0.1 s");
   }
 }
@@ -111,7 +114,8 @@ IsometricStudy runIsometricStudy(const ArmModel& model, const IsometricSettings&
   study.lock_frequency_Hz = lockNaturalFrequencyHz(model, st.lock);
   std::string rows;
   std::string csv =
-      "muscle_model,plateau_N_m,overshoot_N_m,ripple_N_m,ringing_N_m,dominant_frequency_Hz\n";
+      "muscle_model,plateau_N_m,overshoot_N_m,ripple_N_m,ringing_N_m,dominant_frequency_"
+      "Hz\n";
   for (MuscleType type : {MuscleType::kEhtm, MuscleType::kHill3}) {
     const char* name = muscleTypeNames().name(type);
     IsometricRun r = runIsometric(model, type, st);
@@ -146,19 +150,22 @@ IsometricStudy runIsometricStudy(const ArmModel& model, const IsometricSettings&
       "# Isometric stability (paper Fig. 15), " + model.name + "\n\nElbow held at " +
       formatNumber(st.angle_deg) + " deg by a stiff joint lock (" +
       formatNumber(st.lock.stiffness_N_m_per_rad) + " N m/rad, " +
-      formatNumber(st.lock.damping_N_m_s_per_rad) + " N m s/rad); extensor STIM ramps 0 -> 1 over " +
-      formatNumber(st.ramp_start_s) + "-" + formatNumber(st.ramp_end_s) + " s, held to " +
-      formatNumber(st.end_s) +
-      " s; gravity off. Joint reaction = the lock's torque. Plateau: mean over the last 0.1 s; "
-      "overshoot above it after the ramp's start; ripple: peak to peak after the ramp's end; "
-      "ringing: peak to peak of the signal minus its 20 ms moving average there; frequency: "
+      formatNumber(st.lock.damping_N_m_s_per_rad) +
+      " N m s/rad); extensor STIM ramps 0 -> 1 over " + formatNumber(st.ramp_start_s) +
+      "-" + formatNumber(st.ramp_end_s) + " s, held to " + formatNumber(st.end_s) +
+      " s; gravity off. Joint reaction = the lock's torque. Plateau: mean over the last "
+      "0.1 s; "
+      "overshoot above it after the ramp's start; ripple: peak to peak after the ramp's "
+      "end; "
+      "ringing: peak to peak of the signal minus its 20 ms moving average there; "
+      "frequency: "
       "the ringing's largest DFT amplitude.\n\n"
       "| muscle model | plateau (N m) | overshoot (N m) | ripple after the ramp (N m) | "
       "ringing (N m) | dominant frequency (Hz) |\n"
       "|---|---|---|---|---|---|\n" +
       rows + "\nThe " + (ringing[0] > ringing[1] ? "EHTM" : "three-element") +
-      " run rings more (ringing " + formatNumber(std::max(ringing[0], ringing[1])) + " vs " +
-      formatNumber(std::min(ringing[0], ringing[1])) +
+      " run rings more (ringing " + formatNumber(std::max(ringing[0], ringing[1])) +
+      " vs " + formatNumber(std::min(ringing[0], ringing[1])) +
       " N m). The forearm alone on the lock spring rings at " +
       formatNumber(std::round(10 * study.lock_frequency_Hz) / 10) +
       " Hz (sqrt(k / I) / 2 pi): a ringing there is mechanical.\n";

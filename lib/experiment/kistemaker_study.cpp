@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <tuple>
 
-#include "arm/arm_system.h"
 #include <algorithm>
+#include "arm/arm_system.h"
 
 #include "common/field_table.h"
 #include "common/input_error.h"
@@ -64,8 +64,9 @@ namespace {
 
 const FieldTable<KistemakerArm>& armTable() {
   static const FieldTable<KistemakerArm> table = [] {
-    FieldTable<KistemakerArm> t("Kistemaker protocol: arm",
-                                "`source_arm` (optimised) and `target_arm` (transferred to).");
+    FieldTable<KistemakerArm> t(
+        "Kistemaker protocol: arm",
+        "`source_arm` (optimised) and `target_arm` (transferred to).");
     t.string("label", &KistemakerArm::label, "the arm's name in file names and tables")
         .required();
     t.numberMap("paper_mse_deg2", &KistemakerArm::paper_mse_deg2, "deg^2",
@@ -93,7 +94,8 @@ FieldTable<KistemakerProtocol>::Field controllerListField() {
       const ControllerType c =
           controllerTypeNames().parse(name.get<std::string>(), ctx, "controllers");
       if (c == ControllerType::kReflex ||
-          std::find(p.controllers.begin(), p.controllers.end(), c) != p.controllers.end()) {
+          std::find(p.controllers.begin(), p.controllers.end(), c) !=
+              p.controllers.end()) {
         throw InputError(ctx + ": field 'controllers' = " + v.dump() +
                          ": each of alpha, lambda, hybrid_kistemaker, hybrid_standard at "
                          "most once");
@@ -103,7 +105,8 @@ FieldTable<KistemakerProtocol>::Field controllerListField() {
   };
   f.write = [](const KistemakerProtocol& p, nlohmann::json& j) {
     j["controllers"] = nlohmann::json::array();
-    for (ControllerType c : p.controllers) j["controllers"].push_back(controllerTypeName(c));
+    for (ControllerType c : p.controllers)
+      j["controllers"].push_back(controllerTypeName(c));
   };
   return f;
 }
@@ -111,8 +114,9 @@ FieldTable<KistemakerProtocol>::Field controllerListField() {
 const FieldTable<KistemakerProtocol>& protocolTable() {
   using P = KistemakerProtocol;
   static const FieldTable<P> table = [] {
-    FieldTable<P> t("Kistemaker protocol",
-                    "The study of `ehtm kistemaker` (experiments/kistemaker2006/protocol.json).");
+    FieldTable<P> t(
+        "Kistemaker protocol",
+        "The study of `ehtm kistemaker` (experiments/kistemaker2006/protocol.json).");
     t.note("description", "string", "free text");
     t.note("movement_duration_source", "string", "where movement_duration_s comes from");
     t.note("lambda_shift_source", "string", "where lambda_shift_duration_s comes from");
@@ -149,7 +153,8 @@ const FieldTable<KistemakerProtocol>& protocolTable() {
                 "how the source arm's equilibria are found")
         .integer("transfer_iterations", &P::transfer_iterations, Range::from(1, 100),
                  "hybrid iterations of the transfer to the target arm (section 4.4)")
-        .object("integrator", &P::integrator, integratorTable(), "the integrator of every run")
+        .object("integrator", &P::integrator, integratorTable(),
+                "the integrator of every run")
         .object("source_arm", &P::source_arm, armTable(), "the optimised arm")
         .required()
         .object("target_arm", &P::target_arm, armTable(), "the arm transferred to")
@@ -175,7 +180,8 @@ KistemakerProtocol kistemakerProtocolFromJson(const nlohmann::json& j,
         ": fields 'switch_times_s' and 'target_angles_deg' must have the same length");
   }
   for (std::size_t k = 0; k < p.switch_times_s.size(); ++k) {
-    const bool after = k == 0 ? p.switch_times_s[k] >= 0 : p.switch_times_s[k] > p.switch_times_s[k - 1];
+    const bool after =
+        k == 0 ? p.switch_times_s[k] >= 0 : p.switch_times_s[k] > p.switch_times_s[k - 1];
     if (!(after && p.switch_times_s[k] < p.end_time_s)) {
       throw outOfRange(path, "switch_times_s", p.switch_times_s[k],
                        "[0, end_time_s) s, strictly increasing");
@@ -185,7 +191,8 @@ KistemakerProtocol kistemakerProtocolFromJson(const nlohmann::json& j,
     throw outOfRange(path, "delay_s", p.delay_s,
                      "0 or [" + formatNumber(kMinDelay_s) + ", inf) s");
   }
-  for (const auto& [field, dt] : {std::pair{"dt_out_s", p.dt_out_s}, {"score_dt_s", p.score_dt_s}}) {
+  for (const auto& [field, dt] :
+       {std::pair{"dt_out_s", p.dt_out_s}, {"score_dt_s", p.score_dt_s}}) {
     if (!(dt <= p.end_time_s)) throw outOfRange(path, field, dt, "(0, end_time_s] s");
   }
   for (std::size_t k = 0; k < p.switch_times_s.size(); ++k) {
@@ -266,7 +273,8 @@ Signal readReferenceCsv(const std::string& path) {
     }
     const std::string ctx = path + ": row " + std::to_string(row);
     s.t.push_back(parseFiniteNumber(line.substr(0, comma), ctx + ", column t"));
-    s.value.push_back(parseFiniteNumber(line.substr(comma + 1), ctx + ", column angle_deg"));
+    s.value.push_back(
+        parseFiniteNumber(line.substr(comma + 1), ctx + ", column angle_deg"));
     if (s.t.size() > 1 && !(s.t.back() > s.t[s.t.size() - 2])) {
       throw InputError(ctx + ": times must increase");
     }
@@ -325,8 +333,8 @@ KistemakerRun runKistemaker(
   }
   KistemakerRun run;
   run.stats = arm.run(
-      arm.initialState(p.start_angle_deg * kRadPerDeg, activation), p.integrator, p.end_time_s,
-      p.dt_out_s,
+      arm.initialState(p.start_angle_deg * kRadPerDeg, activation), p.integrator,
+      p.end_time_s, p.dt_out_s,
       [&](const SimTK::State& s) {
         run.angle_deg.t.push_back(s.getTime());
         run.angle_deg.value.push_back(arm.angle(s) * kDegPerRad);
@@ -360,7 +368,8 @@ namespace {
 bool hasAngles(const EpsFile& eps, const std::vector<double>& angles) {
   for (double a : angles) {
     bool found = false;
-    for (const auto& p : eps.equilibria) found = found || std::fabs(p.target_deg - a) < 1e-9;
+    for (const auto& p : eps.equilibria)
+      found = found || std::fabs(p.target_deg - a) < 1e-9;
     if (!found) return false;
   }
   return true;
@@ -413,7 +422,8 @@ EpsFile kistemakerSourceEquilibria(const KistemakerProtocol& p, const ArmModel& 
     if (o.progress) o.progress(line);
   };
   if (!*fresh) {
-    progress("equilibria of " + source.name + " from " + path + " (--reoptimise to redo)");
+    progress("equilibria of " + source.name + " from " + path +
+             " (--reoptimise to redo)");
     return eps;
   }
   progress("optimising the equilibria of " + source.name + " (" +
@@ -422,14 +432,14 @@ EpsFile kistemakerSourceEquilibria(const KistemakerProtocol& p, const ArmModel& 
   SearchOptions s = p.optimisation;
   s.threads = o.threads;
   s.quiet = !o.progress;
-  const SearchReport r = findEquilibria(source, angles, s,
-                                        "protocol (start_angle_deg, target_angles_deg)");
+  const SearchReport r =
+      findEquilibria(source, angles, s, "protocol (start_angle_deg, target_angles_deg)");
   if (!r.all_verified)
     throw SimulationError("an equilibrium of " + source.name + " did not hold");
   if (!path.empty()) writeEpsFile(r.eps, path);
   progress("  " + std::to_string(r.evaluations) + " static evaluations, " +
-           std::to_string(r.simulations) + " simulations, " + cell(r.wall_time_s, "%.2f") +
-           " s");
+           std::to_string(r.simulations) + " simulations, " +
+           cell(r.wall_time_s, "%.2f") + " s");
   return r.eps;
 }
 
@@ -464,12 +474,14 @@ std::string tableMarkdown(const KistemakerStudyResult& r, const KistemakerProtoc
       md += "| " + arm.label + " | " + controllerTypeName(c.controller) + " | " +
             cell(sc.mse_deg2, "%.2f") + " | " + cell(c.paper_mse_deg2, "%.2f") + " | " +
             cell(peak1, "%.1f") + " | " + cell(peak2, "%.1f") + " | " +
-            cell(settling(sc, 0), "%.3f") + " | " + cell(settling(sc, 1), "%.3f") + " |\n";
+            cell(settling(sc, 0), "%.3f") + " | " + cell(settling(sc, 1), "%.3f") +
+            " |\n";
       if (c.controller == ControllerType::kAlpha) alpha_peak = {peak1, peak2};
       if (c.controller == ControllerType::kHybridKistemaker) hybrid_peak = {peak1, peak2};
     }
     if (std::isfinite(alpha_peak[1]) && std::isfinite(hybrid_peak[1])) {
-      ratios += "- " + arm.label + ": hybrid (Kistemaker) / alpha peak velocity on step 2 = " +
+      ratios += "- " + arm.label +
+                ": hybrid (Kistemaker) / alpha peak velocity on step 2 = " +
                 cell(hybrid_peak[1] / alpha_peak[1], "%.2f") +
                 " (the paper reports more than 2.5); on step 1 = " +
                 cell(hybrid_peak[0] / alpha_peak[0], "%.2f") + "\n";
@@ -513,14 +525,15 @@ KistemakerStudyResult runKistemakerStudy(const KistemakerProtocol& p,
   const EpsFile source_eps = kistemakerSourceEquilibria(p, source, o, &fresh);
 
   // 2. Transfer to the target arm (cached with the source's file).
-  const std::string target_eps_path = writing ? file(p.target_arm.label + "_eps.json") : "";
+  const std::string target_eps_path =
+      writing ? file(p.target_arm.label + "_eps.json") : "";
   EpsFile target_eps;
   if (!fresh && exists(target_eps_path)) {
     target_eps = readEpsFile(target_eps_path, target);
     progress("transferred equilibria of " + target.name + " from " + target_eps_path);
   } else {
-    progress("transferring to " + target.name + " (" + std::to_string(p.transfer_iterations) +
-             " hybrid iterations)");
+    progress("transferring to " + target.name + " (" +
+             std::to_string(p.transfer_iterations) + " hybrid iterations)");
     const TransferResult r =
         transferEquilibria(source, source_eps, target, kistemakerTransferSettings(p));
     target_eps = r.eps;
@@ -539,10 +552,10 @@ KistemakerStudyResult runKistemakerStudy(const KistemakerProtocol& p,
 
   // 4. Every arm and controller; each run's series is written as it ends.
   for (const auto& [arm, model, eps] :
-       {std::tuple<const KistemakerArm&, const ArmModel&, const EpsFile&>{p.source_arm, source,
-                                                                          source_eps},
-        std::tuple<const KistemakerArm&, const ArmModel&, const EpsFile&>{p.target_arm, target,
-                                                                          target_eps}}) {
+       {std::tuple<const KistemakerArm&, const ArmModel&, const EpsFile&>{
+            p.source_arm, source, source_eps},
+        std::tuple<const KistemakerArm&, const ArmModel&, const EpsFile&>{
+            p.target_arm, target, target_eps}}) {
     KistemakerArmResult& arm_result = result.arms.emplace_back();
     arm_result.label = arm.label;
     arm_result.eps = eps;
@@ -568,10 +581,10 @@ KistemakerStudyResult runKistemakerStudy(const KistemakerProtocol& p,
         writeSto(c.series, arm.label + "_" + controllerTypeName(type), base + ".sto");
       }
       if (c.run.stats.failed) {
-        throw SimulationError(arm.label + " " + controllerTypeName(type) + ": " +
-                                  c.run.stats.failure +
-                                  (writing ? " (rows up to then are in " + base + ".csv)" : ""),
-                              c.run.stats.simulated_time_s);
+        throw SimulationError(
+            arm.label + " " + controllerTypeName(type) + ": " + c.run.stats.failure +
+                (writing ? " (rows up to then are in " + base + ".csv)" : ""),
+            c.run.stats.simulated_time_s);
       }
       c.score = scoreRun(c.run, result.reference, p);
       const auto paper = arm.paper_mse_deg2.find(controllerTypeName(type));

@@ -51,16 +51,16 @@ struct KistemakerProtocol {
   /// switch time, so that Eq. 4's speed term acts on v_CE - dlambda/dt.
   double lambda_shift_duration_s{0.0};
   double settling_band_deg{2.0};
-  double score_dt_s{0.001};  ///< MSE grid
+  double score_dt_s{0.001};      ///< MSE grid
   SearchOptions optimisation{};  ///< the source arm's equilibria
   int transfer_iterations{3};
   IntegratorSettings integrator{};
   KistemakerArm source_arm;  ///< optimised (required in a file)
   KistemakerArm target_arm;  ///< transferred to, no optimiser (required in a file)
   /// The controllers simulated on each arm, in the table's order.
-  std::vector<ControllerType> controllers{
-      ControllerType::kAlpha, ControllerType::kLambda, ControllerType::kHybridKistemaker,
-      ControllerType::kHybridStandard};
+  std::vector<ControllerType> controllers{ControllerType::kAlpha, ControllerType::kLambda,
+                                          ControllerType::kHybridKistemaker,
+                                          ControllerType::kHybridStandard};
 
   /// start, then the targets: the equilibria the study needs.
   std::vector<double> equilibriumAngles() const;
@@ -131,7 +131,8 @@ struct KistemakerStudyOptions {
 struct KistemakerControllerResult {
   ControllerType controller;
   KistemakerRun run;
-  TimeSeries series;  ///< t, angle_deg, omega_deg_s, reference_deg, per muscle stim, q, l_CE, F_MTU
+  TimeSeries series;  ///< t, angle_deg, omega_deg_s, reference_deg, per muscle stim, q,
+                      ///< l_CE, F_MTU
   KistemakerScore score;
   double paper_mse_deg2;  ///< NaN: the paper gives none
 };
@@ -155,7 +156,8 @@ struct KistemakerStudyResult {
 /// out_dir unless reoptimise (or unfit), else optimised as the protocol says
 /// and verified (SimulationError if one does not hold); written to the cache.
 EpsFile kistemakerSourceEquilibria(const KistemakerProtocol& p, const ArmModel& source,
-                                   const KistemakerStudyOptions& options, bool* fresh = nullptr);
+                                   const KistemakerStudyOptions& options,
+                                   bool* fresh = nullptr);
 
 /// Optimises (or reuses) the source arm's equilibria, transfers them to the
 /// target arm, runs every controller on both, scores them. InputError for bad

@@ -2,12 +2,12 @@
 
 #include <cmath>
 
+#include <cstdio>
+#include <string>
 #include "arm/arm_system.h"
 #include "common/output_file.h"
 #include "common/simulation_error.h"
 #include "common/time_series.h"
-#include <cstdio>
-#include <string>
 #include "common/units.h"
 
 namespace ehtm {
@@ -105,9 +105,10 @@ void validate(const ReflexSettings& st, const std::string& context) {
 }
 
 std::string reflexRunName(double omega) {
-  return omega < 0 ? "passive"
-                   : "omega_" + std::to_string(static_cast<int>(std::lround(100 * omega))) +
-                         "pct";
+  return omega < 0
+             ? "passive"
+             : "omega_" + std::to_string(static_cast<int>(std::lround(100 * omega))) +
+                   "pct";
 }
 
 ReflexStudy runReflexStudy(const ArmModel& model, const ReflexSettings& st,
@@ -117,7 +118,8 @@ ReflexStudy runReflexStudy(const ArmModel& model, const ReflexSettings& st,
   if (writing) makeOutputFolder(out_dir);
   ReflexStudy study;
   std::string csv =
-      "run,omega,first_fire_s,fall_deg,fall_time_s,largest_drop_deg,largest_drop_time_s\n";
+      "run,omega,first_fire_s,fall_deg,fall_time_s,largest_drop_deg,largest_drop_time_"
+      "s\n";
   std::string rows;
   std::vector<double> omegas{-1.0};
   omegas.insert(omegas.end(), st.thresholds.begin(), st.thresholds.end());
@@ -145,29 +147,31 @@ ReflexStudy runReflexStudy(const ArmModel& model, const ReflexSettings& st,
                             r.stats.simulated_time_s);
     }
     char line[256];
-    std::snprintf(line, sizeof line, "%s,%g,%s,%.4f,%.4f,%.4f,%.4f\n", name.c_str(), omega,
-                  r.first_fire_s < 0 ? "" : std::to_string(r.first_fire_s).c_str(),
+    std::snprintf(line, sizeof line, "%s,%g,%s,%.4f,%.4f,%.4f,%.4f\n", name.c_str(),
+                  omega, r.first_fire_s < 0 ? "" : std::to_string(r.first_fire_s).c_str(),
                   r.fall_deg, r.fall_time_s, r.largest_drop_deg, r.drop_time_s);
     csv += line;
-    std::snprintf(line, sizeof line, "| %s | %s | %.2f | %.3f | %.2f | %.3f |\n", name.c_str(),
-                  r.first_fire_s < 0 ? "never"
-                                     : std::to_string(r.first_fire_s).substr(0, 5).c_str(),
-                  r.fall_deg, r.fall_time_s, r.largest_drop_deg, r.drop_time_s);
+    std::snprintf(
+        line, sizeof line, "| %s | %s | %.2f | %.3f | %.2f | %.3f |\n", name.c_str(),
+        r.first_fire_s < 0 ? "never"
+                           : std::to_string(r.first_fire_s).substr(0, 5).c_str(),
+        r.fall_deg, r.fall_time_s, r.largest_drop_deg, r.drop_time_s);
     rows += line;
     study.runs.push_back(std::move(r));
   }
-  study.markdown = "# Stretch reflex (paper Fig. 14, falling forearm), " + model.name +
-                   "\n\nForearm on a support at " + formatNumber(st.support_angle_deg) +
-                   " deg, gravity extending the elbow, support removed at " +
-                   formatNumber(st.release_s) +
-                   " s; flexors run the stretch reflex (reference at the release, delay " +
-                   formatNumber(st.tau_s) +
-                   " s). Fall: the drop where the forearm is first arrested; "
-                   "largest drop: over the whole run.\n\n"
-                   "| run | reflex first fires (s) | fall (deg) | fall at (s) | largest drop "
-                   "(deg) | at (s) |\n"
-                   "|---|---|---|---|---|---|\n" +
-                   rows;
+  study.markdown =
+      "# Stretch reflex (paper Fig. 14, falling forearm), " + model.name +
+      "\n\nForearm on a support at " + formatNumber(st.support_angle_deg) +
+      " deg, gravity extending the elbow, support removed at " +
+      formatNumber(st.release_s) +
+      " s; flexors run the stretch reflex (reference at the release, delay " +
+      formatNumber(st.tau_s) +
+      " s). Fall: the drop where the forearm is first arrested; "
+      "largest drop: over the whole run.\n\n"
+      "| run | reflex first fires (s) | fall (deg) | fall at (s) | largest drop "
+      "(deg) | at (s) |\n"
+      "|---|---|---|---|---|---|\n" +
+      rows;
   if (writing) {
     OutputFile table(out_dir + "/reflex.csv");
     table.stream() << csv;

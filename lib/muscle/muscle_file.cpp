@@ -85,8 +85,7 @@ FieldTable<MuscleParameters> makeMuscleTable() {
       .number("nu_CEasc", &P::nu_CEasc, "-", kPositive, "exponent of the ascending limb")
       .number("A_rel0", &P::A_rel0, "-", kPositive, "Hill constant a/F_max (Eq. A3)")
       .number("B_rel0", &P::B_rel0, "1/s", kPositive, "Hill constant b/l_CEopt")
-      .number("S_ecc", &P::S_ecc, "-", kPositive,
-              "eccentric / concentric slope at v = 0")
+      .number("S_ecc", &P::S_ecc, "-", kPositive, "eccentric / concentric slope at v = 0")
       // F_ecc = 1 makes the eccentric B_rel vanish (division by zero in F_CE).
       .number("F_ecc", &P::F_ecc, "-", {1, true, kInf, true},
               "eccentric force asymptote / isometric force")
@@ -123,16 +122,18 @@ FieldTable<MuscleParameters> makeMuscleTable() {
       throw InputError(actx + ": field 'model' is required (one of " +
                        activationModelNames().list() + ")");
     }
-    if (!j.at("model").is_string()) throw wrongType(actx, "model", "a string", j["model"]);
+    if (!j.at("model").is_string())
+      throw wrongType(actx, "model", "a string", j["model"]);
     ActivationParameters out;
-    out.model = activationModelNames().parse(j["model"].get<std::string>(), actx, "model");
+    out.model =
+        activationModelNames().parse(j["model"].get<std::string>(), actx, "model");
     const FieldTable<ActivationParameters>& table = activationTable(out.model);
     for (const auto& item : j.items()) {
       if (table.find(item.key()) == nullptr) {
         throw InputError(actx + ": field '" + item.key() +
                          "' is not a parameter of activation model '" +
-                         activationModelNames().name(out.model) + "' (its fields: " +
-                         table.names() + ")");
+                         activationModelNames().name(out.model) +
+                         "' (its fields: " + table.names() + ")");
       }
     }
     table.read(j, out, actx);
@@ -141,7 +142,8 @@ FieldTable<MuscleParameters> makeMuscleTable() {
   a.check = [](const P& p, const std::string& ctx) {
     activationTable(p.activation.model)
         .validate(p.activation, ctx + ": activation (" +
-                                    activationModelNames().name(p.activation.model) + ")");
+                                    activationModelNames().name(p.activation.model) +
+                                    ")");
   };
   t.custom(a);
   return t;

@@ -1,6 +1,5 @@
 #include "muscle/muscle_parameters.h"
 
-
 namespace ehtm {
 
 MuscleParameters withTable1Defaults(double F_max, double l_CEopt, double l_SEE0) {

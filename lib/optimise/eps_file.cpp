@@ -41,11 +41,13 @@ const FieldTable<EquilibriumPoint>& pointTable() {
 
 const FieldTable<EpsFile>& epsTable() {
   static const FieldTable<EpsFile> table = [] {
-    FieldTable<EpsFile> t("Equilibrium file",
-                          "Written by `ehtm optimise` and `ehtm transfer` (eps.json); read "
-                          "back by the Kistemaker study and `ehtm transfer`.");
+    FieldTable<EpsFile> t(
+        "Equilibrium file",
+        "Written by `ehtm optimise` and `ehtm transfer` (eps.json); read "
+        "back by the Kistemaker study and `ehtm transfer`.");
     t.string("model", &EpsFile::model, "the arm model's name").required();
-    t.string("criterion", &EpsFile::criterion, "stiffness, effort or transfer").required();
+    t.string("criterion", &EpsFile::criterion, "stiffness, effort or transfer")
+        .required();
     t.integer("seed", &EpsFile::seed, Range::from(0, 4294967295.0),
               "seed of the optimisation's random starts");
     t.number("t1_s", &EpsFile::t1_s, "s", Range::positive(),
@@ -71,7 +73,8 @@ void writeEpsFile(const EpsFile& eps, const std::string& path) {
   out.commit();
 }
 
-EpsFile epsFromJson(const nlohmann::json& j, const ArmModel& model, const std::string& path) {
+EpsFile epsFromJson(const nlohmann::json& j, const ArmModel& model,
+                    const std::string& path) {
   const EpsFile eps = epsTable().read(j, path);
   for (std::size_t i = 0; i < eps.equilibria.size(); ++i) {
     const EquilibriumPoint& p = eps.equilibria[i];

@@ -12,8 +12,8 @@
 #include <thread>
 
 #include "common/input_error.h"
-#include "common/units.h"
 #include "common/simulation_error.h"
+#include "common/units.h"
 #include "muscle/activation_dynamics.h"
 #include "muscle/initial_equilibrium.h"
 #include "optimise/static_arm.h"
@@ -39,9 +39,10 @@ const EnumNames<Disturbance>& disturbanceNames() {
 const FieldTable<SearchOptions>& searchTable() {
   using O = SearchOptions;
   static const FieldTable<O> table = [] {
-    FieldTable<O> t("Optimisation",
-                    "How the equilibria are found (paper section 2.4): the `optimisation` "
-                    "block of the Kistemaker protocol; the options of `ehtm optimise`.");
+    FieldTable<O> t(
+        "Optimisation",
+        "How the equilibria are found (paper section 2.4): the `optimisation` "
+        "block of the Kistemaker protocol; the options of `ehtm optimise`.");
     t.choice("criterion", &O::criterion, criterionNames(),
              "effort (Eq. 12) or stiffness (Eq. 13)")
         .integer("seed", &O::seed, Range::from(0, 4294967295.0),
@@ -55,8 +56,9 @@ const FieldTable<SearchOptions>& searchTable() {
         .number("eps_speed_deg_s", &O::eps_speed_deg_s, "deg/s", Range::positive(),
                 "allowed |dphi/dt(t1)| (Eq. 11)")
         .boolean("gravity", &O::gravity, "with gravity (off: the horizontal plane)")
-        .choice("disturbance", &O::disturbance, disturbanceNames(),
-                "torque (about the elbow, + flexion) or hand-force (at the hand, anterior)")
+        .choice(
+            "disturbance", &O::disturbance, disturbanceNames(),
+            "torque (about the elbow, + flexion) or hand-force (at the hand, anterior)")
         .number("disturbance_size", &O::disturbance_size, "N m or N", Range::any(),
                 "size of the disturbance")
         .number("disturbance_duration_s", &O::disturbance_duration_s, "s",
@@ -239,7 +241,8 @@ bool verifyEquilibrium(const ArmModel& model, const SearchOptions& options,
   const ArmSystem arm(model, setup);
   double angle_t1 = 0, speed_t1 = 0, angle_t2 = 0;
   const SimulationStats stats = arm.run(
-      arm.initialState(p->target_deg * kRadPerDeg, activation), options.integrator, t2, 0.01,
+      arm.initialState(p->target_deg * kRadPerDeg, activation), options.integrator, t2,
+      0.01,
       [&](const SimTK::State& s) {
         if (std::fabs(s.getTime() - t1) < 1e-9) {
           angle_t1 = arm.angle(s);
@@ -261,7 +264,8 @@ SearchReport findEquilibria(const ArmModel& model, const std::vector<double>& an
                             const std::string& angles_context) {
   const auto start = std::chrono::steady_clock::now();
   searchTable().validate(options, "optimisation");
-  if (!(options.threads >= 1)) throw outOfRange("optimisation", "threads", options.threads, "[1, inf)");
+  if (!(options.threads >= 1))
+    throw outOfRange("optimisation", "threads", options.threads, "[1, inf)");
   validate(options.integrator, "optimisation: integrator");
   if (angles_deg.empty()) throw InputError(angles_context + ": no angle given");
   for (double a : angles_deg) {
@@ -269,8 +273,8 @@ SearchReport findEquilibria(const ArmModel& model, const std::vector<double>& an
           a * kRadPerDeg <= model.elbow.range_max_rad)) {
       throw outOfRange(angles_context, "angle", a,
                        "[" + formatNumber(model.elbow.range_min_rad * kDegPerRad) + ", " +
-                           formatNumber(model.elbow.range_max_rad * kDegPerRad) + "] deg (" +
-                           model.name + ")");
+                           formatNumber(model.elbow.range_max_rad * kDegPerRad) +
+                           "] deg (" + model.name + ")");
     }
   }
   const std::vector<std::string> groups = model.groups();

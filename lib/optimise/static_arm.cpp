@@ -42,8 +42,9 @@ double StaticArm::torqueAt(int k, const std::vector<double>& stim, bool gravity)
   double torque = gravity ? gravity_torque_[k] : 0.0;
   for (std::size_t i = 0; i < muscles_.size(); ++i) {
     const double state = steadyActivationState(muscles_[i].params().activation, stim[i]);
-    torque += restingMuscle(muscles_[i], model_.muscles[i].type, l_MTU_[k][i], state).F_MTU *
-              moment_arm_[k][i];
+    torque +=
+        restingMuscle(muscles_[i], model_.muscles[i].type, l_MTU_[k][i], state).F_MTU *
+        moment_arm_[k][i];
   }
   return torque;
 }
@@ -61,7 +62,8 @@ std::vector<double> StaticArm::fibreLengths(const std::vector<double>& stim) con
   std::vector<double> l;
   for (std::size_t i = 0; i < muscles_.size(); ++i) {
     const double state = steadyActivationState(muscles_[i].params().activation, stim[i]);
-    l.push_back(restingMuscle(muscles_[i], model_.muscles[i].type, l_MTU_[1][i], state).l_CE);
+    l.push_back(
+        restingMuscle(muscles_[i], model_.muscles[i].type, l_MTU_[1][i], state).l_CE);
   }
   return l;
 }

@@ -20,7 +20,8 @@ TransferResult transferEquilibria(const ArmModel& from, const EpsFile& eps,
   if (settings.iterations < 1)
     throw outOfRange("transfer", "iterations", settings.iterations, "[1, inf)");
   validate(settings.integrator, "transfer: integrator");
-  if (!(eps.t1_s > 0)) throw outOfRange("transfer: " + eps.model, "t1_s", eps.t1_s, "(0, inf) s");
+  if (!(eps.t1_s > 0))
+    throw outOfRange("transfer: " + eps.model, "t1_s", eps.t1_s, "(0, inf) s");
   for (const ArmMuscle& m : to.muscles) {
     if (from.muscleIndex(m.id) < 0) {
       throw InputError(to.name + ": muscle " + m.id + " has no counterpart in " +
@@ -62,8 +63,8 @@ TransferResult transferEquilibria(const ArmModel& from, const EpsFile& eps,
           eps.t1_s, eps.t1_s, [&](const SimTK::State& s) { end = s; },
           SimTK::Stage::Velocity);  // only the end state is used
       if (stats.failed) {
-        throw SimulationError("transfer to " + to.name + " at " + formatNumber(p.target_deg) +
-                                  " deg: " + stats.failure,
+        throw SimulationError("transfer to " + to.name + " at " +
+                                  formatNumber(p.target_deg) + " deg: " + stats.failure,
                               stats.simulated_time_s);
       }
       arm.system().realize(end, SimTK::Stage::Dynamics);

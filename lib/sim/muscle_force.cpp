@@ -11,11 +11,10 @@
 
 namespace ehtm {
 
-MuscleForce::MuscleForce(const SimTK::GeneralForceSubsystem& forces,
-                                 std::string name, MuscleModel muscle,
-                                 std::unique_ptr<MusclePath> path,
-                                 ControllerParameters controller,
-                                 const ScheduleClock& clock, MuscleType type)
+MuscleForce::MuscleForce(const SimTK::GeneralForceSubsystem& forces, std::string name,
+                         MuscleModel muscle, std::unique_ptr<MusclePath> path,
+                         ControllerParameters controller, const ScheduleClock& clock,
+                         MuscleType type)
     : forces_(forces),
       name_(std::move(name)),
       muscle_(std::move(muscle)),
@@ -28,16 +27,17 @@ MuscleForce::MuscleForce(const SimTK::GeneralForceSubsystem& forces,
       has_history_(needsHistory(controller_)) {}
 
 const MuscleForce& MuscleForce::add(SimTK::GeneralForceSubsystem& forces,
-                                            std::string name, MuscleModel muscle,
-                                            std::unique_ptr<MusclePath> path,
-                                            ControllerParameters controller,
-                                            ScheduleClock& clock, MuscleType type) {
+                                    std::string name, MuscleModel muscle,
+                                    std::unique_ptr<MusclePath> path,
+                                    ControllerParameters controller, ScheduleClock& clock,
+                                    MuscleType type) {
   validate(controller, "muscle " + name);
   clock.addBreakpoints(controllerBreakpoints(controller));
   // Every delayed query of a trial stage must fall inside the accepted history.
-  if (historyDelay(controller) > 0) clock.limitStep(kMaxStepPerDelay * historyDelay(controller));
+  if (historyDelay(controller) > 0)
+    clock.limitStep(kMaxStepPerDelay * historyDelay(controller));
   auto* impl = new MuscleForce(forces, std::move(name), std::move(muscle),
-                                   std::move(path), std::move(controller), clock, type);
+                               std::move(path), std::move(controller), clock, type);
   SimTK::Force::Custom(forces, impl);  // the subsystem takes ownership
   return *impl;
 }
@@ -141,8 +141,8 @@ MuscleOutputs MuscleForce::evaluate(const SimTK::State& s) const {
 }
 
 void MuscleForce::calcForce(const SimTK::State& s,
-                                SimTK::Vector_<SimTK::SpatialVec>& body_forces,
-                                SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
+                            SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                            SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
   MuscleOutputs& o = updValueOf<MuscleOutputs>(forces_.updCacheEntry(s, outputs_index_));
   o = evaluate(s);
   if (type_ == MuscleType::kEhtm || has_activation_state_) {

@@ -1,8 +1,8 @@
 #pragma once
 // A muscle as a Simbody force element: the EHTM (four elements) or the
-// three-element Hill baseline, selected by MuscleType, with its own continuous state and its
-// own controller (the paper's central idea: the controller lives inside the
-// muscle, with direct access to the muscle's own state).
+// three-element Hill baseline, selected by MuscleType, with its own continuous state and
+// its own controller (the paper's central idea: the controller lives inside the muscle,
+// with direct access to the muscle's own state).
 //
 // States (allocated with allocateZ): z0 = l_CE / l_CEopt (scaled so that the
 // integrator's error control sees a quantity of order 1), and, unless the
@@ -37,17 +37,17 @@
 namespace ehtm {
 
 struct MuscleOutputs {
-  StimulationParts stim{};     ///< each source and the total STIM [-]
-  double activation_state{};   ///< q (Zajac) or gamma (Hatze); q for constant
-  double q{};                  ///< activity [-]
-  double l_CE{};               ///< [m]
-  double l_MTU{};              ///< [m]
-  double v_MTU{};              ///< [m/s]
+  StimulationParts stim{};    ///< each source and the total STIM [-]
+  double activation_state{};  ///< q (Zajac) or gamma (Hatze); q for constant
+  double q{};                 ///< activity [-]
+  double l_CE{};              ///< [m]
+  double l_MTU{};             ///< [m]
+  double v_MTU{};             ///< [m/s]
   /// v_CE and the element forces; the three-element muscle has no SEE or SDE
   /// (both 0) and reports its parallel damper below.
   ContractionResult forces{};
   double F_parallel_damping{};  ///< three-element muscle only [N]
-  PathGeometry path{};         ///< the path's geometry, for applying F_MTU
+  PathGeometry path{};          ///< the path's geometry, for applying F_MTU
 };
 
 class MuscleForce : public SimTK::Force::Custom::Implementation {
@@ -55,11 +55,10 @@ class MuscleForce : public SimTK::Force::Custom::Implementation {
   /// Adds itself to `forces` (which owns it) and returns a handle that stays
   /// valid as long as the system. Validates the controller (InputError naming
   /// the muscle) and registers its breakpoints with the clock.
-  static const MuscleForce& add(SimTK::GeneralForceSubsystem& forces,
-                                    std::string name, MuscleModel muscle,
-                                    std::unique_ptr<MusclePath> path,
-                                    ControllerParameters controller, ScheduleClock& clock,
-                                    MuscleType type = MuscleType::kEhtm);
+  static const MuscleForce& add(SimTK::GeneralForceSubsystem& forces, std::string name,
+                                MuscleModel muscle, std::unique_ptr<MusclePath> path,
+                                ControllerParameters controller, ScheduleClock& clock,
+                                MuscleType type = MuscleType::kEhtm);
 
   const std::string& name() const { return name_; }
   const MuscleModel& muscle() const { return muscle_; }
@@ -99,9 +98,9 @@ class MuscleForce : public SimTK::Force::Custom::Implementation {
 
  private:
   MuscleForce(const SimTK::GeneralForceSubsystem& forces, std::string name,
-                  MuscleModel muscle, std::unique_ptr<MusclePath> path,
-                  ControllerParameters controller, const ScheduleClock& clock,
-                  MuscleType type);
+              MuscleModel muscle, std::unique_ptr<MusclePath> path,
+              ControllerParameters controller, const ScheduleClock& clock,
+              MuscleType type);
   MuscleOutputs evaluate(const SimTK::State& s) const;
 
   const SimTK::GeneralForceSubsystem& forces_;

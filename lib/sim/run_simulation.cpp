@@ -72,8 +72,9 @@ SimulationStats runSimulation(const SimTK::MultibodySystem& system,
   SimulationStats stats;
   IntegratorSettings limited = settings;
   if (clock.maxStep() > 0) {  // the delay line's contract (ScheduleClock::limitStep)
-    limited.max_step_s = settings.max_step_s > 0 ? std::min(settings.max_step_s, clock.maxStep())
-                                                 : clock.maxStep();
+    limited.max_step_s = settings.max_step_s > 0
+                             ? std::min(settings.max_step_s, clock.maxStep())
+                             : clock.maxStep();
   }
   const auto integ = makeIntegrator(system, limited);
   integ->setReturnEveryInternalStep(true);

@@ -20,10 +20,11 @@ SimulationStats runSingleMuscleCsv(const MuscleParameters& params,
                                    const SingleMuscleProtocol& protocol,
                                    const std::string& path) {
   CsvFile csv(path, {singleMuscleCsvHeader()});
-  const SimulationStats stats = runSingleMuscle(params, protocol, [&](const SingleMuscleRow& r) {
-    csv.row({r.t, r.stim, r.q, r.l_CE, r.v_CE, r.l_MTU, r.v_MTU, r.F_MTU, r.F_CE, r.F_PEE,
-             r.F_SEE, r.F_SDE});
-  });
+  const SimulationStats stats =
+      runSingleMuscle(params, protocol, [&](const SingleMuscleRow& r) {
+        csv.row({r.t, r.stim, r.q, r.l_CE, r.v_CE, r.l_MTU, r.v_MTU, r.F_MTU, r.F_CE,
+                 r.F_PEE, r.F_SEE, r.F_SDE});
+      });
   csv.commit();
   return stats;
 }
@@ -35,7 +36,8 @@ const FieldTable<SingleMuscleProtocol>& singleMuscleTable() {
                     "The settings of `ehtm muscle`: one MTU at a prescribed length.");
     t.schedule("l_MTU_m", &P::l_MTU_m, "m", Range::positive(),
                "MTU length over time (constant: isometric)")
-        .schedule("stim", &P::stim, "-", Range::unitClosed(), "open-loop stimulation STIM")
+        .schedule("stim", &P::stim, "-", Range::unitClosed(),
+                  "open-loop stimulation STIM")
         .number("duration_s", &P::duration_s, "s", Range::from(0, 1000, true),
                 "simulated time")
         .number("dt_out_s", &P::dt_out_s, "s", Range::from(1e-6, 1000),
@@ -77,20 +79,21 @@ SimulationStats runSingleMuscle(const MuscleParameters& params,
   try {
     muscle.equilibrateFibre(state);
   } catch (const InputError& e) {
-    throw InputError("protocol: field 'l_MTU_m' = " + formatNumber(protocol.l_MTU_m.value(0)) +
-                     " m at t = 0: " + e.what());
+    throw InputError(
+        "protocol: field 'l_MTU_m' = " + formatNumber(protocol.l_MTU_m.value(0)) +
+        " m at t = 0: " + e.what());
   }
 
-  return runSimulation(
-      system, state, clock, protocol.integrator, protocol.duration_s, protocol.dt_out_s,
-      [&](const SimTK::State& s) {
-        const MuscleOutputs& o = muscle.outputs(s);
-        const ContractionResult& f = o.forces;
-        const SingleMuscleRow r{s.getTime(), o.stim.total, o.q,     o.l_CE,
-                                f.v_CE,      o.l_MTU,      o.v_MTU, f.F_MTU,
-                                f.F_CE,      f.F_PEE,      f.F_SEE, f.F_SDE};
-        row(r);
-      });
+  return runSimulation(system, state, clock, protocol.integrator, protocol.duration_s,
+                       protocol.dt_out_s, [&](const SimTK::State& s) {
+                         const MuscleOutputs& o = muscle.outputs(s);
+                         const ContractionResult& f = o.forces;
+                         const SingleMuscleRow r{s.getTime(), o.stim.total, o.q,
+                                                 o.l_CE,      f.v_CE,       o.l_MTU,
+                                                 o.v_MTU,     f.F_MTU,      f.F_CE,
+                                                 f.F_PEE,     f.F_SEE,      f.F_SDE};
+                         row(r);
+                       });
 }
 
 }  // namespace ehtm

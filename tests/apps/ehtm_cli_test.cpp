@@ -22,8 +22,7 @@ using test::tempPath;
 using test::Result;
 using test::runEhtm;
 
-const std::string kMuscle =
-    test::sourcePath("models/muscles/viva_bilh.json");
+const std::string kMuscle = test::sourcePath("models/muscles/viva_bilh.json");
 
 TEST(EhtmCli, MuscleWritesTheDocumentedColumns) {
   const std::string out = tempPath("muscle.csv");
@@ -75,9 +74,9 @@ TEST(EhtmCli, BadInputExitsNonZeroAndNamesTheField) {
 TEST(EhtmCli, SimulateRunsBothArmsAndWritesPerMuscleColumns) {
   for (const char* arm : {"viva_female_arm", "thums_v3_male_arm"}) {
     const std::string out = tempPath(std::string(arm) + "_sim.csv");
-    const Result r =
-        runEhtm("simulate --model " + test::sourcePath("models/") + arm +
-                ".json --protocol " + test::sourcePath("experiments/examples/flexion_step.json --out ") + out);
+    const Result r = runEhtm(
+        "simulate --model " + test::sourcePath("models/") + arm + ".json --protocol " +
+        test::sourcePath("experiments/examples/flexion_step.json --out ") + out);
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find("steps"), std::string::npos);
     std::ifstream in(out);
@@ -105,8 +104,8 @@ TEST(EhtmCli, SimulateRunsEachControllerTypeOnBothArms) {
           "hybrid_standard_hold_90deg", "reflex_drop"}) {
       const std::string out = tempPath(std::string(protocol) + "_" + arm + ".csv");
       const Result r = runEhtm("simulate --model " + model + " --protocol " +
-                               test::sourcePath("experiments/examples/") +
-                               protocol + "_" + arm + ".json --out " + out);
+                               test::sourcePath("experiments/examples/") + protocol +
+                               "_" + arm + ".json --out " + out);
       EXPECT_EQ(r.exit_code, 0) << protocol << " " << arm << ": " << r.output;
       std::ifstream in(out);
       std::string line;
@@ -195,7 +194,9 @@ TEST(EhtmCli, IsometricRejectsABadIntegratorChoice) {
 }
 
 TEST(EhtmCli, TorqueAnglePrintsPeaks) {
-  const Result r = runEhtm("torque-angle --model " + test::sourcePath("models/thums_v3_male_arm.json --out ") + tempPath("ta.csv"));
+  const Result r = runEhtm("torque-angle --model " +
+                           test::sourcePath("models/thums_v3_male_arm.json --out ") +
+                           tempPath("ta.csv"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("peak flexor torque"), std::string::npos) << r.output;
 }
@@ -204,8 +205,9 @@ TEST(EhtmCli, SimulateBadProtocolExitsTwo) {
   const std::string bad = tempPath("bad_protocol.json");
   std::ofstream(bad)
       << R"({"start_angle_deg": 90, "duration_s": 1, "stimulation": {"DELT": 0.2}})";
-  const Result r = runEhtm("simulate --model " + test::sourcePath("models/viva_female_arm.json --protocol ") + bad + " --out " +
-                           tempPath("y.csv"));
+  const Result r = runEhtm("simulate --model " +
+                           test::sourcePath("models/viva_female_arm.json --protocol ") +
+                           bad + " --out " + tempPath("y.csv"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("\"DELT\""), std::string::npos) << r.output;
 }

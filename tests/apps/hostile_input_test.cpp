@@ -38,7 +38,8 @@ json fixture(const std::string& name) {
 }
 
 // The command ends with `code` and its output names every one of `parts`.
-void expectExit(const std::string& args, int code, std::initializer_list<std::string> parts) {
+void expectExit(const std::string& args, int code,
+                std::initializer_list<std::string> parts) {
   const test::Result r = runEhtm(args);
   EXPECT_FALSE(r.signalled) << args << "\n" << r.output;
   EXPECT_EQ(r.exit_code, code) << args << "\n" << r.output;
@@ -66,8 +67,8 @@ TEST(HostileInput, EquilibriumFileTimesAndTypes) {
   json eps = fixture("two_muscle_eps.json");
   eps["equilibria"][0]["target_deg"] = 170;
   const std::string path = writeJson("bad_eps_angle.json", eps);
-  expectExit("transfer --from-model " + kTwoArm + " --to-model " + kTwoArm + " --eps " + path +
-                 " --out " + tempPath("out_eps.json"),
+  expectExit("transfer --from-model " + kTwoArm + " --to-model " + kTwoArm + " --eps " +
+                 path + " --out " + tempPath("out_eps.json"),
              2, {path, "equilibria[0]", "'target_deg' = 170", "[0, 150] deg"});
 }
 
@@ -78,8 +79,9 @@ TEST(HostileInput, DelaysBelowAMillisecondAreInputErrorsNotHangs) {
   expectExit("simulate --model " + kTwoArm + " --protocol " + path + " --out " +
                  tempPath("tiny.csv"),
              2, {path, "TRLA", "'delay_s' = 1e-09", "0 or [0.001, inf) s"});
-  expectExit("reflex --model " + kTwoArm + " --out " + tempPath("reflex_tiny") + " --tau 1e-9",
-             2, {"'tau_s' = 1e-09"});
+  expectExit(
+      "reflex --model " + kTwoArm + " --out " + tempPath("reflex_tiny") + " --tau 1e-9",
+      2, {"'tau_s' = 1e-09"});
   json k = fixture("kistemaker_protocol.json");
   k["delay_s"] = 1e-9;
   const std::string kpath = writeJson("tiny_delay_kistemaker.json", k);
@@ -102,25 +104,29 @@ TEST(HostileInput, CommandLineErrorsExitTwoAndNameTheOption) {
              {"--stim", "'stim' = 1.5", "[0, 1]"});
   expectExit("optimise --model " + kTwoArm + " --t1 -1 --out " + tempPath("e.json"), 2,
              {"--t1", "'t1_s' = -1"});
-  expectExit("optimise --model " + kTwoArm + " --starts -3 --out " + tempPath("e.json"), 2,
-             {"--starts", "'starts' = -3"});
-  expectExit("optimise --model " + kTwoArm + " --starts 2.5 --out " + tempPath("e.json"), 2,
-             {"--starts", "a whole number"});
+  expectExit("optimise --model " + kTwoArm + " --starts -3 --out " + tempPath("e.json"),
+             2, {"--starts", "'starts' = -3"});
+  expectExit("optimise --model " + kTwoArm + " --starts 2.5 --out " + tempPath("e.json"),
+             2, {"--starts", "a whole number"});
   expectExit("optimise --model " + kTwoArm + " --disturbance-duration nan --out " +
                  tempPath("e.json"),
              2, {"--disturbance-duration", "must be a number"});
-  expectExit("optimise --model " + kTwoArm + " --angles 45,170 --out " + tempPath("e.json"), 2,
-             {"--angles", "170", "[0, 150] deg"});
-  expectExit("isometric --model " + kTwoArm + " --lock-stiffness -5 --out " + tempPath("i"), 2,
-             {"--lock-stiffness", "= -5"});
-  expectExit("calibrate --model " + kTwoArm + " --target-deg 400 --out " + tempPath("c.json"),
-             2, {"target_peak_deg", "400"});
+  expectExit(
+      "optimise --model " + kTwoArm + " --angles 45,170 --out " + tempPath("e.json"), 2,
+      {"--angles", "170", "[0, 150] deg"});
+  expectExit(
+      "isometric --model " + kTwoArm + " --lock-stiffness -5 --out " + tempPath("i"), 2,
+      {"--lock-stiffness", "= -5"});
+  expectExit(
+      "calibrate --model " + kTwoArm + " --target-deg 400 --out " + tempPath("c.json"), 2,
+      {"target_peak_deg", "400"});
   expectExit("reflex --model " + kTwoArm + " --end nan --out " + tempPath("r"), 2,
              {"--end", "'end_s' must be a number"});
-  expectExit("reflex --model " + kTwoArm + " --release 2 --end 1 --out " + tempPath("r"), 2,
-             {"release_s = 2", "end_s = 1"});
+  expectExit("reflex --model " + kTwoArm + " --release 2 --end 1 --out " + tempPath("r"),
+             2, {"release_s = 2", "end_s = 1"});
   expectExit("transfer --from-model " + kTwoArm + " --to-model " + kTwoArm + " --eps " +
-                 dataPath("two_muscle_eps.json") + " --iterations 0 --out " + tempPath("t.json"),
+                 dataPath("two_muscle_eps.json") + " --iterations 0 --out " +
+                 tempPath("t.json"),
              2, {"--iterations"});
 }
 
@@ -141,15 +147,17 @@ TEST(HostileInput, ReferenceCsvAcceptsOnlyFiniteNumbers) {
   for (const char* bad : {"0,nan", "0,inf", "0,12abc", "0"}) {
     const std::string path = tempPath("bad_reference.csv");
     std::ofstream(path) << "t,angle_deg\n" << bad << "\n0.1,45\n";
-    expectExit(kistemaker(sourcePath(test::kKistemakerProtocol)) + " --reference " + path + " --out " + tempPath("k_ref"), 2,
-               {path, "row 2"});
+    expectExit(kistemaker(sourcePath(test::kKistemakerProtocol)) + " --reference " +
+                   path + " --out " + tempPath("k_ref"),
+               2, {path, "row 2"});
   }
 }
 
 TEST(HostileInput, KistemakerProtocolStepsAndOptimisationAreValidated) {
-  for (const auto& [field, value] :
-       {std::pair{"dt_out_s", json(0.0)}, {"score_dt_s", json(0.0)},
-        {"transfer_iterations", json(0)}, {"target_angles_deg", json({95, 400})}}) {
+  for (const auto& [field, value] : {std::pair{"dt_out_s", json(0.0)},
+                                     {"score_dt_s", json(0.0)},
+                                     {"transfer_iterations", json(0)},
+                                     {"target_angles_deg", json({95, 400})}}) {
     json k = fixture("kistemaker_protocol.json");
     k[field] = value;
     const std::string path = writeJson("bad_kistemaker.json", k);
@@ -170,8 +178,8 @@ TEST(HostileInput, ASlackMuscleNamesTheFileAndTheMuscle) {
   json arm = fixture("two_muscle_arm.json");
   arm["muscles"][0]["path_length_offset_m"] = -0.5;
   const std::string path = writeJson("slack_arm.json", arm);
-  expectExit("simulate --model " + path + " --protocol " + dataPath("two_muscle_protocol.json") +
-                 " --out " + tempPath("slack.csv"),
+  expectExit("simulate --model " + path + " --protocol " +
+                 dataPath("two_muscle_protocol.json") + " --out " + tempPath("slack.csv"),
              2, {path, "muscle BRAC", "slack", "path_length_offset_m"});
   expectExit("muscle --params " + dataPath("muscle.json") + " --lmtu 0.1 --out " +
                  tempPath("slack_muscle.csv"),
@@ -179,19 +187,22 @@ TEST(HostileInput, ASlackMuscleNamesTheFileAndTheMuscle) {
 }
 
 TEST(HostileInput, AnUnwritableOutputIsAnInputErrorBeforeAnySimulation) {
-  expectExit("simulate --model " + kTwoArm + " --protocol " + dataPath("two_muscle_protocol.json") +
-                 " --out /nonexistent/dir/run.csv",
+  expectExit("simulate --model " + kTwoArm + " --protocol " +
+                 dataPath("two_muscle_protocol.json") + " --out /nonexistent/dir/run.csv",
              2, {"/nonexistent/dir/run.csv", "cannot open"});
-  expectExit(kistemaker(sourcePath(test::kKistemakerProtocol)) + " --out /nonexistent/dir/k", 2, {"/nonexistent/dir/k"});
+  expectExit(
+      kistemaker(sourcePath(test::kKistemakerProtocol)) + " --out /nonexistent/dir/k", 2,
+      {"/nonexistent/dir/k"});
   expectExit("optimise --model " + kTwoArm + " --out /nonexistent/e.json", 2,
              {"/nonexistent/e.json"});
 }
 
 TEST(HostileInput, AnIsometricRunThatFailsPartWayKeepsItsRows) {
   const std::string dir = tempPath("iso_fails");
-  expectExit("isometric --model " + kTwoArm + " --out " + dir +
-                 " --integrator explicit_euler --fixed-step 0.01",
-             3, {"simulation failed at t =", "rows up to then are in", "isometric_ehtm.csv"});
+  expectExit(
+      "isometric --model " + kTwoArm + " --out " + dir +
+          " --integrator explicit_euler --fixed-step 0.01",
+      3, {"simulation failed at t =", "rows up to then are in", "isometric_ehtm.csv"});
   std::ifstream in(dir + "/isometric_ehtm.csv");
   std::string header, line;
   std::getline(in, header);
@@ -208,10 +219,12 @@ TEST(HostileInput, AnInterruptedRunLeavesNoCutShortFileUnderItsFinalName) {
   const std::string protocol = writeJson("long_protocol.json", p);
   const std::string out = tempPath("interrupted.csv");
   std::remove(out.c_str());
-  const test::Result r = runEhtm("simulate --model " + kTwoArm + " --protocol " + protocol +
-                                 " --out " + out + " & pid=$!; sleep 0.5; kill -TERM $pid; wait $pid");
+  const test::Result r =
+      runEhtm("simulate --model " + kTwoArm + " --protocol " + protocol + " --out " +
+              out + " & pid=$!; sleep 0.5; kill -TERM $pid; wait $pid");
   (void)r;
-  EXPECT_FALSE(std::ifstream(out).good()) << "a cut-short file stands under the final name";
+  EXPECT_FALSE(std::ifstream(out).good())
+      << "a cut-short file stands under the final name";
   EXPECT_TRUE(std::ifstream(out + ".part").good()) << "the partial rows went nowhere";
   std::remove((out + ".part").c_str());
 }

@@ -16,7 +16,6 @@
 namespace ehtm {
 namespace {
 
-
 struct Posture {
   ArmModel model;
   std::vector<double> stim;        // the hand-found co-contraction
@@ -30,7 +29,8 @@ Posture ninetyDegrees() {
   Posture p;
   p.model = test::femaleArm();
   const ArmProtocol protocol = readArmProtocol(
-      test::sourcePath("experiments/examples/cocontraction_hold_90deg_viva.json"), p.model);
+      test::sourcePath("experiments/examples/cocontraction_hold_90deg_viva.json"),
+      p.model);
   for (const ControllerParameters& c : protocol.setup.controllers)
     p.stim.push_back(c.stim_open.value(0));
   p.activation = initialActivationStates(p.model, protocol);
@@ -82,7 +82,8 @@ double displacementUnderTorque(const Posture& p, ArmSetup setup) {
                 after = arm.angle(s);
               });
   EXPECT_FALSE(stats.failed) << stats.failure;
-  EXPECT_NEAR(before, 90 * kRadPerDeg, 0.2 * kRadPerDeg);  // the posture holds before the load
+  EXPECT_NEAR(before, 90 * kRadPerDeg,
+              0.2 * kRadPerDeg);  // the posture holds before the load
   return (after - before) / kRadPerDeg;
 }
 
@@ -115,8 +116,8 @@ TEST(ArmControllers, DelayedHybridOnAllNineMusclesIsFiniteAndBitIdenticalTwice) 
     const ArmSystem arm(p.model, setup);
     std::vector<double> trace;
     const SimulationStats stats =
-        arm.run(arm.initialState(90 * kRadPerDeg, p.activation), IntegratorSettings{}, 3.0,
-                0.001, [&](const SimTK::State& s) {
+        arm.run(arm.initialState(90 * kRadPerDeg, p.activation), IntegratorSettings{},
+                3.0, 0.001, [&](const SimTK::State& s) {
                   trace.push_back(arm.angle(s));
                   for (int i = 0; i < arm.muscleCount(); ++i) {
                     const MuscleOutputs& o = arm.muscle(i).outputs(s);
@@ -143,16 +144,15 @@ TEST(ArmControllers, DelayedFeedbackDoesNotDependOnTheStepLimit) {
   for (std::size_t i = 0; i < setup.controllers.size(); ++i) {
     ControllerParameters& c = setup.controllers[i];
     const double l = c.lambda_m.value(0);
-    const double f =
-        p.model.muscles[i].function == MuscleFunction::kFlexor ? 0.97 : 1.03;
+    const double f = p.model.muscles[i].function == MuscleFunction::kFlexor ? 0.97 : 1.03;
     c.lambda_m = PiecewiseLinear({{0, l}, {0.2, l}, {0.2, f * l}}, "lambda");
   }
   const ArmSystem arm(p.model, setup);
   const auto trace = [&](const IntegratorSettings& settings, long* steps) {
     std::vector<double> angle;
-    const SimulationStats stats =
-        arm.run(arm.initialState(90 * kRadPerDeg, p.activation), settings, 1.2, 0.001,
-                [&](const SimTK::State& s) { angle.push_back(arm.angle(s) / kRadPerDeg); });
+    const SimulationStats stats = arm.run(
+        arm.initialState(90 * kRadPerDeg, p.activation), settings, 1.2, 0.001,
+        [&](const SimTK::State& s) { angle.push_back(arm.angle(s) / kRadPerDeg); });
     EXPECT_FALSE(stats.failed) << stats.failure;
     *steps = stats.steps;
     return angle;
@@ -169,9 +169,10 @@ TEST(ArmControllers, DelayedFeedbackDoesNotDependOnTheStepLimit) {
     worst = std::max(worst, std::fabs(coarse[i] - reference[i]));
     moved = std::max(moved, std::fabs(reference[i] - reference[0]));
   }
-  std::printf("delayed hybrid: largest angle difference %.2e deg (%ld against %ld steps), "
-              "largest excursion %.2f deg\n",
-              worst, steps_default, steps_fine, moved);
+  std::printf(
+      "delayed hybrid: largest angle difference %.2e deg (%ld against %ld steps), "
+      "largest excursion %.2f deg\n",
+      worst, steps_default, steps_fine, moved);
   EXPECT_GT(moved, 1.0);  // the shift moves the arm: the comparison means something
   EXPECT_LT(worst, 0.01);
   EXPECT_LT(steps_default, steps_fine);

@@ -36,8 +36,7 @@ TEST(ArmModel, BundledModelsRead) {
   EXPECT_DOUBLE_EQ(m.muscles[0].params.l_CEopt, 0.10918);  // 109.18 mm
   EXPECT_EQ(m.groupMembers("BEF").size(), 2u);
   EXPECT_EQ(m.groups().size(), 6u);  // BEF, BRAC, BRAD, TRLO, MEE, MEF
-  const ArmModel male =
-      test::maleArm();
+  const ArmModel male = test::maleArm();
   EXPECT_DOUBLE_EQ(male.muscles[2].params.F_max, 987.0);  // Table 6 BRAC
 }
 
@@ -53,8 +52,9 @@ TEST(ArmModel, BadInputNamesTheFileAndField) {
   j = good;
   j["muscles"][1]["path"] = nlohmann::json::array({j["muscles"][1]["path"][0]});
   e = modelErrorOf(j);
-  EXPECT_NE(e.find("muscles[1] (BISH): field 'path' must be an array of at least 2 objects"),
-            std::string::npos)
+  EXPECT_NE(
+      e.find("muscles[1] (BISH): field 'path' must be an array of at least 2 objects"),
+      std::string::npos)
       << e;
 
   j = good;

@@ -18,7 +18,6 @@
 namespace ehtm {
 namespace {
 
-
 ArmSetup quiet(const ArmModel& model) {
   return ArmSystem::openLoop(
       std::vector<PiecewiseLinear>(model.muscles.size(), PiecewiseLinear::constant(0.0)));
@@ -58,7 +57,8 @@ TEST(ArmSystem, MomentArmFromForcesMatchesPathLengthDerivative) {
           arm.system().realize(s, SimTK::Stage::Position);
           return arm.muscle(i).path().length(s);
         };
-        const double fd = -(length(deg * kRadPerDeg + h) - length(deg * kRadPerDeg - h)) / (2 * h);
+        const double fd =
+            -(length(deg * kRadPerDeg + h) - length(deg * kRadPerDeg - h)) / (2 * h);
         length(deg * kRadPerDeg);
         const double r = arm.momentArm(s, i);
         EXPECT_NEAR(r, fd, 1e-6 * std::fabs(fd) + 1e-12)
@@ -159,7 +159,8 @@ std::vector<std::pair<double, double>> runProtocol(const ArmModel& model,
       arm.run(arm.initialState(protocol.start_angle_rad,
                                initialActivationStates(model, protocol)),
               protocol.integrator, protocol.duration_s, 0.01, [&](const SimTK::State& s) {
-                angle_speed.emplace_back(arm.angle(s) / kRadPerDeg, arm.angularSpeed(s) / kRadPerDeg);
+                angle_speed.emplace_back(arm.angle(s) / kRadPerDeg,
+                                         arm.angularSpeed(s) / kRadPerDeg);
               });
   return angle_speed;
 }

@@ -17,8 +17,7 @@ namespace {
 // same offsets, and at each group's calibration angle a fully active fibre
 // in equilibrium sits at l_CEopt.
 TEST(Calibration, BundledOffsetsFollowTheRule) {
-  const ArmModel model =
-      test::femaleArm();
+  const ArmModel model = test::femaleArm();
   const CalibrationResult r = calibratePathOffsets(model);
   EXPECT_GE(r.peak_flexor_deg, 80);
   EXPECT_LE(r.peak_flexor_deg, 100);

@@ -20,7 +20,8 @@ TEST(Formats, ReadmeSectionIsTheOutputOfEhtmFormats) {
   std::stringstream readme;
   readme << in.rdbuf();
   const std::string text = readme.str();
-  const std::string begin = "<!-- ehtm formats: begin -->\n", end = "<!-- ehtm formats: end -->";
+  const std::string begin = "<!-- ehtm formats: begin -->\n",
+                    end = "<!-- ehtm formats: end -->";
   const std::size_t b = text.find(begin), e = text.find(end);
   ASSERT_NE(b, std::string::npos);
   ASSERT_NE(e, std::string::npos);
@@ -32,10 +33,11 @@ TEST(Formats, ReadmeSectionIsTheOutputOfEhtmFormats) {
 TEST(Formats, EveryFormatIsDocumentedWithEachOfItsFields) {
   const std::string md = allFormatsMarkdown();
   for (const char* heading :
-       {"### Muscle\n", "### Activation: zajac", "### Arm model\n", "### Arm model: muscle",
-        "### Protocol\n", "### Protocol: load", "### Controller", "### Integrator",
-        "### Kistemaker protocol\n", "### Optimisation", "### Equilibrium file\n",
-        "### Single-muscle settings", "### Isometric settings", "### Reflex settings"}) {
+       {"### Muscle\n", "### Activation: zajac", "### Arm model\n",
+        "### Arm model: muscle", "### Protocol\n", "### Protocol: load", "### Controller",
+        "### Integrator", "### Kistemaker protocol\n", "### Optimisation",
+        "### Equilibrium file\n", "### Single-muscle settings", "### Isometric settings",
+        "### Reflex settings"}) {
     EXPECT_NE(md.find(heading), std::string::npos) << heading;
   }
   // Defaults are the structs' own: the table shows what a default struct holds.
@@ -67,8 +69,8 @@ TEST(Formats, AnArmModelWrittenByItsTableReadsBackTheSame) {
   ASSERT_TRUE(back.muscles[1].wrap_cylinder.has_value());
   // Directions are normalised when read: equal to rounding.
   for (int i = 0; i < 3; ++i)
-    EXPECT_NEAR(back.muscles[1].wrap_cylinder->axis[i], m.muscles[1].wrap_cylinder->axis[i],
-                1e-15);
+    EXPECT_NEAR(back.muscles[1].wrap_cylinder->axis[i],
+                m.muscles[1].wrap_cylinder->axis[i], 1e-15);
   EXPECT_EQ(back.muscles[1].wrap_cylinder->sense, WrapSense::kPositive);
   EXPECT_EQ(back.muscles[1].path.size(), m.muscles[1].path.size());
   EXPECT_EQ(back.muscles[1].path_length_offset_m, m.muscles[1].path_length_offset_m);

@@ -13,11 +13,10 @@
 namespace ehtm {
 namespace {
 
-
 struct Fixture {
   ArmModel model = test::femaleArm();
-  KistemakerProtocol protocol =
-      readKistemakerProtocol(test::sourcePath("experiments/kistemaker2006/protocol.json"));
+  KistemakerProtocol protocol = readKistemakerProtocol(
+      test::sourcePath("experiments/kistemaker2006/protocol.json"));
   EpsFile eps;
   Fixture() {
     SearchOptions s;

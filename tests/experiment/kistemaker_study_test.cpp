@@ -12,7 +12,6 @@
 namespace ehtm {
 namespace {
 
-
 // Two equilibria at 45 and 95 deg with made-up but distinct targets per muscle.
 EpsFile twoEquilibria(const ArmModel& model) {
   EpsFile eps;
@@ -40,8 +39,8 @@ KistemakerProtocol oneStep(double shift_s) {
 }
 
 TEST(KistemakerStudy, BundledProtocolShiftsTheTargetsOverThePlannedMovement) {
-  const KistemakerProtocol p =
-      readKistemakerProtocol(test::sourcePath("experiments/kistemaker2006/protocol.json"));
+  const KistemakerProtocol p = readKistemakerProtocol(
+      test::sourcePath("experiments/kistemaker2006/protocol.json"));
   EXPECT_DOUBLE_EQ(p.lambda_shift_duration_s, p.movement_duration_s);
   EXPECT_DOUBLE_EQ(p.kp, 3.0);
   EXPECT_DOUBLE_EQ(p.kd_s, 1.0);

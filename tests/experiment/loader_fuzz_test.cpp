@@ -137,11 +137,20 @@ TEST(LoaderFuzz, EveryReaderRejectsMutatedInputByNameOrReadsItWithoutNaN) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   const std::vector<std::pair<const char*, json>> replacements = {
-      {"a string", json("12abc")},    {"true", json(true)},        {"null", json(nullptr)},
-      {"an empty array", json::array()}, {"an object", json::object()}, {"NaN", json(nan)},
-      {"infinity", json(inf)},       {"-infinity", json(-inf)},   {"-1e300", json(-1e300)},
-      {"1e300", json(1e300)},        {"zero", json(0)},           {"-1", json(-1)},
-      {"a bad schedule", json("0:0,x:1")}, {"a decreasing schedule", json("1:0,0:1")}};
+      {"a string", json("12abc")},
+      {"true", json(true)},
+      {"null", json(nullptr)},
+      {"an empty array", json::array()},
+      {"an object", json::object()},
+      {"NaN", json(nan)},
+      {"infinity", json(inf)},
+      {"-infinity", json(-inf)},
+      {"-1e300", json(-1e300)},
+      {"1e300", json(1e300)},
+      {"zero", json(0)},
+      {"-1", json(-1)},
+      {"a bad schedule", json("0:0,x:1")},
+      {"a decreasing schedule", json("1:0,0:1")}};
   Stats stats;
   for (const Format& f : formats()) {
     const json base = readJsonFile(f.fixture);
@@ -181,10 +190,12 @@ TEST(LoaderFuzz, EmptyAndTruncatedFilesNameTheFile) {
   int cases = 0;
   for (const Format& f : formats()) {
     std::ifstream in(f.fixture);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string text((std::istreambuf_iterator<char>(in)),
+                           std::istreambuf_iterator<char>());
     std::uniform_int_distribution<std::size_t> cut(0, text.size() - 2);
     for (int k = 0; k < 30; ++k) {
-      const std::string path = test::tempPath(std::string("truncated_") + f.name + ".json");
+      const std::string path =
+          test::tempPath(std::string("truncated_") + f.name + ".json");
       std::ofstream(path) << text.substr(0, k == 0 ? 0 : cut(rng));
       ++cases;
       try {

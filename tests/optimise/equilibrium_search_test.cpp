@@ -18,7 +18,6 @@
 namespace ehtm {
 namespace {
 
-
 SearchOptions quietOptions() {
   SearchOptions o;
   o.quiet = true;

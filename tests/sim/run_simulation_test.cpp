@@ -27,7 +27,10 @@ class ScheduledTorque : public SimTK::Force::Custom::Implementation {
  public:
   ScheduledTorque(const SimTK::MobilizedBody& body, PiecewiseLinear torque,
                   const ScheduleClock& clock, double nan_after_s)
-      : body_(body), torque_(std::move(torque)), clock_(clock), nan_after_s_(nan_after_s) {}
+      : body_(body),
+        torque_(std::move(torque)),
+        clock_(clock),
+        nan_after_s_(nan_after_s) {}
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
                  SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobility) const override {
     double tau = torque_.valueOnPiece(clock_.activeTime(s), s.getTime());
@@ -53,12 +56,13 @@ struct PinUnderTorque {
   ScheduleClock clock{forces};
   SimTK::MobilizedBody::Pin body{
       matter.Ground(), SimTK::Transform(),
-      SimTK::Body::Rigid(SimTK::MassProperties(1.0, SimTK::Vec3(0),
-                                               SimTK::Inertia(1, 1, kInertia))),
+      SimTK::Body::Rigid(
+          SimTK::MassProperties(1.0, SimTK::Vec3(0), SimTK::Inertia(1, 1, kInertia))),
       SimTK::Transform()};
   SimTK::State state;
 
-  explicit PinUnderTorque(const PiecewiseLinear& torque, double nan_after_s = SimTK::Infinity) {
+  explicit PinUnderTorque(const PiecewiseLinear& torque,
+                          double nan_after_s = SimTK::Infinity) {
     clock.addBreakpoints(torque.breakpoints());
     SimTK::Force::Custom(forces, new ScheduledTorque(body, torque, clock, nan_after_s));
     state = system.realizeTopology();
@@ -108,8 +112,9 @@ TEST(RunSimulation, StepsEndAtBreakpointsSoAStepInTheTorqueIsIntegratedExactly) 
   for (std::size_t k = 0; k < t.size(); ++k) {
     const double tk = t[k];
     const double u_exact = tk <= 0.3 ? tk / I : (0.3 - 2 * (tk - 0.3)) / I;
-    const double q_exact = tk <= 0.3 ? tk * tk / (2 * I)
-                                     : (0.09 / 2 + 0.3 * (tk - 0.3) - (tk - 0.3) * (tk - 0.3)) / I;
+    const double q_exact =
+        tk <= 0.3 ? tk * tk / (2 * I)
+                  : (0.09 / 2 + 0.3 * (tk - 0.3) - (tk - 0.3) * (tk - 0.3)) / I;
     EXPECT_NEAR(u[k], u_exact, 1e-10) << "t " << tk;
     // Outputs between steps are cubic Hermite interpolants: exact for a quadratic.
     EXPECT_NEAR(q[k], q_exact, 1e-10) << "t " << tk;
@@ -125,7 +130,8 @@ TEST(RunSimulation, AFailureEndsTheRunWithWhenAndWhyAndKeepsTheRows) {
     EXPECT_TRUE(std::isfinite(pin.body.getOneQ(s, 0)));  // no NaN reaches an output
   });
   EXPECT_TRUE(stats.failed);
-  EXPECT_NE(stats.failure.find("simulation failed at t = "), std::string::npos) << stats.failure;
+  EXPECT_NE(stats.failure.find("simulation failed at t = "), std::string::npos)
+      << stats.failure;
   EXPECT_NE(stats.failure.find("no longer finite"), std::string::npos) << stats.failure;
   // The rows up to the last finite step stand; none comes from beyond it.
   ASSERT_FALSE(t.empty());
@@ -213,14 +219,14 @@ TEST(MuscleForce, ADelayedControllerLimitsTheStepOfAnyRunToItsDelay) {
   lambda.delay_s = 0.02;
   const MuscleForce& muscle = MuscleForce::add(
       forces, "delayed", MuscleModel(withTable1Defaults(283.0, 0.10918, 0.19362)),
-      std::make_unique<PrescribedLengthPath>(PiecewiseLinear::constant(0.31), clock), lambda,
-      clock);
+      std::make_unique<PrescribedLengthPath>(PiecewiseLinear::constant(0.31), clock),
+      lambda, clock);
   EXPECT_EQ(clock.maxStep(), kMaxStepPerDelay * 0.02);
   SimTK::State s = system.realizeTopology();
   system.realize(s, SimTK::Stage::Position);
   muscle.equilibrateFibre(s);
-  const SimulationStats stats =
-      runSimulation(system, s, clock, IntegratorSettings{}, 1.0, 0.1, [](const SimTK::State&) {});
+  const SimulationStats stats = runSimulation(system, s, clock, IntegratorSettings{}, 1.0,
+                                              0.1, [](const SimTK::State&) {});
   ASSERT_FALSE(stats.failed) << stats.failure;
   // An isometric hold would take a handful of steps; the delay line forces 1/delay.
   EXPECT_GE(stats.steps, 50);

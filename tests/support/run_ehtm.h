@@ -22,7 +22,8 @@ inline Result runEhtm(const std::string& args) {
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
   std::string output;
   std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe.get()) != nullptr) output += buffer.data();
+  while (fgets(buffer.data(), buffer.size(), pipe.get()) != nullptr)
+    output += buffer.data();
   const int status = pclose(pipe.release());
   // The shell reports a signal as 128 + its number.
   const int code = WEXITSTATUS(status);
