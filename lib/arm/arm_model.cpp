@@ -45,14 +45,9 @@ const FieldTable<ElbowJoint>& elbowTable() {
     FieldTable<E> t("Arm model: elbow", "The elbow joint (`elbow` of an arm model).");
     t.vec3("location_m", &E::location_m, "m", "joint centre, upper-arm frame").required();
     t.vec3("axis", &E::axis, "-", "flexion axis, upper-arm frame", true).required();
-    FieldTable<E>::Field range;
-    range.name = "range_deg";
-    range.type = "[min, max]";
-    range.unit = "deg";
-    range.allowed = "increasing, within [-180, 180]";
-    range.default_text = "required";
-    range.required = true;
-    range.doc = "the joint's range of flexion (soft limits beyond)";
+    auto range = FieldTable<E>::describe(
+        "range_deg", "[min, max]", "deg", "increasing, within [-180, 180]", "required",
+        "the joint's range of flexion (soft limits beyond)");
     range.read = [](const json& v, E& e, const std::string& ctx) {
       if (!v.is_array() || v.size() != 2) {
         throw wrongType(ctx, "range_deg", "[min, max] in degrees", v);
@@ -115,14 +110,9 @@ const FieldTable<ForearmSegment>& forearmTable() {
     FieldTable<F> t("Arm model: forearm", "The forearm and hand, one rigid body.");
     t.number("mass_kg", &F::mass_kg, "kg", Range::positive(), "mass").required();
     t.vec3("com_m", &F::com_m, "m", "centre of mass, forearm frame").required();
-    FieldTable<F>::Field inertia;
-    inertia.name = "inertia_about_com_kg_m2";
-    inertia.type = "3x3 array";
-    inertia.unit = "kg m^2";
-    inertia.allowed = "symmetric, positive definite";
-    inertia.default_text = "required";
-    inertia.required = true;
-    inertia.doc = "inertia about the centre of mass, forearm frame";
+    auto inertia = FieldTable<F>::describe(
+        "inertia_about_com_kg_m2", "3x3 array", "kg m^2", "symmetric, positive definite",
+        "required", "inertia about the centre of mass, forearm frame");
     inertia.read = readInertia;
     inertia.write = [](const F& f, json& j) {
       j["inertia_about_com_kg_m2"] = f.inertia_about_com_kg_m2;
@@ -177,14 +167,9 @@ const FieldTable<ArmMuscle>& armMuscleTable() {
         .defaultText("the id");
     t.number("path_length_offset_m", &M::path_length_offset_m, "m", Range::any(),
              "added to the via-point path length (the calibration, models/README.md)");
-    FieldTable<M>::Field params;
-    params.name = "params";
-    params.type = "object";
-    params.unit = "-";
-    params.allowed = "see Muscle";
-    params.default_text = "required";
-    params.required = true;
-    params.doc = "the muscle's parameters, as a muscle file";
+    auto params =
+        FieldTable<M>::describe("params", "object", "-", "see Muscle", "required",
+                                "the muscle's parameters, as a muscle file");
     params.read = [](const json& v, M& m, const std::string& ctx) {
       m.params = muscleParametersFromJson(v, ctx + ": params");
     };
@@ -198,13 +183,9 @@ const FieldTable<ArmMuscle>& armMuscleTable() {
     t.objects("path", &M::path, pathPointTable(),
               "origin, via points, insertion; crosses the elbow 1 to 4 times", 2)
         .required();
-    FieldTable<M>::Field wrap;
-    wrap.name = "wrap_cylinder";
-    wrap.type = "object";
-    wrap.unit = "-";
-    wrap.allowed = "see Arm model: wrap cylinder";
-    wrap.default_text = "none";
-    wrap.doc = "a cylinder the elbow-crossing segment wraps over";
+    auto wrap = FieldTable<M>::describe(
+        "wrap_cylinder", "object", "-", "see Arm model: wrap cylinder", "none",
+        "a cylinder the elbow-crossing segment wraps over");
     wrap.read = [](const json& v, M& m, const std::string& ctx) {
       m.wrap_cylinder = cylinderTable().read(v, ctx + ": wrap_cylinder");
     };
@@ -250,14 +231,9 @@ const FieldTable<ArmModel>& armModelTable() {
         .required();
     t.object("elbow", &ArmModel::elbow, elbowTable(), "the elbow joint").required();
     t.object("forearm", &ArmModel::forearm, forearmTable(), "the forearm").required();
-    FieldTable<ArmModel>::Field muscles;
-    muscles.name = "muscles";
-    muscles.type = "array of objects";
-    muscles.unit = "-";
-    muscles.allowed = "see Arm model: muscle, at least 1";
-    muscles.default_text = "required";
-    muscles.required = true;
-    muscles.doc = "the muscles";
+    auto muscles = FieldTable<ArmModel>::describe("muscles", "array of objects", "-",
+                                                  "see Arm model: muscle, at least 1",
+                                                  "required", "the muscles");
     // Each muscle's errors name its index and, where it has one, its id.
     muscles.read = [](const json& v, ArmModel& model, const std::string& ctx) {
       if (!v.is_array() || v.empty())

@@ -59,13 +59,8 @@ template <class V, class ReadOne>
 FieldTable<ProtocolFile>::Field namedMap(const char* name, const char* type,
                                          std::map<std::string, V> ProtocolFile::*member,
                                          const char* doc, ReadOne read_one) {
-  FieldTable<ProtocolFile>::Field f;
-  f.name = name;
-  f.type = type;
-  f.unit = "-";
-  f.allowed = "keys: muscle ids or groups of the model";
-  f.default_text = "{}";
-  f.doc = doc;
+  auto f = FieldTable<ProtocolFile>::describe(
+      name, type, "-", "keys: muscle ids or groups of the model", "{}", doc);
   f.read = [=](const json& v, ProtocolFile& p, const std::string& ctx) {
     if (!v.is_object()) throw wrongType(ctx, name, "an object", v);
     for (const auto& [key, value] : v.items()) {
@@ -131,13 +126,8 @@ const FieldTable<ProtocolFile>& protocolTable() {
                    }
                    return c;
                  }));
-    FieldTable<F>::Field loads;
-    loads.name = "loads";
-    loads.type = "array of objects";
-    loads.unit = "-";
-    loads.allowed = "see Protocol: load";
-    loads.default_text = "[]";
-    loads.doc = "external loads";
+    auto loads = FieldTable<F>::describe("loads", "array of objects", "-",
+                                         "see Protocol: load", "[]", "external loads");
     loads.read = [](const json& v, F& f, const std::string& ctx) {
       if (!v.is_array()) throw wrongType(ctx, "loads", "an array", v);
       for (std::size_t i = 0; i < v.size(); ++i) {

@@ -86,6 +86,21 @@ class FieldTable {
     std::function<void(const T&, nlohmann::json&)> write;
   };
 
+  /// A field's documentation, for a custom field (its reader is the caller's);
+  /// a default of "required" makes it required.
+  static Field describe(std::string name, std::string type, std::string unit,
+                        std::string allowed, std::string default_text, std::string doc) {
+    Field f;
+    f.name = std::move(name);
+    f.type = std::move(type);
+    f.unit = std::move(unit);
+    f.allowed = std::move(allowed);
+    f.required = default_text == "required";
+    f.default_text = std::move(default_text);
+    f.doc = std::move(doc);
+    return f;
+  }
+
   explicit FieldTable(std::string title, std::string intro = "")
       : title_(std::move(title)), intro_(std::move(intro)) {}
 

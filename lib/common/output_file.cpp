@@ -49,6 +49,12 @@ void CsvFile::row(const std::vector<double>& values) {
   out << "\n";
 }
 
+void writeTextFile(const std::string& path, const std::string& text) {
+  OutputFile file(path);
+  file.stream() << text;
+  file.commit();
+}
+
 void checkWritable(const std::string& path) {
   OutputFile probe(path);
 }

@@ -43,6 +43,9 @@ class CsvFile {
   OutputFile file_;
 };
 
+/// Writes a whole text file (through an OutputFile).
+void writeTextFile(const std::string& path, const std::string& text);
+
 /// InputError naming `path` if a file cannot be written there (checked by
 /// opening, and removing, its temporary file), so that a long run can fail
 /// before it starts.

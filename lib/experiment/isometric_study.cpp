@@ -170,12 +170,8 @@ IsometricStudy runIsometricStudy(const ArmModel& model, const IsometricSettings&
       formatNumber(std::round(10 * study.lock_frequency_Hz) / 10) +
       " Hz (sqrt(k / I) / 2 pi): a ringing there is mechanical.\n";
   if (writing) {
-    OutputFile table(out_dir + "/isometric.csv");
-    table.stream() << csv;
-    table.commit();
-    OutputFile md(out_dir + "/isometric.md");
-    md.stream() << study.markdown;
-    md.commit();
+    writeTextFile(out_dir + "/isometric.csv", csv);
+    writeTextFile(out_dir + "/isometric.md", study.markdown);
   }
   return study;
 }

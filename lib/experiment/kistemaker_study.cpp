@@ -78,13 +78,10 @@ const FieldTable<KistemakerArm>& armTable() {
 }
 
 FieldTable<KistemakerProtocol>::Field controllerListField() {
-  FieldTable<KistemakerProtocol>::Field f;
-  f.name = "controllers";
-  f.type = "array of strings";
-  f.unit = "-";
-  f.allowed = "alpha, lambda, hybrid_kistemaker, hybrid_standard; each once";
-  f.default_text = "all four";
-  f.doc = "the controllers simulated on each arm, in the table's order";
+  auto f = FieldTable<KistemakerProtocol>::describe(
+      "controllers", "array of strings", "-",
+      "alpha, lambda, hybrid_kistemaker, hybrid_standard; each once", "all four",
+      "the controllers simulated on each arm, in the table's order");
   f.read = [](const nlohmann::json& v, KistemakerProtocol& p, const std::string& ctx) {
     if (!v.is_array() || v.empty())
       throw wrongType(ctx, "controllers", "a non-empty array of controller names", v);
@@ -594,12 +591,8 @@ KistemakerStudyResult runKistemakerStudy(const KistemakerProtocol& p,
   }
   result.markdown = tableMarkdown(result, p, o);
   if (writing) {
-    OutputFile csv(file("table.csv"));
-    csv.stream() << kistemakerTableCsv(result);
-    csv.commit();
-    OutputFile md(file("table.md"));
-    md.stream() << result.markdown;
-    md.commit();
+    writeTextFile(file("table.csv"), kistemakerTableCsv(result));
+    writeTextFile(file("table.md"), result.markdown);
   }
   progress("done; results in " + (writing ? o.out_dir : std::string("memory")));
   return result;

@@ -173,12 +173,8 @@ ReflexStudy runReflexStudy(const ArmModel& model, const ReflexSettings& st,
       "|---|---|---|---|---|---|\n" +
       rows;
   if (writing) {
-    OutputFile table(out_dir + "/reflex.csv");
-    table.stream() << csv;
-    table.commit();
-    OutputFile md(out_dir + "/reflex.md");
-    md.stream() << study.markdown;
-    md.commit();
+    writeTextFile(out_dir + "/reflex.csv", csv);
+    writeTextFile(out_dir + "/reflex.md", study.markdown);
   }
   return study;
 }

@@ -30,14 +30,9 @@ FieldTable<ActivationParameters> makeActivationTable(ActivationModel model) {
   using A = ActivationParameters;
   const std::string name = activationModelNames().name(model);
   FieldTable<A> t("Activation: " + name);
-  FieldTable<A>::Field m;
-  m.name = "model";
-  m.type = "string";
-  m.unit = "-";
-  m.allowed = activationModelNames().list();
-  m.default_text = "required";
-  m.required = true;
-  m.doc = "the activation dynamics (\"" + name + "\" here)";
+  auto m = FieldTable<A>::describe("model", "string", "-", activationModelNames().list(),
+                                   "required",
+                                   "the activation dynamics (\"" + name + "\" here)");
   m.read = [](const json&, A&, const std::string&) {};  // chosen by the muscle reader
   t.custom(m);
   // q0 < 1 and q > 0: the eccentric Hill constants divide by q F_isom.
@@ -105,13 +100,9 @@ FieldTable<MuscleParameters> makeMuscleTable() {
       .number("D_SE", &P::D_SE, "-", kPositive, "SDE damping constant (Eq. A10)")
       .number("R_SE", &P::R_SE, "-", Range::unitClosed(),
               "SDE relative damping at zero force");
-  FieldTable<P>::Field a;
-  a.name = "activation";
-  a.type = "object";
-  a.unit = "-";
-  a.allowed = "see the Activation table of its model";
-  a.default_text = "hatze_simplified, Table 1";
-  a.doc = "the activation dynamics and their fields";
+  auto a = FieldTable<P>::describe(
+      "activation", "object", "-", "see the Activation table of its model",
+      "hatze_simplified, Table 1", "the activation dynamics and their fields");
   a.read = [](const json& j, P& p, const std::string& ctx) {
     const std::string actx = ctx + ": activation";
     if (!j.is_object()) {
