@@ -39,15 +39,20 @@ enum class ControllerType {
 const EnumNames<ControllerType>& controllerTypeNames();
 const char* controllerTypeName(ControllerType type);
 
+/// The lambda controller's gains unless a protocol says otherwise: those of
+/// umat41 v2.0's public arm example (the one place they are set).
+constexpr double kDefaultKp = 3.0;    ///< [-]
+constexpr double kDefaultKd_s = 1.0;  ///< [s]
+
 struct ControllerParameters {
   ControllerType type{ControllerType::kAlpha};
   PiecewiseLinear stim_open =
       PiecewiseLinear::constant(0.0);  ///< STIM_open(t) [-], in [0, 1]
   PiecewiseLinear lambda_m = PiecewiseLinear::constant(
-      0.0);             ///< target fibre length [m]; its slope is dlambda/dt
-  double kp{3.0};       ///< position gain [-]
-  double kd_s{1.0};     ///< speed gain [s]
-  double delay_s{0.0};  ///< neural delay of the length feedback [s]
+      0.0);                   ///< target fibre length [m]; its slope is dlambda/dt
+  double kp{kDefaultKp};      ///< position gain [-]
+  double kd_s{kDefaultKd_s};  ///< speed gain [s]
+  double delay_s{0.0};        ///< neural delay of the length feedback [s]
   bool feedback_only_when_stretched{false};
   double omega{0.02};     ///< reflex strain threshold [-]
   double t_contr_s{0.0};  ///< reflex controller start, where l_CEref is taken [s]

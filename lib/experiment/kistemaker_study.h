@@ -42,8 +42,8 @@ struct KistemakerProtocol {
   std::vector<double> switch_times_s{0.0, 1.5};
   double end_time_s{3.0};
   double dt_out_s{0.001};
-  double kp{3.0};
-  double kd_s{1.0};
+  double kp{kDefaultKp};
+  double kd_s{kDefaultKd_s};
   double delay_s{0.0};
   double movement_duration_s{0.25};  ///< of each reference step
   /// Duration of each shift of the lambda targets [s]: 0 switches them

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "arm/arm_model.h"
+#include "control/controller.h"
 #include "optimise/eps_file.h"
 #include "sim/integrator_settings.h"
 
@@ -20,8 +21,8 @@ namespace ehtm {
 
 struct TransferSettings {
   int iterations{3};
-  double kp{3.0};
-  double kd_s{1.0};
+  double kp{kDefaultKp};
+  double kd_s{kDefaultKd_s};
   double delay_s{0.0};
   IntegratorSettings integrator{};
 };
