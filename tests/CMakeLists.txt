@@ -54,3 +54,10 @@ ehtm_test(experiment_tests
 add_test(NAME MainJob.TableAndTimeSeriesAreBitIdenticalToTheReferenceRun
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/main_job_identity.sh $<TARGET_FILE:ehtm>
                  ${PROJECT_SOURCE_DIR})
+
+# The Python package, by Debian's pytest on Debian's Python.
+add_test(NAME Python.Package
+         COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+set_tests_properties(Python.Package PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;EHTM_BINARY=$<TARGET_FILE:ehtm>"
+  TIMEOUT 300)

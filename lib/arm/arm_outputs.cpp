@@ -1,5 +1,6 @@
 #include "arm/arm_outputs.h"
 
+#include <functional>
 #include <nlohmann/json.hpp>
 
 #include "arm/arm_system.h"
@@ -21,25 +22,45 @@ std::vector<std::string> armRunColumns(const ArmModel& model) {
   return cols;
 }
 
+namespace {
+
+// Runs the protocol, handing each output row (armRunColumns) to `row`.
+SimulationStats runArm(const ArmModel& model, const ArmProtocol& protocol,
+                       const std::function<void(const std::vector<double>&)>& row) {
+  const ArmSystem arm(model, protocol.setup);
+  const SimTK::State s0 =
+      arm.initialState(protocol.start_angle_rad, initialActivationStates(model, protocol));
+  std::vector<double> values;
+  return arm.run(s0, protocol.integrator, protocol.duration_s, protocol.dt_out_s,
+                 [&](const SimTK::State& s) {
+                   values = {s.getTime(), arm.angle(s) * kDegPerRad,
+                             arm.angularSpeed(s) * kDegPerRad};
+                   for (int i = 0; i < arm.muscleCount(); ++i) {
+                     const MuscleOutputs& m = arm.muscle(i).outputs(s);
+                     values.insert(values.end(),
+                                   {m.stim.total, m.stim.open_loop, m.stim.feedback,
+                                    m.stim.reflex, m.stim.external, m.q, m.l_CE,
+                                    m.forces.v_CE, m.l_MTU, m.forces.F_MTU});
+                   }
+                   row(values);
+                 });
+}
+
+}  // namespace
+
+ArmRun simulateArm(const ArmModel& model, const ArmProtocol& protocol) {
+  ArmRun run;
+  run.series.columns = armRunColumns(model);
+  run.stats = runArm(model, protocol,
+                     [&](const std::vector<double>& r) { run.series.rows.push_back(r); });
+  return run;
+}
+
 SimulationStats simulateArmCsv(const ArmModel& model, const ArmProtocol& protocol,
                                const std::string& path) {
   CsvFile csv(path, armRunColumns(model));
-  const ArmSystem arm(model, protocol.setup);
-  const SimTK::State s0 = arm.initialState(protocol.start_angle_rad,
-                                           initialActivationStates(model, protocol));
-  std::vector<double> row;
-  const SimulationStats stats = arm.run(
-      s0, protocol.integrator, protocol.duration_s, protocol.dt_out_s,
-      [&](const SimTK::State& s) {
-        row = {s.getTime(), arm.angle(s) * kDegPerRad, arm.angularSpeed(s) * kDegPerRad};
-        for (int i = 0; i < arm.muscleCount(); ++i) {
-          const MuscleOutputs& m = arm.muscle(i).outputs(s);
-          row.insert(row.end(), {m.stim.total, m.stim.open_loop, m.stim.feedback,
-                                 m.stim.reflex, m.stim.external, m.q, m.l_CE,
-                                 m.forces.v_CE, m.l_MTU, m.forces.F_MTU});
-        }
-        csv.row(row);
-      });
+  const SimulationStats stats =
+      runArm(model, protocol, [&](const std::vector<double>& r) { csv.row(r); });
   csv.commit();  // every row whole, also when the run failed part way
   return stats;
 }

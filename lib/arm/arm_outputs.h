@@ -11,6 +11,7 @@
 #include "arm/arm_protocol.h"
 #include "arm/calibration.h"
 #include "arm/torque_angle.h"
+#include "common/time_series.h"
 #include "sim/run_simulation.h"
 
 namespace ehtm {
@@ -20,6 +21,15 @@ namespace ehtm {
 /// stim_open, stim_feedback (the lambda term as it enters), stim_reflex,
 /// stim_external [-], q [-], l_CE [m], v_CE [m/s], l_MTU [m], F_MTU [N].
 std::vector<std::string> armRunColumns(const ArmModel& model);
+
+struct ArmRun {
+  TimeSeries series;  ///< armRunColumns(), one row per output time
+  SimulationStats stats;
+};
+
+/// Simulates the protocol and keeps every output row (those up to a failure
+/// when the run fails: the stats say when and why).
+ArmRun simulateArm(const ArmModel& model, const ArmProtocol& protocol);
 
 /// Simulates the protocol and writes every output row; a run that fails
 /// keeps the rows up to then (the stats say when and why).

@@ -16,7 +16,10 @@ std::string Range::text() const {
 
 InputError wrongType(const std::string& context, const std::string& field,
                      const std::string& what, const nlohmann::json& got) {
-  std::string shown = got.dump();
+  // JSON has no NaN or infinity (it shows them as null): say what they are.
+  std::string shown = got.is_number_float() && !std::isfinite(got.get<double>())
+                          ? formatNumber(got.get<double>())
+                          : got.dump();
   if (shown.size() > 60) shown = shown.substr(0, 57) + "...";
   return InputError(context + ": field '" + field + "' must be " + what + ", got " +
                     shown);
@@ -37,7 +40,16 @@ PiecewiseLinear jsonSchedule(const nlohmann::json& v, const std::string& context
     return PiecewiseLinear::parse(v.get<std::string>(),
                                   context + ": field '" + field + "'");
   }
-  throw wrongType(context, field, "a number or a \"t:value,...\" string", v);
+  if (v.is_array() && !v.empty()) {  // [[t, v], ...] (a list of pairs from Python)
+    std::vector<PiecewiseLinear::Point> points;
+    for (const auto& pair : v) {
+      if (!pair.is_array() || pair.size() != 2)
+        throw wrongType(context, field, "pairs [t, value]", pair);
+      points.push_back({jsonNumber(pair[0], context, field), jsonNumber(pair[1], context, field)});
+    }
+    return PiecewiseLinear(std::move(points), context + ": field '" + field + "'");
+  }
+  throw wrongType(context, field, "a number, a \"t:value,...\" string or [[t, value], ...]", v);
 }
 
 double parseFiniteNumber(const std::string& text, const std::string& context) {

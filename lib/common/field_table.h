@@ -58,7 +58,8 @@ struct Range {
 /// The JSON value as a finite number; InputError naming the field otherwise.
 double jsonNumber(const nlohmann::json& v, const std::string& context,
                   const std::string& field);
-/// A schedule: a number (constant) or a "t:v,..." string.
+/// A schedule: a number (constant), a "t:v,..." string, or an array of
+/// [t, v] pairs.
 PiecewiseLinear jsonSchedule(const nlohmann::json& v, const std::string& context,
                              const std::string& field);
 /// "<context>: field '<field>' must be <what>, got <json>".
@@ -205,7 +206,7 @@ class FieldTable {
   FieldTable& schedule(const char* name, Member member, const char* unit, Range range,
                        const char* doc) {
     const auto get = access(member);
-    Field f = base(name, "number or \"t:v,...\"", unit, range.text(), doc);
+    Field f = base(name, "schedule", unit, range.text(), doc);
     f.default_text = scheduleText(get(prototype_));
     const std::string field = name;
     const auto check = [=](const PiecewiseLinear& c, const std::string& ctx) {

@@ -20,9 +20,10 @@ std::string allFormatsMarkdown() {
       "field "
       "the format does not know, a missing required field, a value of the wrong type, "
       "a NaN or infinite number, or a value outside its range is an error that names "
-      "the file, the field, the value and the allowed range (exit 2). Schedules are a "
-      "number (constant) or a string `\"t:v,t:v,...\"` [s:unit]: piecewise linear, "
-      "two points at one time make a step.\n\n";
+      "the file, the field, the value and the allowed range (exit 2). A schedule is a "
+      "number (constant), a string `\"t:v,t:v,...\"` [s:unit] or an array of pairs "
+      "`[[t, v], ...]`: piecewise linear, two points at one time make a step. From "
+      "Python, a dict is read through the same tables.\n\n";
   for (const std::string& part :
        {muscleFormatMarkdown(), armModelFormatMarkdown(), armProtocolFormatMarkdown(),
         controllerTable().markdown(), integratorTable().markdown(),

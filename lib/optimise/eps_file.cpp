@@ -67,10 +67,12 @@ std::string epsFormatMarkdown() {
   return epsTable().markdown() + "\n" + pointTable().markdown();
 }
 
+nlohmann::json epsToJson(const EpsFile& eps) {
+  return epsTable().write(eps);
+}
+
 void writeEpsFile(const EpsFile& eps, const std::string& path) {
-  OutputFile out(path);
-  out.stream() << epsTable().write(eps).dump(1) << "\n";
-  out.commit();
+  writeTextFile(path, epsToJson(eps).dump(1) + "\n");
 }
 
 EpsFile epsFromJson(const nlohmann::json& j, const ArmModel& model,

@@ -36,6 +36,8 @@ struct EpsFile {
 
 /// The format's documentation (its field tables as Markdown).
 std::string epsFormatMarkdown();
+/// Every field, as the file holds it.
+nlohmann::json epsToJson(const EpsFile& eps);
 /// Written under a temporary name and renamed when complete.
 void writeEpsFile(const EpsFile& eps, const std::string& path);
 /// InputError naming the file and field; checks the ids and the angles

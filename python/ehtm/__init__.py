@@ -1,0 +1,249 @@
+"""ehtm: the extended Hill-type muscle (EHTM) and its internal controllers on a
+Simbody elbow, from Python.
+
+The same C++ library as the `ehtm` command line: every input (a file path or a
+dict) is read and validated through the formats' own field tables, so the
+field names, defaults, ranges and error messages are the CLI's
+(`ehtm.formats()` prints them), and the numbers are the CLI's, bit for bit.
+SI units; degrees only where a name ends in _deg. The GIL is released while
+C++ runs, so simulations in several Python threads use several cores.
+
+    import ehtm
+    arm = ehtm.Arm.from_file("models/viva_female_arm.json")
+    run = arm.simulate("experiments/examples/flexion_step.json")
+    run.angle_deg, run.muscles["BRAC"].F_MTU      # numpy arrays
+"""
+
+import numpy as np
+
+from . import _ehtm
+from ._ehtm import InputError  # a ValueError: bad input, named by file or key and field
+
+__all__ = [
+    "Arm", "InputError", "Muscle", "MuscleRun", "Run", "SimulationError", "find_equilibria",
+    "formats", "kistemaker", "mse", "peak_velocity", "settling_time", "simulate_muscle",
+]
+
+
+class SimulationError(RuntimeError):
+    """A simulation that failed part way: `time_s` when, `reason` why, and
+    `run` the rows up to then (as a successful run would have them)."""
+
+    def __init__(self, reason, time_s, run):
+        super().__init__(reason)
+        self.reason = reason
+        self.time_s = time_s
+        self.run = run
+
+
+def formats():
+    """Every input format's field table (Markdown), as `ehtm formats` prints it."""
+    return _ehtm.formats()
+
+
+class _Series:
+    """Columns of a time series as numpy arrays, in the C++ library's order."""
+
+    def __init__(self, result):
+        self._columns = result["columns"]
+        self.columns = list(result["order"])
+        self.steps = result["steps"]
+        self.realizations = result["realizations"]
+        self.wall_time_s = result["wall_time_s"]
+
+    def __getitem__(self, name):
+        return self._columns[name]
+
+    def to_pandas(self):
+        """A pandas DataFrame of every column (pandas must be installed)."""
+        import pandas
+        return pandas.DataFrame({c: self._columns[c] for c in self.columns})
+
+
+def _checked(result, make):
+    run = make(result)
+    if result["failed"]:
+        raise SimulationError(result["failure"], result["time_s"], run)
+    return run
+
+
+class MuscleSeries:
+    """One muscle's columns of an arm run: stim, stim_open, stim_feedback,
+    stim_reflex, stim_external, q [-], l_CE [m], v_CE [m/s], l_MTU [m], F_MTU [N]."""
+
+    def __init__(self, series, muscle_id):
+        prefix = muscle_id + "_"
+        for c in series.columns:
+            if c.startswith(prefix):
+                setattr(self, c[len(prefix):], series[c])
+
+
+class Run(_Series):
+    """An arm run: t [s], angle_deg, omega_deg_s and muscles[id] (MuscleSeries)."""
+
+    def __init__(self, result, muscle_ids):
+        super().__init__(result)
+        self.t = self["t"]
+        self.angle_deg = self["angle_deg"]
+        self.omega_deg_s = self["omega_deg_s"]
+        self.muscles = {m: MuscleSeries(self, m) for m in muscle_ids}
+
+
+class MuscleRun(_Series):
+    """A single-muscle run: the columns of `ehtm muscle` as attributes."""
+
+    def __init__(self, result):
+        super().__init__(result)
+        for c in self.columns:
+            setattr(self, c, self[c])
+
+
+class Muscle:
+    """One muscle-tendon unit: `Muscle(dict)` with the muscle file's fields
+    (F_max, l_CEopt, l_SEE0 required; Table 1 defaults), or
+    `Muscle.from_file(path)`."""
+
+    def __init__(self, params):
+        if isinstance(params, _ehtm.MuscleModel):
+            self._model = params
+        elif isinstance(params, dict):
+            self._model = _ehtm.MuscleModel.from_source(params)
+        else:
+            raise InputError("Muscle: expected a dict of the muscle file's fields, got a "
+                             + type(params).__name__)
+
+    @classmethod
+    def from_file(cls, path):
+        return cls(_ehtm.MuscleModel.from_source(str(path)))
+
+    def to_dict(self):
+        """Every parameter, defaults included (reads back to the same muscle)."""
+        return self._model.to_dict()
+
+    def forces(self, l_CE, l_MTU, v_MTU, q):
+        """The contraction dynamics (Eqs. B11-B13), vectorised: numpy arrays
+        v_CE [m/s], F_isom [-], F_CE, F_PEE, F_SEE, F_SDE, F_MTU [N], with the
+        arguments' broadcast shape."""
+        try:
+            arrays = np.broadcast_arrays(
+                *(np.asarray(x, dtype=float) for x in (l_CE, l_MTU, v_MTU, q)))
+        except (TypeError, ValueError) as e:
+            raise InputError("Muscle.forces: l_CE, l_MTU, v_MTU and q must be numbers or "
+                             "arrays that broadcast to one shape (" + str(e) + ")") from None
+        shape = arrays[0].shape
+        out = self._model.forces(*(np.ascontiguousarray(a).ravel() for a in arrays))
+        return {k: v.reshape(shape) for k, v in out.items()}
+
+    def contraction_velocity(self, l_CE, l_MTU, v_MTU, q):
+        """v_CE [m/s] (the root of the force balance), vectorised."""
+        return self.forces(l_CE, l_MTU, v_MTU, q)["v_CE"]
+
+
+def simulate_muscle(muscle, l_mtu, stim=0.0, duration=1.0, dt_out=0.001, integrator=None):
+    """One MTU at a prescribed length, as `ehtm muscle`: `l_mtu` [m] and `stim`
+    [-] are numbers, "t:v,..." strings or lists of (t, value) pairs. Returns a
+    MuscleRun with the CSV's columns."""
+    settings = {"l_MTU_m": l_mtu, "stim": stim, "duration_s": duration, "dt_out_s": dt_out}
+    if integrator is not None:
+        settings["integrator"] = integrator
+    model = muscle._model if isinstance(muscle, Muscle) else Muscle(muscle)._model
+    return _checked(_ehtm.simulate_muscle(model, settings), MuscleRun)
+
+
+class Arm:
+    """The elbow with its muscles: `Arm(dict)` with the arm model file's fields,
+    or `Arm.from_file(path)`."""
+
+    def __init__(self, model):
+        if isinstance(model, _ehtm.ArmModel):
+            self._model = model
+        elif isinstance(model, dict):
+            self._model = _ehtm.ArmModel.from_source(model)
+        else:
+            raise InputError("Arm: expected a dict of the arm model's fields, got a "
+                             + type(model).__name__)
+
+    @classmethod
+    def from_file(cls, path):
+        return cls(_ehtm.ArmModel.from_source(str(path)))
+
+    @property
+    def name(self):
+        return self._model.name
+
+    @property
+    def muscle_ids(self):
+        return list(self._model.muscle_ids)
+
+    def simulate(self, protocol):
+        """Runs a protocol (a path or a dict with the protocol file's fields);
+        returns a Run with the rows of `ehtm simulate`. SimulationError (with
+        the partial run) if it fails part way."""
+        if not isinstance(protocol, (str, dict)):
+            protocol = str(protocol)
+        ids = self.muscle_ids
+        return _checked(self._model.simulate(protocol), lambda r: Run(r, ids))
+
+    def torque_angle(self):
+        """Isometric torque at full activation over 0-150 deg: numpy arrays
+        angle_deg, flexor_torque_N_m, extensor_torque_N_m."""
+        return self._model.torque_angle()
+
+
+def find_equilibria(arm, angles_deg, threads=2, **options):
+    """Equilibrium points (as `ehtm optimise`): the optimisation's fields as
+    keyword arguments (criterion="stiffness", seed=1, starts=6, t1_s=1, ...).
+    Returns the equilibrium file's content as a dict (plus all_verified and
+    evaluations)."""
+    return _ehtm.find_equilibria(arm._model, [float(a) for a in angles_deg], options, int(threads))
+
+
+class Study:
+    """The Kistemaker study's results: `records` (one dict per arm and
+    controller: mse_deg2, paper_mse_deg2, peak_velocity_deg_s and
+    settling_time_s per step), `runs[label_controller]` (Runs) and `markdown`
+    (table.md)."""
+
+    def __init__(self, records, runs, markdown):
+        self.records = records
+        self.runs = {k: Run(v, _ids_of(v)) for k, v in runs.items()}
+        self.markdown = markdown
+
+    def to_pandas(self):
+        import pandas
+        return pandas.DataFrame(self.records)
+
+
+def _ids_of(result):
+    """The muscle ids of a run's columns, in their order."""
+    return [c[: -len("_F_MTU")] for c in result["order"] if c.endswith("_F_MTU")]
+
+
+def kistemaker(protocol, source, target, out_dir="", reoptimise=False, threads=2):
+    """The Kistemaker et al. (2006) study of `ehtm kistemaker` on two Arms:
+    `protocol` a path or a dict with the Kistemaker protocol's fields;
+    `out_dir` (optional) receives the same files as the CLI and caches the
+    equilibria. Returns a Study."""
+    if not isinstance(protocol, (str, dict)):
+        protocol = str(protocol)
+    records, runs, markdown = _ehtm.kistemaker(protocol, source._model, target._model,
+                                               str(out_dir), bool(reoptimise), int(threads))
+    return Study(records, runs, markdown)
+
+
+def mse(t, angle_deg, t_ref, reference_deg, from_s, to_s, dt_s=0.001):
+    """Mean squared error [deg^2] of two sampled signals on a grid from_s..to_s."""
+    return _ehtm.mse(list(map(float, t)), list(map(float, angle_deg)), list(map(float, t_ref)),
+                     list(map(float, reference_deg)), float(from_s), float(to_s), float(dt_s))
+
+
+def peak_velocity(t, omega_deg_s, from_s, to_s):
+    """The largest |omega| [deg/s] in [from_s, to_s]."""
+    return _ehtm.peak_velocity(list(map(float, t)), list(map(float, omega_deg_s)), float(from_s),
+                               float(to_s))
+
+
+def settling_time(t, angle_deg, target_deg, band_deg, from_s, to_s):
+    """Time [s] from from_s after which |angle - target| <= band to to_s; < 0: never."""
+    return _ehtm.settling_time(list(map(float, t)), list(map(float, angle_deg)), float(target_deg),
+                               float(band_deg), float(from_s), float(to_s))

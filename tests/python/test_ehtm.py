@@ -1,0 +1,205 @@
+"""`import ehtm`: the same numbers, validation and errors as the CLI.
+
+Run by CTest with PYTHONPATH=<build>/python and EHTM_BINARY set; from the
+source tree: PYTHONPATH=build/python /usr/bin/python3 -m pytest tests/python
+(EHTM_BINARY=build/apps/ehtm).
+"""
+
+import csv
+import gc
+import json
+import math
+import os
+import subprocess
+import tempfile
+import threading
+
+import numpy as np
+import pytest
+
+import ehtm
+
+ROOT = os.path.normpath(os.path.join(os.path.dirname(__file__), "..", ".."))
+DATA = os.path.join(ROOT, "tests", "data")
+BINARY = os.environ.get("EHTM_BINARY", os.path.join(ROOT, "build", "apps", "ehtm"))
+TWO_ARM = os.path.join(DATA, "two_muscle_arm.json")
+TWO_PROTOCOL = os.path.join(DATA, "two_muscle_protocol.json")
+MUSCLE = os.path.join(DATA, "muscle.json")
+
+
+def read_csv(path):
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    return rows[0], rows[1:]
+
+
+def g10(x):
+    """A number as the CLI writes it (10 significant digits)."""
+    return "%.10g" % x
+
+
+def test_simulate_gives_the_cli_rows_bit_for_bit():
+    with tempfile.TemporaryDirectory() as d:
+        out = os.path.join(d, "run.csv")
+        subprocess.run([BINARY, "simulate", "--model", TWO_ARM, "--protocol", TWO_PROTOCOL,
+                        "--out", out], check=True, capture_output=True)
+        header, rows = read_csv(out)
+    run = ehtm.Arm.from_file(TWO_ARM).simulate(TWO_PROTOCOL)
+    assert run.columns == header
+    assert len(run.t) == len(rows) == 31
+    for c, name in enumerate(header):
+        assert [g10(v) for v in run[name]] == [r[c] for r in rows], name
+    # The same protocol as a dict, and its muscles' arrays by id.
+    with open(TWO_PROTOCOL) as f:
+        again = ehtm.Arm.from_file(TWO_ARM).simulate(json.load(f))
+    assert np.array_equal(again.angle_deg, run.angle_deg)
+    assert np.array_equal(run.muscles["BRAC"].F_MTU, run["BRAC_F_MTU"])
+    assert run.to_pandas().shape == (31, len(header))
+
+
+def test_simulate_muscle_gives_the_cli_rows_bit_for_bit():
+    with tempfile.TemporaryDirectory() as d:
+        out = os.path.join(d, "m.csv")
+        subprocess.run([BINARY, "muscle", "--params", MUSCLE, "--lmtu", "0.31", "--duration",
+                        "0.3", "--stim", "0:0,0.1:0,0.1:1", "--out", out], check=True,
+                       capture_output=True)
+        header, rows = read_csv(out)
+    r = ehtm.simulate_muscle(ehtm.Muscle.from_file(MUSCLE), 0.31, stim=[(0, 0), (0.1, 0), (0.1, 1)],
+                             duration=0.3)
+    assert r.columns == header
+    for c, name in enumerate(header):
+        assert [g10(v) for v in r[name]] == [row[c] for row in rows], name
+
+
+@pytest.mark.parametrize("make, field", [
+    (lambda: ehtm.Muscle({"F_max": -1, "l_CEopt": 0.1, "l_SEE0": 0.2}), "'F_max' = -1"),
+    (lambda: ehtm.Muscle({"F_max": float("nan"), "l_CEopt": 0.1, "l_SEE0": 0.2}), "'F_max'"),
+    (lambda: ehtm.Muscle({"F_max": 1.0, "l_CEopt": 0.1}), "'l_SEE0' is missing"),
+    (lambda: ehtm.Muscle({"F_max": 1.0, "l_CEopt": 0.1, "l_SEE0": 0.2, "Fmax": 2}), "'Fmax'"),
+    (lambda: ehtm.Muscle({"F_max": "big", "l_CEopt": 0.1, "l_SEE0": 0.2}), "'F_max' must be"),
+    (lambda: ehtm.Muscle({"F_max": 1.0, "l_CEopt": 0.1, "l_SEE0": 0.2, 3: 1}), "not a string"),
+    (lambda: ehtm.Muscle.from_file("/nonexistent.json"), "/nonexistent.json"),
+    (lambda: ehtm.Muscle([1, 2]), "expected a dict"),
+    (lambda: ehtm.Arm({"name": "x"}), "'gravity_m_s2' is missing"),
+    (lambda: ehtm.Arm.from_file(TWO_ARM).simulate({"start_angle_deg": 400, "duration_s": 1}),
+     "'start_angle_deg' = 400"),
+    (lambda: ehtm.Arm.from_file(TWO_ARM).simulate({"start_angle_deg": 90, "duration_s": 1,
+                                                  "controllers": {"BRAC": {"type": "lambda",
+                                                                           "lambda_m": 0.1,
+                                                                           "delay_s": 1e-9}}}),
+     "'delay_s' = 1e-09"),
+    (lambda: ehtm.Arm.from_file(TWO_ARM).simulate(42), "42"),
+    (lambda: ehtm.simulate_muscle(ehtm.Muscle.from_file(MUSCLE), 0.31, stim=1.5), "'stim' = 1.5"),
+    (lambda: ehtm.simulate_muscle(ehtm.Muscle.from_file(MUSCLE), [], stim=0), "l_MTU_m"),
+    (lambda: ehtm.simulate_muscle(ehtm.Muscle.from_file(MUSCLE), 0.1), "slack"),
+    (lambda: ehtm.find_equilibria(ehtm.Arm.from_file(TWO_ARM), [170], starts=1), "170"),
+    (lambda: ehtm.find_equilibria(ehtm.Arm.from_file(TWO_ARM), [90], starts=-1), "'starts' = -1"),
+    (lambda: ehtm.find_equilibria(ehtm.Arm.from_file(TWO_ARM), [90], criterion="comfort"),
+     "'criterion'"),
+    (lambda: ehtm.kistemaker({"start_angle_deg": 45}, ehtm.Arm.from_file(TWO_ARM),
+                             ehtm.Arm.from_file(TWO_ARM)), "'target_angles_deg' is missing"),
+    (lambda: ehtm.mse([0, 1], [0], [0, 1], [0, 1], 0, 1), "equal"),
+    (lambda: ehtm.mse([0, 1], [0, float("nan")], [0, 1], [0, 1], 0, 1), "not finite"),
+    (lambda: ehtm.peak_velocity([], [], 0, 1), "non-zero length"),
+    (lambda: ehtm.Muscle.from_file(MUSCLE).forces([0.1, 0.1], [0.3], [0, 0, 0], 0.5), "broadcast"),
+    (lambda: ehtm.Muscle.from_file(MUSCLE).forces(float("nan"), 0.3, 0, 0.5), "l_CE"),
+])
+def test_bad_input_raises_input_error_naming_the_field(make, field):
+    with pytest.raises(ehtm.InputError) as info:
+        make()
+    assert isinstance(info.value, ValueError)
+    assert field in str(info.value)
+
+
+def test_a_failed_run_raises_simulation_error_with_its_partial_run():
+    protocol = {"start_angle_deg": 90, "duration_s": 1.0, "dt_out_s": 0.01,
+                "integrator": {"name": "explicit_euler", "fixed_step_s": 0.01},
+                "stimulation": {"BRAC": 1.0}}
+    with pytest.raises(ehtm.SimulationError) as info:
+        ehtm.Arm.from_file(TWO_ARM).simulate(protocol)
+    e = info.value
+    assert "simulation failed at t = " in e.reason
+    assert 0 < e.time_s < 1.0
+    assert 1 < len(e.run.t) and e.run.t[-1] <= e.time_s
+    assert np.all(np.isfinite(e.run.angle_deg))
+
+
+def test_vectorised_forces_equal_the_scalar_ones_and_balance():
+    m = ehtm.Muscle.from_file(MUSCLE)
+    rng = np.random.default_rng(1)
+    p = m.to_dict()
+    l_CE = p["l_CEopt"] * rng.uniform(0.6, 1.4, (4, 50))
+    l_MTU = l_CE + p["l_SEE0"] * rng.uniform(1.0, 1.05, (4, 50))
+    v_MTU = rng.uniform(-0.5, 0.5, (4, 50))
+    q = rng.uniform(0.01, 1.0, (4, 50))
+    f = m.forces(l_CE, l_MTU, v_MTU, q)
+    assert f["F_MTU"].shape == (4, 50)
+    for i, j in [(0, 0), (1, 7), (3, 49)]:
+        one = m.forces(l_CE[i, j], l_MTU[i, j], v_MTU[i, j], q[i, j])
+        assert one["F_CE"] == f["F_CE"][i, j] and one["v_CE"] == f["v_CE"][i, j]
+    # The force balance of the contraction dynamics: F_CE + F_PEE = F_SEE + F_SDE.
+    residual = f["F_CE"] + f["F_PEE"] - f["F_SEE"] - f["F_SDE"]
+    assert np.max(np.abs(residual)) < 1e-9 * p["F_max"]
+    assert np.array_equal(m.contraction_velocity(l_CE, l_MTU, v_MTU, q), f["v_CE"])
+
+
+def rss_kb():
+    with open("/proc/self/status") as f:
+        for line in f:
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1])
+    raise RuntimeError("no VmRSS")
+
+
+def test_a_thousand_runs_do_not_grow_the_process():
+    arm = ehtm.Arm.from_file(TWO_ARM)
+    protocol = {"start_angle_deg": 90, "duration_s": 0.02, "dt_out_s": 0.01,
+                "stimulation": {"BRAC": 0.2}}
+    for _ in range(100):
+        arm.simulate(protocol)
+    gc.collect()
+    before = rss_kb()
+    for _ in range(1000):
+        arm.simulate(protocol)
+        with pytest.raises(ehtm.InputError):
+            arm.simulate({"start_angle_deg": 90})
+    gc.collect()
+    assert rss_kb() - before < 4096, "RSS grew by more than 4 MB over 1000 runs"
+
+
+def test_two_threads_give_the_results_of_one():
+    arm = ehtm.Arm.from_file(TWO_ARM)
+    protocols = []
+    for k in range(4):
+        with open(TWO_PROTOCOL) as f:
+            p = json.load(f)
+        p["stimulation"]["BRAC"] = 0.1 + 0.1 * k
+        protocols.append(p)
+    alone = [arm.simulate(p).angle_deg for p in protocols]
+    together = [None] * 4
+
+    def work(k):
+        together[k] = arm.simulate(protocols[k]).angle_deg
+
+    threads = [threading.Thread(target=work, args=(k,)) for k in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for a, b in zip(alone, together):
+        assert np.array_equal(a, b)
+
+
+def test_scores_and_equilibria_from_python():
+    t = np.linspace(0, 1, 101)
+    assert ehtm.mse(t, t * 0 + 2.0, t, t * 0, 0, 1, 0.01) == pytest.approx(4.0)
+    assert ehtm.peak_velocity(t, np.sin(2 * np.pi * t), 0, 1) == pytest.approx(1.0, abs=1e-3)
+    assert ehtm.settling_time(t, np.exp(-10 * t), 0.0, 0.05, 0, 1) == pytest.approx(
+        math.log(20) / 10, abs=0.01)
+    eps = ehtm.find_equilibria(ehtm.Arm.from_file(TWO_ARM), [90], starts=1)
+    assert eps["all_verified"]
+    assert abs(eps["equilibria"][0]["achieved_angle_deg"] - 90) < 0.5
+    assert set(eps["equilibria"][0]["stimulation"]) == {"BRAC", "TRLA"}
+    ta = ehtm.Arm.from_file(TWO_ARM).torque_angle()
+    assert ta["angle_deg"][0] == 0 and ta["angle_deg"][-1] == 150
+    assert ehtm.formats().startswith("Every file is JSON")
