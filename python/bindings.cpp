@@ -9,6 +9,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <chrono>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -50,7 +51,8 @@ json toJson(const py::handle& h, const std::string& where) {
     json out = json::object();
     for (const auto& item : h.cast<py::dict>()) {
       if (!py::isinstance<py::str>(item.first))
-        throw InputError(where + ": a key is not a string: " + py::repr(item.first).cast<std::string>());
+        throw InputError(where + ": a key is not a string: " +
+                         py::repr(item.first).cast<std::string>());
       const std::string key = item.first.cast<std::string>();
       out[key] = toJson(item.second, where + "." + key);
     }
@@ -64,7 +66,8 @@ json toJson(const py::handle& h, const std::string& where) {
   }
   if (py::hasattr(h, "__float__") && py::hasattr(h, "dtype"))  // numpy scalars
     return h.attr("__float__")().cast<double>();
-  throw InputError(where + ": a " + py::str(h.get_type().attr("__name__")).cast<std::string>() +
+  throw InputError(where + ": a " +
+                   py::str(h.get_type().attr("__name__")).cast<std::string>() +
                    " cannot be read (expected a number, string, bool, list or dict)");
 }
 
@@ -87,30 +90,36 @@ json inputJson(const py::object& source, const std::string& what, std::string* c
 Signal signal(const char* function, const char* name, const std::vector<double>& t,
               const std::vector<double>& v) {
   const std::string ctx = std::string(function) + ": " + name;
-  if (t.empty() || t.size() != v.size()) throw InputError(ctx + ": t and values must have one equal, non-zero length");
+  if (t.empty() || t.size() != v.size())
+    throw InputError(ctx + ": t and values must have one equal, non-zero length");
   for (std::size_t i = 0; i < t.size(); ++i) {
-    if (!std::isfinite(t[i]) || !std::isfinite(v[i])) throw InputError(ctx + ": sample " + std::to_string(i) + " is not finite");
-    if (i > 0 && !(t[i] > t[i - 1])) throw InputError(ctx + ": times must increase (sample " + std::to_string(i) + ")");
+    if (!std::isfinite(t[i]) || !std::isfinite(v[i]))
+      throw InputError(ctx + ": sample " + std::to_string(i) + " is not finite");
+    if (i > 0 && !(t[i] > t[i - 1]))
+      throw InputError(ctx + ": times must increase (sample " + std::to_string(i) + ")");
   }
   return Signal{t, v};
 }
 
 void window(const char* function, double from_s, double to_s) {
   if (!(std::isfinite(from_s) && std::isfinite(to_s) && from_s <= to_s))
-    throw InputError(std::string(function) + ": the window [from_s, to_s] must be finite and ordered");
+    throw InputError(std::string(function) +
+                     ": the window [from_s, to_s] must be finite and ordered");
 }
 
 py::array_t<double> column(const TimeSeries& s, std::size_t c) {
   py::array_t<double> a(static_cast<py::ssize_t>(s.rows.size()));
   auto v = a.mutable_unchecked<1>();
-  for (std::size_t i = 0; i < s.rows.size(); ++i) v(static_cast<py::ssize_t>(i)) = s.rows[i][c];
+  for (std::size_t i = 0; i < s.rows.size(); ++i)
+    v(static_cast<py::ssize_t>(i)) = s.rows[i][c];
   return a;
 }
 
 // A time series as {column: array}, with the run's stats.
 py::dict seriesDict(const TimeSeries& s, const SimulationStats& stats) {
   py::dict columns;
-  for (std::size_t c = 0; c < s.columns.size(); ++c) columns[py::str(s.columns[c])] = column(s, c);
+  for (std::size_t c = 0; c < s.columns.size(); ++c)
+    columns[py::str(s.columns[c])] = column(s, c);
   py::dict out;
   out["columns"] = columns;
   out["order"] = s.columns;
@@ -123,20 +132,27 @@ py::dict seriesDict(const TimeSeries& s, const SimulationStats& stats) {
   return out;
 }
 
-std::vector<double> flat(const py::array_t<double, py::array::c_style | py::array::forcecast>& a) {
+std::vector<double> flat(
+    const py::array_t<double, py::array::c_style | py::array::forcecast>& a) {
   return std::vector<double>(a.data(), a.data() + a.size());
 }
 
-py::dict muscleForces(const MuscleModel& m, py::array_t<double, py::array::c_style | py::array::forcecast> l_CE,
-                      py::array_t<double, py::array::c_style | py::array::forcecast> l_MTU,
-                      py::array_t<double, py::array::c_style | py::array::forcecast> v_MTU,
-                      py::array_t<double, py::array::c_style | py::array::forcecast> q) {
+py::dict muscleForces(
+    const MuscleModel& m,
+    py::array_t<double, py::array::c_style | py::array::forcecast> l_CE,
+    py::array_t<double, py::array::c_style | py::array::forcecast> l_MTU,
+    py::array_t<double, py::array::c_style | py::array::forcecast> v_MTU,
+    py::array_t<double, py::array::c_style | py::array::forcecast> q) {
   const std::vector<double> a = flat(l_CE), b = flat(l_MTU), c = flat(v_MTU), d = flat(q);
   if (b.size() != a.size() || c.size() != a.size() || d.size() != a.size())
-    throw InputError("Muscle.forces: l_CE, l_MTU, v_MTU and q must broadcast to one shape");
-  for (const auto& [name, values] : {std::pair{"l_CE", &a}, {"l_MTU", &b}, {"v_MTU", &c}, {"q", &d}}) {
+    throw InputError(
+        "Muscle.forces: l_CE, l_MTU, v_MTU and q must broadcast to one shape");
+  for (const auto& [name, values] :
+       {std::pair{"l_CE", &a}, {"l_MTU", &b}, {"v_MTU", &c}, {"q", &d}}) {
     for (double x : *values) {
-      if (!std::isfinite(x)) throw InputError(std::string("Muscle.forces: ") + name + " holds a non-finite value");
+      if (!std::isfinite(x))
+        throw InputError(std::string("Muscle.forces: ") + name +
+                         " holds a non-finite value");
     }
   }
   const char* names[] = {"v_CE", "F_isom", "F_CE", "F_PEE", "F_SEE", "F_SDE", "F_MTU"};
@@ -146,7 +162,8 @@ py::dict muscleForces(const MuscleModel& m, py::array_t<double, py::array::c_sty
     py::gil_scoped_release release;
     for (std::size_t i = 0; i < a.size(); ++i) {
       const ContractionResult r = contractionDynamics(m, {a[i], b[i], c[i], d[i]});
-      const double values[] = {r.v_CE, r.F_isom, r.F_CE, r.F_PEE, r.F_SEE, r.F_SDE, r.F_MTU};
+      const double values[] = {r.v_CE,  r.F_isom, r.F_CE, r.F_PEE,
+                               r.F_SEE, r.F_SDE,  r.F_MTU};
       for (int k = 0; k < 7; ++k) out[k].mutable_data()[i] = values[k];
     }
   }
@@ -165,54 +182,69 @@ PYBIND11_MODULE(_ehtm, m) {
   py::register_exception<SimulationError>(m, "SimulationFailure", PyExc_RuntimeError);
 
   py::class_<MuscleModel>(m, "MuscleModel")
-      .def_static("from_source", [](const py::object& source) {
-        std::string context;
-        const json j = inputJson(source, "Muscle", &context);
-        return MuscleModel(muscleParametersFromJson(j, context), context);
-      })
-      .def("to_dict", [](const MuscleModel& self) {
-        return py::module_::import("json").attr("loads")(muscleParametersToJson(self.params()).dump());
-      })
+      .def_static("from_source",
+                  [](const py::object& source) {
+                    std::string context;
+                    const json j = inputJson(source, "Muscle", &context);
+                    return MuscleModel(muscleParametersFromJson(j, context), context);
+                  })
+      .def("to_dict",
+           [](const MuscleModel& self) {
+             return py::module_::import("json").attr("loads")(
+                 muscleParametersToJson(self.params()).dump());
+           })
       .def("forces", &muscleForces);
 
   m.def("simulate_muscle", [](const MuscleModel& muscle, const py::dict& settings) {
     SingleMuscleProtocol protocol;
-    singleMuscleTable().read(toJson(settings, "simulate_muscle"), protocol, "simulate_muscle");
+    singleMuscleTable().read(toJson(settings, "simulate_muscle"), protocol,
+                             "simulate_muscle");
     TimeSeries s;
-    s.columns = {"t", "stim", "q", "l_CE", "v_CE", "l_MTU", "v_MTU", "F_MTU", "F_CE", "F_PEE", "F_SEE", "F_SDE"};
+    s.columns = {"t",     "stim",  "q",    "l_CE",  "v_CE",  "l_MTU",
+                 "v_MTU", "F_MTU", "F_CE", "F_PEE", "F_SEE", "F_SDE"};
     SimulationStats stats;
     {
       py::gil_scoped_release release;
       stats = runSingleMuscle(muscle.params(), protocol, [&](const SingleMuscleRow& r) {
-        s.rows.push_back({r.t, r.stim, r.q, r.l_CE, r.v_CE, r.l_MTU, r.v_MTU, r.F_MTU, r.F_CE, r.F_PEE, r.F_SEE, r.F_SDE});
+        s.rows.push_back({r.t, r.stim, r.q, r.l_CE, r.v_CE, r.l_MTU, r.v_MTU, r.F_MTU,
+                          r.F_CE, r.F_PEE, r.F_SEE, r.F_SDE});
       });
     }
     return seriesDict(s, stats);
   });
 
   py::class_<ArmModel>(m, "ArmModel")
-      .def_static("from_source", [](const py::object& source) {
-        std::string context;
-        const json j = inputJson(source, "Arm", &context);
-        return armModelFromJson(j, context);
-      })
+      .def_static("from_source",
+                  [](const py::object& source) {
+                    std::string context;
+                    const json j = inputJson(source, "Arm", &context);
+                    return armModelFromJson(j, context);
+                  })
       .def_readonly("name", &ArmModel::name)
-      .def_property_readonly("muscle_ids", [](const ArmModel& a) {
-        std::vector<std::string> ids;
-        for (const ArmMuscle& mu : a.muscles) ids.push_back(mu.id);
-        return ids;
-      })
-      .def("simulate", [](const ArmModel& arm, const py::object& protocol_source) {
-        std::string context;
-        const json j = inputJson(protocol_source, "protocol", &context);
-        const ArmProtocol protocol = armProtocolFromJson(j, arm, context);
-        ArmRun run;
-        {
-          py::gil_scoped_release release;
-          run = simulateArm(arm, protocol);
-        }
-        return seriesDict(run.series, run.stats);
-      })
+      .def_property_readonly("muscle_ids",
+                             [](const ArmModel& a) {
+                               std::vector<std::string> ids;
+                               for (const ArmMuscle& mu : a.muscles) ids.push_back(mu.id);
+                               return ids;
+                             })
+      .def("simulate",
+           [](const ArmModel& arm, const py::object& protocol_source) {
+             std::string context;
+             const json j = inputJson(protocol_source, "protocol", &context);
+             const ArmProtocol protocol = armProtocolFromJson(j, arm, context);
+             ArmRun run;
+             const auto start = std::chrono::steady_clock::now();
+             {
+               py::gil_scoped_release release;
+               run = simulateArm(arm, protocol);
+             }
+             const std::chrono::duration<double> call =
+                 std::chrono::steady_clock::now() - start;
+             py::dict out = seriesDict(run.series, run.stats);
+             out["cpp_call_s"] =
+                 call.count();  // the library call, system set-up included
+             return out;
+           })
       .def("torque_angle", [](const ArmModel& arm) {
         std::vector<TorqueAngleRow> rows;
         {
@@ -250,8 +282,9 @@ PYBIND11_MODULE(_ehtm, m) {
     return py::module_::import("json").attr("loads")(out.dump());
   });
 
-  m.def("kistemaker", [](const py::object& protocol_source, const ArmModel& source, const ArmModel& target,
-                         const std::string& out_dir, bool reoptimise, int threads) {
+  m.def("kistemaker", [](const py::object& protocol_source, const ArmModel& source,
+                         const ArmModel& target, const std::string& out_dir,
+                         bool reoptimise, int threads) {
     std::string context;
     const json j = inputJson(protocol_source, "Kistemaker protocol", &context);
     const KistemakerProtocol p = kistemakerProtocolFromJson(j, context);
@@ -276,27 +309,36 @@ PYBIND11_MODULE(_ehtm, m) {
         rec["peak_velocity_deg_s"] = c.score.peak_velocity_deg_s;
         rec["settling_time_s"] = c.score.settling_time_s;
         records.append(rec);
-        series[py::str(arm.label + "_" + controllerTypeName(c.controller))] = seriesDict(c.series, c.run.stats);
+        series[py::str(arm.label + "_" + controllerTypeName(c.controller))] =
+            seriesDict(c.series, c.run.stats);
       }
     }
     return py::make_tuple(records, series, r.markdown);
   });
 
-  m.def("mse", [](const std::vector<double>& t, const std::vector<double>& angle, const std::vector<double>& t_ref,
-                  const std::vector<double>& ref, double from_s, double to_s, double dt_s) {
+  m.def("mse", [](const std::vector<double>& t, const std::vector<double>& angle,
+                  const std::vector<double>& t_ref, const std::vector<double>& ref,
+                  double from_s, double to_s, double dt_s) {
     window("mse", from_s, to_s);
-    if (!(dt_s > 0 && (to_s - from_s) / dt_s < 1e8)) throw outOfRange("mse", "dt_s", dt_s, "(0, inf) s, at most 1e8 points");
-    return meanSquaredError(signal("mse", "angle", t, angle), signal("mse", "reference", t_ref, ref), from_s, to_s, dt_s);
+    if (!(dt_s > 0 && (to_s - from_s) / dt_s < 1e8))
+      throw outOfRange("mse", "dt_s", dt_s, "(0, inf) s, at most 1e8 points");
+    return meanSquaredError(signal("mse", "angle", t, angle),
+                            signal("mse", "reference", t_ref, ref), from_s, to_s, dt_s);
   });
-  m.def("peak_velocity", [](const std::vector<double>& t, const std::vector<double>& omega, double from_s, double to_s) {
-    window("peak_velocity", from_s, to_s);
-    return peakAbs(signal("peak_velocity", "omega", t, omega), from_s, to_s);
-  });
-  m.def("settling_time", [](const std::vector<double>& t, const std::vector<double>& angle, double target,
-                            double band, double from_s, double to_s) {
-    window("settling_time", from_s, to_s);
-    if (!(std::isfinite(target) && band > 0 && std::isfinite(band))) throw InputError("settling_time: target and band must be finite, band > 0");
-    return settlingTime(signal("settling_time", "angle", t, angle), target, band, from_s, to_s);
-  });
+  m.def("peak_velocity",
+        [](const std::vector<double>& t, const std::vector<double>& omega, double from_s,
+           double to_s) {
+          window("peak_velocity", from_s, to_s);
+          return peakAbs(signal("peak_velocity", "omega", t, omega), from_s, to_s);
+        });
+  m.def("settling_time",
+        [](const std::vector<double>& t, const std::vector<double>& angle, double target,
+           double band, double from_s, double to_s) {
+          window("settling_time", from_s, to_s);
+          if (!(std::isfinite(target) && band > 0 && std::isfinite(band)))
+            throw InputError("settling_time: target and band must be finite, band > 0");
+          return settlingTime(signal("settling_time", "angle", t, angle), target, band,
+                              from_s, to_s);
+        });
   m.def("formats", &allFormatsMarkdown, "Every input format's field table, as Markdown.");
 }

@@ -6,3 +6,4 @@ cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/build.sh
 build/apps/ehtm_bench
+PYTHONPATH=build/python /usr/bin/python3 scripts/bench_python.py

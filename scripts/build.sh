@@ -5,4 +5,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo > build.log 2>&1 || { cat build.log; exit 1; }
 cmake --build build -j"$(nproc)" >> build.log 2>&1 || { tail -50 build.log; exit 1; }
+# The Python package into Debian's Python, so that `/usr/bin/python3 -c "import
+# ehtm"` works from anywhere; without root, PYTHONPATH=build/python does.
+if [ "$(id -u)" -eq 0 ]; then
+  cmake --install build --component python >> build.log 2>&1 || { tail -20 build.log; exit 1; }
+fi
 rm -f build.log

@@ -13,6 +13,8 @@ packages=(
   nlohmann-json3-dev    # model and result files
   libboost-dev          # Boost.Math root finders (header only)
   python3 python3-matplotlib  # plots (scripts/plot_*.py)
+  python3-dev pybind11-dev python3-pybind11  # the Python package (python/)
+  python3-numpy python3-pytest python3-pandas  # its arrays, tests, DataFrames
 )
 
 missing=()

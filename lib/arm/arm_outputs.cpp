@@ -28,8 +28,8 @@ namespace {
 SimulationStats runArm(const ArmModel& model, const ArmProtocol& protocol,
                        const std::function<void(const std::vector<double>&)>& row) {
   const ArmSystem arm(model, protocol.setup);
-  const SimTK::State s0 =
-      arm.initialState(protocol.start_angle_rad, initialActivationStates(model, protocol));
+  const SimTK::State s0 = arm.initialState(protocol.start_angle_rad,
+                                           initialActivationStates(model, protocol));
   std::vector<double> values;
   return arm.run(s0, protocol.integrator, protocol.duration_s, protocol.dt_out_s,
                  [&](const SimTK::State& s) {

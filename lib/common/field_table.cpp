@@ -45,11 +45,13 @@ PiecewiseLinear jsonSchedule(const nlohmann::json& v, const std::string& context
     for (const auto& pair : v) {
       if (!pair.is_array() || pair.size() != 2)
         throw wrongType(context, field, "pairs [t, value]", pair);
-      points.push_back({jsonNumber(pair[0], context, field), jsonNumber(pair[1], context, field)});
+      points.push_back(
+          {jsonNumber(pair[0], context, field), jsonNumber(pair[1], context, field)});
     }
     return PiecewiseLinear(std::move(points), context + ": field '" + field + "'");
   }
-  throw wrongType(context, field, "a number, a \"t:value,...\" string or [[t, value], ...]", v);
+  throw wrongType(context, field,
+                  "a number, a \"t:value,...\" string or [[t, value], ...]", v);
 }
 
 double parseFiniteNumber(const std::string& text, const std::string& context) {

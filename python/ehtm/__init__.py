@@ -49,7 +49,8 @@ class _Series:
         self.columns = list(result["order"])
         self.steps = result["steps"]
         self.realizations = result["realizations"]
-        self.wall_time_s = result["wall_time_s"]
+        self.wall_time_s = result["wall_time_s"]  # the integration's own
+        self.cpp_call_s = result.get("cpp_call_s")  # the whole C++ call (set-up included)
 
     def __getitem__(self, name):
         return self._columns[name]

@@ -4,12 +4,16 @@
 
 #include "arm_fixtures.h"
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "arm/arm_protocol.h"
+#include "arm/arm_system.h"
+#include "common/field_table.h"
 #include "common/input_error.h"
+#include "common/piecewise_linear.h"
 #include "muscle/muscle_file.h"
 
 namespace ehtm {
@@ -82,6 +86,31 @@ std::string protocolErrorOf(const nlohmann::json& j) {
     return e.what();
   }
   return "";
+}
+
+// A path may cross the elbow at most kMaxElbowCrossings times: the path's
+// geometry holds a fixed number of body forces (no allocation per
+// realization), and a file with more is rejected at load, by name.
+TEST(ArmModel, APathThatCrossesTheElbowTooOftenIsRejectedAtLoad) {
+  nlohmann::json j = readJsonFile(test::dataPath("two_muscle_arm.json"));
+  nlohmann::json& path = j["muscles"][0]["path"];
+  const nlohmann::json up = path[0], down = path.back();
+  path = nlohmann::json::array();
+  for (int k = 0; k <= kMaxElbowCrossings; ++k) {
+    path.push_back(up);
+    path.push_back(down);
+  }
+  const std::string e = test::inputErrorOf([&] { armModelFromJson(j, "crossing.json"); });
+  EXPECT_TRUE(test::containsAll(e, {"crossing.json", "muscles[0] (BRAC)", "'path'",
+                                    "crosses the elbow 9 times", "at most 4"}));
+  // At the limit it reads, and the arm builds and runs.
+  path = nlohmann::json::array({up, down, up, down, up});  // 4 crossings: the limit
+  const ArmModel m = armModelFromJson(j, "crossing.json");
+  const ArmSystem arm(m, ArmSystem::openLoop({PiecewiseLinear::constant(0.0),
+                                              PiecewiseLinear::constant(0.0)}));
+  SimTK::State s = arm.initialState(M_PI / 2);
+  arm.system().realize(s, SimTK::Stage::Dynamics);
+  EXPECT_TRUE(std::isfinite(arm.muscleTorque(s)));
 }
 
 TEST(ArmProtocol, BadInputNamesTheField) {

@@ -13,6 +13,7 @@
 #include "muscle/activation_dynamics.h"
 #include "muscle/initial_equilibrium.h"
 #include "muscle/serial_elastic_element.h"
+#include "optimise/static_arm.h"
 #include "optimise/transfer.h"
 
 namespace ehtm {
@@ -139,6 +140,35 @@ TEST(Transfer, ThreeIterationsImproveOnTheFirstAtEveryEquilibrium) {
         << r.eps.equilibria[e].target_deg;
   }
   EXPECT_EQ(t.eps.model, male.name);
+}
+
+}  // namespace
+}  // namespace ehtm
+
+namespace ehtm {
+namespace {
+
+// The static pre-solve uses each muscle's own contraction model: equilibria of
+// three-element muscles hold in their own (three-element) dynamics.
+TEST(EquilibriumSearch, ThreeElementMusclesAreSolvedWithTheirOwnStatics) {
+  ArmModel model = test::twoMuscleArm();
+  for (ArmMuscle& m : model.muscles) m.type = MuscleType::kHill3;
+  SearchOptions o;
+  o.quiet = true;
+  o.starts = 1;
+  const SearchReport r = findEquilibria(model, {90}, o);
+  EXPECT_TRUE(r.all_verified);
+  EXPECT_NEAR(r.eps.equilibria[0].achieved_angle_deg, 90.0, 0.5);
+  // The lambda targets are the rigid-tendon fibre lengths l_MTU - l_SEE0.
+  const StaticArm arm(model, 90 * kRadPerDeg);
+  const std::vector<double> l = arm.fibreLengths({0.1, 0.1});
+  const ArmSystem system(model, ArmSystem::openLoop({PiecewiseLinear::constant(0.1),
+                                                     PiecewiseLinear::constant(0.1)}));
+  SimTK::State s = system.initialState(90 * kRadPerDeg);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_NEAR(l[i], system.muscle(i).path().length(s) - model.muscles[i].params.l_SEE0,
+                1e-12);
+  }
 }
 
 }  // namespace
