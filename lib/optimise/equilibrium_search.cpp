@@ -52,9 +52,9 @@ const FieldTable<SearchOptions>& searchTable() {
         .number("t1_s", &O::t1_s, "s", Range::from(0.01, 100),
                 "time at which the posture is checked (Eqs. 10, 11)")
         .number("eps_angle_deg", &O::eps_angle_deg, "deg", Range::positive(),
-                "allowed |phi(t1) - target| (Eq. 10)")
+                "allowed abs(phi(t1) - target) (Eq. 10)")
         .number("eps_speed_deg_s", &O::eps_speed_deg_s, "deg/s", Range::positive(),
-                "allowed |dphi/dt(t1)| (Eq. 11)")
+                "allowed abs(dphi/dt(t1)) (Eq. 11)")
         .boolean("gravity", &O::gravity, "with gravity (off: the horizontal plane)")
         .choice(
             "disturbance", &O::disturbance, disturbanceNames(),

@@ -25,9 +25,19 @@ TEST(Formats, ReadmeSectionIsTheOutputOfEhtmFormats) {
   const std::size_t b = text.find(begin), e = text.find(end);
   ASSERT_NE(b, std::string::npos);
   ASSERT_NE(e, std::string::npos);
-  EXPECT_EQ(text.substr(b + begin.size(), e - b - begin.size()), allFormatsMarkdown())
-      << "the README's Input formats section differs from `ehtm formats`: run "
-         "scripts/update_formats.sh";
+  std::stringstream readme_section(text.substr(b + begin.size(), e - b - begin.size()));
+  std::stringstream generated(allFormatsMarkdown());
+  std::string a, g;
+  int line = 0;
+  while (true) {
+    const bool more_a = static_cast<bool>(std::getline(readme_section, a));
+    const bool more_g = static_cast<bool>(std::getline(generated, g));
+    ++line;
+    if (!more_a && !more_g) break;
+    ASSERT_TRUE(more_a == more_g && a == g)
+        << "the README's Input formats section differs from `ehtm formats` at its line "
+        << line << " (run scripts/update_formats.sh):\n README: " << a << "\n formats: " << g;
+  }
 }
 
 TEST(Formats, EveryFormatIsDocumentedWithEachOfItsFields) {
