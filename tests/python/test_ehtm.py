@@ -203,3 +203,21 @@ def test_scores_and_equilibria_from_python():
     ta = ehtm.Arm.from_file(TWO_ARM).torque_angle()
     assert ta["angle_deg"][0] == 0 and ta["angle_deg"][-1] == 150
     assert ehtm.formats().startswith("Every file is JSON")
+
+
+def test_the_readmes_python_example_runs():
+    with open(os.path.join(ROOT, "README.md")) as f:
+        text = f.read()
+    section = text.split("## From Python\n", 1)[1].split("\n\n", 2)[1]
+    code = "\n".join(line[4:] for line in section.splitlines())
+    cwd = os.getcwd()
+    os.chdir(ROOT)  # the example's paths are the repository's
+    try:
+        names = {}
+        exec(compile(code, "README.md", "exec"), names)
+    finally:
+        os.chdir(cwd)
+    assert len(names["run"].angle_deg) == 2001
+    assert names["f"]["F_MTU"].shape == (3,)
+    assert names["r"].F_MTU[-1] > 0
+    assert len(names["study"].records) == 8
