@@ -208,7 +208,7 @@ def test_scores_and_equilibria_from_python():
 def test_the_readmes_python_example_runs():
     with open(os.path.join(ROOT, "README.md")) as f:
         text = f.read()
-    section = text.split("## From Python\n", 1)[1].split("\n\n", 2)[1]
+    section = text.split("## From Python\n\n", 1)[1].split("\n\n", 1)[0]
     code = "\n".join(line[4:] for line in section.splitlines())
     cwd = os.getcwd()
     os.chdir(ROOT)  # the example's paths are the repository's
