@@ -23,12 +23,16 @@
 #include "common/input_error.h"
 #include "common/simulation_error.h"
 #include "experiment/formats.h"
+#include "experiment/isometric_study.h"
 #include "experiment/kistemaker_study.h"
+#include "experiment/reflex_study.h"
 #include "experiment/scores.h"
 #include "muscle/contraction_dynamics.h"
 #include "muscle/muscle_file.h"
 #include "muscle/muscle_model.h"
+#include "optimise/eps_file.h"
 #include "optimise/equilibrium_search.h"
+#include "optimise/transfer.h"
 #include "sim/single_muscle.h"
 
 namespace py = pybind11;
@@ -315,6 +319,88 @@ PYBIND11_MODULE(_ehtm, m) {
     }
     return py::make_tuple(records, series, r.markdown);
   });
+
+  m.def("transfer", [](const ArmModel& from, const py::object& eps_source,
+                       const ArmModel& to, const py::dict& settings) {
+    std::string context;
+    const json j = inputJson(eps_source, "equilibrium file", &context);
+    const EpsFile eps = epsFromJson(j, from, context);
+    TransferSettings t;
+    const json s = toJson(settings, "transfer");
+    if (!s.is_object()) throw InputError("transfer: settings must be a dict");
+    for (const auto& item : s.items()) {
+      if (item.key() == "iterations") {
+        t.iterations =
+            static_cast<int>(jsonNumber(item.value(), "transfer", "iterations"));
+      } else if (item.key() == "kp" || item.key() == "kd_s" || item.key() == "delay_s") {
+        const double v = jsonNumber(item.value(), "transfer", item.key());
+        (item.key() == "kp" ? t.kp : item.key() == "kd_s" ? t.kd_s : t.delay_s) = v;
+      } else if (item.key() == "integrator") {
+        integratorTable().read(item.value(), t.integrator, "transfer: integrator");
+      } else {
+        throw InputError("transfer: unknown field '" + item.key() +
+                         "' (known: iterations, kp, kd_s, delay_s, integrator)");
+      }
+    }
+    TransferResult r;
+    {
+      py::gil_scoped_release release;
+      r = transferEquilibria(from, eps, to, t);
+    }
+    json out = epsToJson(r.eps);
+    out["angle_error_deg"] = r.angle_error_deg;
+    return py::module_::import("json").attr("loads")(out.dump());
+  });
+
+  m.def("isometric",
+        [](const ArmModel& arm, const py::dict& settings, const std::string& out_dir) {
+          IsometricSettings st;
+          isometricTable().read(toJson(settings, "isometric"), st, "isometric");
+          IsometricStudy study;
+          {
+            py::gil_scoped_release release;
+            study = runIsometricStudy(arm, st, out_dir);
+          }
+          py::list runs;
+          for (const auto& [type, r] : study.runs) {
+            py::dict d;
+            d["muscle_model"] = muscleTypeNames().name(type);
+            d["t"] = r.reaction_torque_N_m.t;
+            d["reaction_torque_N_m"] = r.reaction_torque_N_m.value;
+            d["plateau_N_m"] = r.calm.plateau;
+            d["overshoot_N_m"] = r.calm.overshoot;
+            d["ripple_N_m"] = r.calm.ripple_peak_to_peak;
+            d["ringing_N_m"] = r.calm.ringing_peak_to_peak;
+            d["dominant_frequency_Hz"] = r.calm.dominant_frequency_Hz;
+            runs.append(d);
+          }
+          return py::make_tuple(runs, study.lock_frequency_Hz, study.markdown);
+        });
+
+  m.def("reflex",
+        [](const ArmModel& arm, const py::dict& settings, const std::string& out_dir) {
+          ReflexSettings st;
+          reflexTable().read(toJson(settings, "reflex"), st, "reflex");
+          ReflexStudy study;
+          {
+            py::gil_scoped_release release;
+            study = runReflexStudy(arm, st, out_dir);
+          }
+          py::list runs;
+          for (const ReflexRun& r : study.runs) {
+            py::dict d;
+            d["run"] = reflexRunName(r.omega);
+            d["omega"] = r.omega;
+            d["t"] = r.angle_deg.t;
+            d["angle_deg"] = r.angle_deg.value;
+            d["first_fire_s"] = r.first_fire_s;
+            d["fall_deg"] = r.fall_deg;
+            d["fall_time_s"] = r.fall_time_s;
+            d["largest_drop_deg"] = r.largest_drop_deg;
+            runs.append(d);
+          }
+          return py::make_tuple(runs, study.markdown);
+        });
 
   m.def("mse", [](const std::vector<double>& t, const std::vector<double>& angle,
                   const std::vector<double>& t_ref, const std::vector<double>& ref,

@@ -21,7 +21,8 @@ from ._ehtm import InputError  # a ValueError: bad input, named by file or key a
 
 __all__ = [
     "Arm", "InputError", "Muscle", "MuscleRun", "Run", "SimulationError", "find_equilibria",
-    "formats", "kistemaker", "mse", "peak_velocity", "settling_time", "simulate_muscle",
+    "formats", "isometric", "kistemaker", "mse", "peak_velocity", "reflex", "settling_time",
+    "simulate_muscle", "transfer",
 ]
 
 
@@ -197,6 +198,31 @@ def find_equilibria(arm, angles_deg, threads=2, **options):
     Returns the equilibrium file's content as a dict (plus all_verified and
     evaluations)."""
     return _ehtm.find_equilibria(arm._model, [float(a) for a in angles_deg], options, int(threads))
+
+
+def transfer(source, equilibria, target, **settings):
+    """Transfers equilibria (a path or a dict: the equilibrium file) from one
+    Arm to another, as `ehtm transfer` (iterations=3, kp, kd_s, delay_s,
+    integrator). Returns the target's equilibrium file as a dict, with
+    angle_error_deg per iteration and equilibrium."""
+    if not isinstance(equilibria, (str, dict)):
+        equilibria = str(equilibria)
+    return _ehtm.transfer(source._model, equilibria, target._model, settings)
+
+
+def isometric(arm, out_dir="", **settings):
+    """The isometric stability test of `ehtm isometric` (the Isometric
+    settings' fields as keyword arguments). Returns (runs, lock frequency
+    [Hz], markdown): one dict per muscle model with t, reaction_torque_N_m
+    and the measures of calm."""
+    return _ehtm.isometric(arm._model, settings, str(out_dir))
+
+
+def reflex(arm, out_dir="", **settings):
+    """The stretch-reflex test of `ehtm reflex` (the Reflex settings' fields
+    as keyword arguments). Returns (runs, markdown): one dict per run with t,
+    angle_deg and the falls."""
+    return _ehtm.reflex(arm._model, settings, str(out_dir))
 
 
 class Study:

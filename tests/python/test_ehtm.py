@@ -221,3 +221,28 @@ def test_the_readmes_python_example_runs():
     assert names["f"]["F_MTU"].shape == (3,)
     assert names["r"].F_MTU[-1] > 0
     assert len(names["study"].records) == 8
+
+
+def test_transfer_isometric_and_reflex_match_the_cli():
+    two = ehtm.Arm.from_file(TWO_ARM)
+    with tempfile.TemporaryDirectory() as d:
+        out = os.path.join(d, "t.json")
+        subprocess.run([BINARY, "transfer", "--from-model", TWO_ARM, "--to-model", TWO_ARM,
+                        "--eps", os.path.join(DATA, "two_muscle_eps.json"), "--out", out],
+                       check=True, capture_output=True)
+        with open(out) as f:
+            cli = json.load(f)
+    t = ehtm.transfer(two, os.path.join(DATA, "two_muscle_eps.json"), two)
+    assert t["equilibria"] == cli["equilibria"]
+    assert len(t["angle_error_deg"]) == 3
+    with pytest.raises(ehtm.InputError, match="'iteration'"):
+        ehtm.transfer(two, os.path.join(DATA, "two_muscle_eps.json"), two, iteration=2)
+    runs, f_lock, md = ehtm.isometric(two, end_s=0.8)
+    assert [r["muscle_model"] for r in runs] == ["ehtm", "hill3"]
+    assert runs[0]["plateau_N_m"] > 0 and f_lock > 10 and "Isometric stability" in md
+    with pytest.raises(ehtm.InputError, match="'lock_stiffness_N_m_per_rad' = -1"):
+        ehtm.isometric(two, lock_stiffness_N_m_per_rad=-1)
+    runs, md = ehtm.reflex(two, thresholds=[0.05])
+    assert [r["run"] for r in runs] == ["passive", "omega_5pct"]
+    with pytest.raises(ehtm.InputError, match="'tau_s' = 1e-09"):
+        ehtm.reflex(two, tau_s=1e-9)
