@@ -21,6 +21,12 @@ const char* controllerTypeName(ControllerType type) {
   return controllerTypeNames().name(type);
 }
 
+const EnumNames<HistoryStart>& historyStartNames() {
+  static const EnumNames<HistoryStart> names{{"initial", HistoryStart::kInitial},
+                                             {"zero", HistoryStart::kZero}};
+  return names;
+}
+
 const FieldTable<ControllerParameters>& controllerTable() {
   using C = ControllerParameters;
   static const FieldTable<C> table = [] {
@@ -42,6 +48,9 @@ const FieldTable<ControllerParameters>& controllerTable() {
                 "neural delay of the length feedback: 0 or at least 0.001")
         .boolean("feedback_only_when_stretched", &C::feedback_only_when_stretched,
                  "umat41's gating: L acts only while l_del > lambda")
+        .choice("history_start", &C::history_start, historyStartNames(),
+                "the delay line before the first sample: initial (at rest there) or zero "
+                "(umat41: L = 0 until t = delay)")
         .number("omega", &C::omega, "-", Range::nonNegative(), "reflex strain threshold")
         .number("t_contr_s", &C::t_contr_s, "s", Range::any(),
                 "reflex start, where l_CEref is taken")
@@ -136,6 +145,7 @@ bool reflexFires(const ControllerParameters& c, double eps, bool was_on) {
 
 void recordSample(const ControllerParameters& c, const FibreSample& now,
                   MuscleHistory* h) {
+  if (h->line.empty()) h->t_start = now.t;
   h->line.add(now);
   if (c.type == ControllerType::kReflex) {
     if (!h->reference_set && now.t >= c.t_contr_s) {
@@ -160,7 +170,12 @@ StimulationParts computeStimulation(const ControllerParameters& c, double t,
     const FibreSample del = c.delay_s > 0.0 ? h.line.at(t - c.delay_s) : now;
     const double lambda = c.lambda_m.valueOnPiece(t_active, t);
     const double dlambda = c.lambda_m.slopeOnPiece(t_active, t);
-    const bool gated = c.feedback_only_when_stretched && !(del.l_CE > lambda);
+    // umat41's zero-filled ring buffer: no delayed signal before the first sample.
+    const bool before_history = c.delay_s > 0.0 &&
+                                c.history_start == HistoryStart::kZero &&
+                                t - c.delay_s < h.t_start;
+    const bool gated =
+        before_history || (c.feedback_only_when_stretched && !(del.l_CE > lambda));
     s.feedback =
         gated ? 0.0
               : lambdaTerm(c.kp, c.kd_s, del.l_CE, del.v_CE, lambda, dlambda, l_CEopt);

@@ -39,6 +39,18 @@ enum class ControllerType {
 const EnumNames<ControllerType>& controllerTypeNames();
 const char* controllerTypeName(ControllerType type);
 
+/// What the delay line holds before the run's first sample: `initial` (the
+/// default) the initial fibre length and speed, as if the muscle had rested
+/// there, so that a delayed lambda controller acts from t = 0; `zero`
+/// nothing, as umat41's ring buffer starts filled with zeros: the delayed
+/// feedback term L is 0 until t = start + delay (the open-loop and external
+/// parts act from the start). `initial` is the default because the runs
+/// start at rest in an equilibrium: the delayed signal equals the present
+/// one, and switching the feedback on at t = delay would be a step the
+/// muscle never had.
+enum class HistoryStart { kInitial, kZero };
+const EnumNames<HistoryStart>& historyStartNames();  ///< "initial", "zero"
+
 /// The lambda controller's gains unless a protocol says otherwise: those of
 /// umat41 v2.0's public arm example (the one place they are set).
 constexpr double kDefaultKp = 3.0;    ///< [-]
@@ -54,6 +66,7 @@ struct ControllerParameters {
   double kd_s{kDefaultKd_s};  ///< speed gain [s]
   double delay_s{0.0};        ///< neural delay of the length feedback [s]
   bool feedback_only_when_stretched{false};
+  HistoryStart history_start{HistoryStart::kInitial};
   double omega{0.02};     ///< reflex strain threshold [-]
   double t_contr_s{0.0};  ///< reflex controller start, where l_CEref is taken [s]
   double tau_s{0.0};      ///< reflex delay [s]
@@ -92,6 +105,7 @@ std::vector<double> controllerBreakpoints(const ControllerParameters& c);
 /// What the muscle remembers for its controller (a discrete state variable).
 struct MuscleHistory {
   DelayLine line;
+  double t_start{0.0};  ///< the first sample's time (the run's start)
   bool reference_set{false};
   double l_CEref{0.0};    ///< reflex reference length [m]
   bool reflex_on{false};  ///< reflex output at the last accepted step (hold option)

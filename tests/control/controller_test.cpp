@@ -70,6 +70,36 @@ TEST(LambdaController, DelayZeroReadsTheCurrentValueAndDelayReadsTheHistory) {
               1e-12);
 }
 
+// history_start: with `initial` a delayed lambda controller acts from t = 0
+// on the resting sample; with `zero` (umat41's zero-filled ring buffer) its
+// feedback is 0 until t = start + delay, and then the same as `initial`.
+TEST(LambdaController, ZeroHistoryStartKeepsTheFeedbackOffForTheFirstDelay) {
+  ControllerParameters c = lambdaController(0.09);
+  c.delay_s = 0.02;
+  const double t0 = 0.5;  // the run's start need not be 0
+  ControllerParameters zero = c;
+  zero.history_start = HistoryStart::kZero;
+  MuscleHistory h;
+  recordSample(c, {t0, 0.1, 0.0}, &h);  // at rest, stretched 1 cm beyond lambda
+  const double expected = clamp01(3.0 * (0.1 - 0.09) / kLopt);
+  for (double t : {t0, t0 + 0.005, t0 + 0.0199}) {
+    recordSample(c, {t, 0.1, 0.0}, &h);
+    EXPECT_DOUBLE_EQ(computeStimulation(c, t, t, h, {t, 0.1, 0.0}, kLopt).total,
+                     expected);
+    EXPECT_EQ(computeStimulation(zero, t, t, h, {t, 0.1, 0.0}, kLopt).total, 0.0) << t;
+  }
+  for (double t : {t0 + 0.02, t0 + 0.03}) {
+    recordSample(c, {t, 0.1, 0.0}, &h);
+    EXPECT_DOUBLE_EQ(computeStimulation(zero, t, t, h, {t, 0.1, 0.0}, kLopt).total,
+                     expected)
+        << t;
+  }
+  // The open-loop part of a hybrid acts from the start.
+  zero.type = ControllerType::kHybridKistemaker;
+  zero.stim_open = PiecewiseLinear::constant(0.2);
+  EXPECT_DOUBLE_EQ(computeStimulation(zero, t0, t0, h, {t0, 0.1, 0.0}, kLopt).total, 0.2);
+}
+
 TEST(HybridControllers, DifferExactlyWhereTheLambdaTermIsNegative) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> open(0.0, 1.0), l(0.09, 0.11), v(-0.02, 0.02);

@@ -36,7 +36,8 @@ TEST(Formats, ReadmeSectionIsTheOutputOfEhtmFormats) {
     if (!more_a && !more_g) break;
     ASSERT_TRUE(more_a == more_g && a == g)
         << "the README's Input formats section differs from `ehtm formats` at its line "
-        << line << " (run scripts/update_formats.sh):\n README: " << a << "\n formats: " << g;
+        << line << " (run scripts/update_formats.sh):\n README: " << a
+        << "\n formats: " << g;
   }
 }
 
