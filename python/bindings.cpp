@@ -204,14 +204,17 @@ PYBIND11_MODULE(_ehtm, m) {
     singleMuscleTable().read(toJson(settings, "simulate_muscle"), protocol,
                              "simulate_muscle");
     TimeSeries s;
-    s.columns = {"t",     "stim",  "q",    "l_CE",  "v_CE",  "l_MTU",
-                 "v_MTU", "F_MTU", "F_CE", "F_PEE", "F_SEE", "F_SDE"};
+    for (const char* c = singleMuscleCsvHeader(); *c;) {
+      const char* end = c;
+      while (*end && *end != ',') ++end;
+      s.columns.emplace_back(c, end);
+      c = *end ? end + 1 : end;
+    }
     SimulationStats stats;
     {
       py::gil_scoped_release release;
       stats = runSingleMuscle(muscle.params(), protocol, [&](const SingleMuscleRow& r) {
-        s.rows.push_back({r.t, r.stim, r.q, r.l_CE, r.v_CE, r.l_MTU, r.v_MTU, r.F_MTU,
-                          r.F_CE, r.F_PEE, r.F_SEE, r.F_SDE});
+        s.rows.push_back(rowValues(r));
       });
     }
     return seriesDict(s, stats);

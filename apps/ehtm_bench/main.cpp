@@ -78,7 +78,8 @@ void benchContractionDynamics() {
 void benchSingleMuscle() {
   SingleMuscleProtocol protocol;
   protocol.l_MTU_m = PiecewiseLinear::constant(0.31);
-  protocol.stim = PiecewiseLinear::parse("0:0,0.1:0,0.1:1,1.1:1,1.1:0", "bench");
+  protocol.controller.stim_open =
+      PiecewiseLinear::parse("0:0,0.1:0,0.1:1,1.1:1,1.1:0", "bench");
   protocol.duration_s = 1.5;
   protocol.dt_out_s = 0.01;
   std::vector<double> wall;

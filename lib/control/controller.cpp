@@ -164,10 +164,14 @@ StimulationParts computeStimulation(const ControllerParameters& c, double t,
                                     double t_active, const MuscleHistory& h,
                                     const FibreSample& now, double l_CEopt) {
   StimulationParts s;
+  s.l_CE_delayed = now.l_CE;
+  s.v_CE_delayed = now.v_CE;
   double internal = 0.0;
   if (usesOpenLoop(c.type)) s.open_loop = clamp01(c.stim_open.valueOnPiece(t_active, t));
   if (usesLambda(c.type)) {
     const FibreSample del = c.delay_s > 0.0 ? h.line.at(t - c.delay_s) : now;
+    s.l_CE_delayed = del.l_CE;
+    s.v_CE_delayed = del.v_CE;
     const double lambda = c.lambda_m.valueOnPiece(t_active, t);
     const double dlambda = c.lambda_m.slopeOnPiece(t_active, t);
     // umat41's zero-filled ring buffer: no delayed signal before the first sample.
@@ -195,6 +199,9 @@ StimulationParts computeStimulation(const ControllerParameters& c, double t,
       break;
     case ControllerType::kReflex:
       if (t >= c.t_contr_s + c.tau_s) {
+        const FibreSample del = c.tau_s > 0.0 ? h.line.at(t - c.tau_s) : now;
+        s.l_CE_delayed = del.l_CE;
+        s.v_CE_delayed = del.v_CE;
         s.reflex = reflexFires(c, reflexStrain(c, t, h, now), h.reflex_on) ? 1.0 : 0.0;
       }
       internal = s.reflex;

@@ -123,6 +123,10 @@ struct StimulationParts {
   double reflex{0};     ///< 0 or 1
   double external{0};
   double total{0};  ///< in [0, 1]
+  /// The (delayed) fibre length [m] and speed [m/s] the feedback read: at
+  /// t - delay for lambda and the hybrids, t - tau for the reflex (once it
+  /// acts); the current ones otherwise.
+  double l_CE_delayed{0}, v_CE_delayed{0};
 };
 
 /// The lambda term L of Eq. 4 (before gating and clipping).

@@ -13,18 +13,37 @@
 namespace ehtm {
 
 const char* singleMuscleCsvHeader() {
-  return "t,stim,q,l_CE,v_CE,l_MTU,v_MTU,F_MTU,F_CE,F_PEE,F_SEE,F_SDE";
+  return "t,stim,q,l_CE,v_CE,l_MTU,v_MTU,F_MTU,F_CE,F_PEE,F_SEE,F_SDE,stim_open,stim_"
+         "feedback,stim_reflex,stim_external,l_CE_delayed,v_CE_delayed";
+}
+
+std::vector<double> rowValues(const SingleMuscleRow& r) {
+  return {r.t,
+          r.stim,
+          r.q,
+          r.l_CE,
+          r.v_CE,
+          r.l_MTU,
+          r.v_MTU,
+          r.F_MTU,
+          r.F_CE,
+          r.F_PEE,
+          r.F_SEE,
+          r.F_SDE,
+          r.stim_open,
+          r.stim_feedback,
+          r.stim_reflex,
+          r.stim_external,
+          r.l_CE_delayed,
+          r.v_CE_delayed};
 }
 
 SimulationStats runSingleMuscleCsv(const MuscleParameters& params,
                                    const SingleMuscleProtocol& protocol,
                                    const std::string& path) {
   CsvFile csv(path, {singleMuscleCsvHeader()});
-  const SimulationStats stats =
-      runSingleMuscle(params, protocol, [&](const SingleMuscleRow& r) {
-        csv.row({r.t, r.stim, r.q, r.l_CE, r.v_CE, r.l_MTU, r.v_MTU, r.F_MTU, r.F_CE,
-                 r.F_PEE, r.F_SEE, r.F_SDE});
-      });
+  const SimulationStats stats = runSingleMuscle(
+      params, protocol, [&](const SingleMuscleRow& r) { csv.row(rowValues(r)); });
   csv.commit();
   return stats;
 }
@@ -36,8 +55,12 @@ const FieldTable<SingleMuscleProtocol>& singleMuscleTable() {
                     "The settings of `ehtm muscle`: one MTU at a prescribed length.");
     t.schedule("l_MTU_m", &P::l_MTU_m, "m", Range::positive(),
                "MTU length over time (constant: isometric)")
-        .schedule("stim", &P::stim, "-", Range::unitClosed(),
-                  "open-loop stimulation STIM")
+        .object("controller", &P::controller, controllerTable(),
+                "the muscle's controller (default alpha: STIM = stim)")
+        .schedule(
+            "stim", [](P& p) -> PiecewiseLinear& { return p.controller.stim_open; }, "-",
+            Range::unitClosed(),
+            "open-loop stimulation STIM (the controller's stim_open)")
         .number("duration_s", &P::duration_s, "s", Range::from(0, 1000, true),
                 "simulated time")
         .number("dt_out_s", &P::dt_out_s, "s", Range::from(1e-6, 1000),
@@ -62,15 +85,10 @@ SimulationStats runSingleMuscle(const MuscleParameters& params,
   SimTK::GeneralForceSubsystem forces(system);
   forces.setNumberOfThreads(1);
   ScheduleClock clock(forces);
-  const MuscleForce& muscle = MuscleForce::add(
-      forces, "MTU", MuscleModel(params),
-      std::make_unique<PrescribedLengthPath>(protocol.l_MTU_m, clock),
-      [&] {
-        ControllerParameters alpha;
-        alpha.stim_open = protocol.stim;
-        return alpha;
-      }(),
-      clock);
+  const MuscleForce& muscle =
+      MuscleForce::add(forces, "MTU", MuscleModel(params),
+                       std::make_unique<PrescribedLengthPath>(protocol.l_MTU_m, clock),
+                       protocol.controller, clock);
 
   SimTK::State state = system.realizeTopology();
   state.setTime(0.0);
@@ -84,16 +102,21 @@ SimulationStats runSingleMuscle(const MuscleParameters& params,
         " m at t = 0: " + e.what());
   }
 
-  return runSimulation(system, state, clock, protocol.integrator, protocol.duration_s,
-                       protocol.dt_out_s, [&](const SimTK::State& s) {
-                         const MuscleOutputs& o = muscle.outputs(s);
-                         const ContractionResult& f = o.forces;
-                         const SingleMuscleRow r{s.getTime(), o.stim.total, o.q,
-                                                 o.l_CE,      f.v_CE,       o.l_MTU,
-                                                 o.v_MTU,     f.F_MTU,      f.F_CE,
-                                                 f.F_PEE,     f.F_SEE,      f.F_SDE};
-                         row(r);
-                       });
+  RunHooks hooks;  // interpolated output states read the accepted history
+  hooks.sync_scratch = [&](const SimTK::State& from, SimTK::State& to) {
+    muscle.copyHistory(from, to);
+  };
+  return runSimulation(
+      system, state, clock, protocol.integrator, protocol.duration_s, protocol.dt_out_s,
+      [&](const SimTK::State& s) {
+        const MuscleOutputs& o = muscle.outputs(s);
+        const ContractionResult& f = o.forces;
+        const StimulationParts& st = o.stim;
+        row({s.getTime(), st.total, o.q, o.l_CE, f.v_CE, o.l_MTU, o.v_MTU, f.F_MTU,
+             f.F_CE, f.F_PEE, f.F_SEE, f.F_SDE, st.open_loop, st.feedback, st.reflex,
+             st.external, st.l_CE_delayed, st.v_CE_delayed});
+      },
+      hooks);
 }
 
 }  // namespace ehtm

@@ -5,9 +5,11 @@
 // initial equilibrium at t = 0 (v_CE = 0, activation at rest).
 
 #include <functional>
+#include <vector>
 
 #include "common/field_table.h"
 #include "common/piecewise_linear.h"
+#include "control/controller.h"
 #include "muscle/muscle_parameters.h"
 #include "sim/integrator_settings.h"
 #include "sim/run_simulation.h"
@@ -16,7 +18,9 @@ namespace ehtm {
 
 struct SingleMuscleProtocol {
   PiecewiseLinear l_MTU_m = PiecewiseLinear::constant(0.3);  ///< MTU length [m]
-  PiecewiseLinear stim = PiecewiseLinear::constant(0.0);     ///< STIM [-]
+  /// The muscle's controller (control/controller.h): alpha by default, its
+  /// stim_open the prescribed STIM; any type, with delays, as in an arm.
+  ControllerParameters controller{};
   double duration_s{1.0};
   double dt_out_s{0.001};
   IntegratorSettings integrator{};
@@ -27,10 +31,14 @@ const FieldTable<SingleMuscleProtocol>& singleMuscleTable();
 
 struct SingleMuscleRow {
   double t, stim, q, l_CE, v_CE, l_MTU, v_MTU, F_MTU, F_CE, F_PEE, F_SEE, F_SDE;
+  double stim_open, stim_feedback, stim_reflex, stim_external;  ///< STIM's sources [-]
+  double l_CE_delayed, v_CE_delayed;  ///< what the feedback read [m], [m/s]
 };
 
 /// The CSV header of SingleMuscleRow, in order (SI units).
 const char* singleMuscleCsvHeader();
+/// The row's values in the header's order.
+std::vector<double> rowValues(const SingleMuscleRow& r);
 
 /// InputError for a bad protocol (names the field), also if the MTU is slack
 /// at t = 0. A failure during the run is reported in the stats.

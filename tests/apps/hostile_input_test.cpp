@@ -230,3 +230,26 @@ TEST(HostileInput, AnInterruptedRunLeavesNoCutShortFileUnderItsFinalName) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(HostileInput, ASingleMuscleControllerIsReadThroughTheControllerTable) {
+  const std::string base = "muscle --params " + dataPath("muscle.json") +
+                           " --lmtu 0.31 --duration 0.1 --out " + tempPath("ctl.csv");
+  expectExit(
+      base +
+          " --controller '{\"type\": \"lambda\", \"lambda_m\": 0.1, \"delay_s\": 0.01}'",
+      0, {"real time"});
+  expectExit(
+      base + " --controller '{\"type\": \"lambda\", \"lambda_m\": 0.1, \"kq\": 1}'", 2,
+      {"--controller", "unknown field 'kq'"});
+  expectExit(base + " --controller '{\"type\": \"lambda\"'", 2,
+             {"--controller", "not valid JSON"});
+  expectExit(base + " --controller /nonexistent.json", 2, {"/nonexistent.json"});
+  expectExit(
+      base +
+          " --controller '{\"type\": \"lambda\", \"lambda_m\": 0.1, \"delay_s\": 1e-6}'",
+      2, {"'delay_s' = 1e-06"});
+}
+
+}  // namespace

@@ -231,7 +231,7 @@ TEST(ArmSystem, LockedArmMuscleEqualsSingleMuscleAtThatLength) {
                    .failed);
   SingleMuscleProtocol protocol;
   protocol.l_MTU_m = PiecewiseLinear::constant(l_MTU);
-  protocol.stim = stim;
+  protocol.controller.stim_open = stim;
   protocol.duration_s = 0.6;
   protocol.dt_out_s = 0.01;
   protocol.integrator = tight;

@@ -34,7 +34,8 @@ TEST(SingleMuscle, IsometricContractionRisesToFmaxTimesFisomAndFallsBack) {
   const MuscleParameters p = bicepsLongHead(ActivationModel::kZajac);
   SingleMuscleProtocol protocol;
   protocol.l_MTU_m = PiecewiseLinear::constant(0.31);
-  protocol.stim = PiecewiseLinear::parse("0:0,0.1:0,0.1:1,1.1:1,1.1:0", "stim");
+  protocol.controller.stim_open =
+      PiecewiseLinear::parse("0:0,0.1:0,0.1:1,1.1:1,1.1:0", "stim");
   protocol.duration_s = 2.0;
   const auto rows = run(p, protocol);
   ASSERT_EQ(rows.size(), 2001u);
@@ -68,7 +69,8 @@ TEST(SingleMuscle, MatchesIndependentFixedStepIntegration) {
     const MuscleModel m(p);
     SingleMuscleProtocol protocol;
     protocol.l_MTU_m = PiecewiseLinear::parse("0:0.30,0.2:0.30,0.4:0.32,0.6:0.29", "l");
-    protocol.stim = PiecewiseLinear::parse("0:0,0.05:0,0.25:0.8,0.5:0.3", "stim");
+    protocol.controller.stim_open =
+        PiecewiseLinear::parse("0:0,0.05:0,0.25:0.8,0.5:0.3", "stim");
     protocol.duration_s = 0.8;
     protocol.dt_out_s = 0.01;
     protocol.integrator.accuracy = 1e-8;
@@ -87,7 +89,8 @@ TEST(SingleMuscle, MatchesIndependentFixedStepIntegration) {
           contractionDynamics(m, {l, protocol.l_MTU_m.valueOnPiece(t_piece, t),
                                   protocol.l_MTU_m.slopeOnPiece(t_piece, t), q});
       *dl = r.v_CE;
-      *dx = activationStateDerivative(a, x, protocol.stim.valueOnPiece(t_piece, t));
+      *dx = activationStateDerivative(
+          a, x, protocol.controller.stim_open.valueOnPiece(t_piece, t));
     };
     for (int i = 0; i < 80000; ++i) {
       const double t = i * h, tp = t + 1e-12;
@@ -110,7 +113,7 @@ TEST(SingleMuscle, SameInputsGiveBitIdenticalRows) {
   const MuscleParameters p = bicepsLongHead(ActivationModel::kHatzeSimplified);
   SingleMuscleProtocol protocol;
   protocol.l_MTU_m = PiecewiseLinear::parse("0:0.30,0.5:0.33", "l");
-  protocol.stim = PiecewiseLinear::parse("0:0.2,0.3:1", "stim");
+  protocol.controller.stim_open = PiecewiseLinear::parse("0:0.2,0.3:1", "stim");
   protocol.duration_s = 0.6;
   const auto a = run(p, protocol);
   const auto b = run(p, protocol);
@@ -127,6 +130,56 @@ TEST(SingleMuscle, SlackMtuAtStartIsAnError) {
   EXPECT_THROW(runSingleMuscle(bicepsLongHead(ActivationModel::kZajac), protocol,
                                [](const SingleMuscleRow&) {}),
                std::runtime_error);
+}
+
+}  // namespace
+}  // namespace ehtm
+
+namespace ehtm {
+namespace {
+
+// Any controller on one MTU (as umat41's own examples run it): a delayed
+// lambda controller reads the fibre length one delay ago, its term is Eq. 4
+// on what it read, and the CSV's columns show both.
+TEST(SingleMuscle, ADelayedLambdaControllerReadsTheFibreOneDelayAgo) {
+  const MuscleParameters p = withTable1Defaults(283.0, 0.10918, 0.19362);
+  SingleMuscleProtocol protocol;
+  protocol.l_MTU_m = PiecewiseLinear::parse("0:0.31,0.2:0.31,0.6:0.33", "l_MTU");
+  protocol.duration_s = 0.6;
+  protocol.controller.type = ControllerType::kLambda;
+  protocol.controller.lambda_m = PiecewiseLinear::constant(0.105);
+  protocol.controller.delay_s = 0.02;
+  std::vector<SingleMuscleRow> rows;
+  const SimulationStats stats =
+      runSingleMuscle(p, protocol, [&](const SingleMuscleRow& r) { rows.push_back(r); });
+  ASSERT_FALSE(stats.failed) << stats.failure;
+  ASSERT_EQ(rows.size(), 601u);
+  double largest_feedback = 0;
+  for (std::size_t k = 30; k < rows.size(); ++k) {
+    const SingleMuscleRow& r = rows[k];
+    // The output grid is 1 ms: the row 20 before is t - delay.
+    const SingleMuscleRow& then = rows[k - 20];
+    EXPECT_NEAR(r.l_CE_delayed, then.l_CE, 1e-6) << r.t;
+    // The delayed speed is the slope of the cubic Hermite over steps up to one
+    // delay long (error O(h^3), delay_line.h): within 2 mm/s here, the most
+    // next to the ramp's kinks, where v_CE turns fastest.
+    EXPECT_NEAR(r.v_CE_delayed, then.v_CE, 2e-3) << r.t;
+    const double L = (3.0 * (r.l_CE_delayed - 0.105) + 1.0 * r.v_CE_delayed) / p.l_CEopt;
+    EXPECT_NEAR(r.stim_feedback, L, 1e-12) << r.t;
+    EXPECT_NEAR(r.stim, clamp01(L), 1e-12) << r.t;
+    largest_feedback = std::max(largest_feedback, r.stim_feedback);
+  }
+  EXPECT_GT(largest_feedback, 0.1);  // stretched beyond lambda: the controller acts
+
+  protocol.controller.history_start = HistoryStart::kZero;
+  rows.clear();
+  runSingleMuscle(p, protocol, [&](const SingleMuscleRow& r) { rows.push_back(r); });
+  for (const SingleMuscleRow& r : rows) {
+    if (r.t < 0.02 - 1e-12) {
+      EXPECT_EQ(r.stim_feedback, 0.0) << r.t;
+    }
+  }
+  EXPECT_NE(rows[25].stim_feedback, 0.0);
 }
 
 }  // namespace
