@@ -3,8 +3,6 @@
 #include <memory>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
 #include "common/field_table.h"
 #include "common/input_error.h"
 #include "ehtm/commands.h"
@@ -52,21 +50,10 @@ void addMuscleCommand(CLI::App& app) {
   addFieldOption(cmd, "--dt-out", table, "dt_out_s", o->protocol);
   cmd->add_option_function<std::string>(
       "--controller",
-      [o](const std::string& text) {
-        // Inline JSON or a file: read through the controller table, over --stim.
-        const bool inline_json = !text.empty() && text.front() == '{';
-        nlohmann::json j;
-        if (inline_json) {
-          try {
-            j = nlohmann::json::parse(text);
-          } catch (const nlohmann::json::exception& e) {
-            throw InputError(std::string("--controller: not valid JSON: ") + e.what());
-          }
-        } else {
-          j = readJsonFile(text);
-        }
-        controllerTable().read(j, o->protocol.controller,
-                               inline_json ? "--controller" : text);
+      [o](const std::string& text) {  // read through the controller table, over --stim
+        controllerTable().read(
+            jsonFileOrInline(text, "--controller"), o->protocol.controller,
+            !text.empty() && text.front() == '{' ? "--controller" : text);
       },
       "the muscle's controller: a JSON file or inline JSON with the fields of a "
       "protocol's controller (type, lambda_m, kp, kd_s, delay_s, ...); default alpha");

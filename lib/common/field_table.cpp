@@ -54,6 +54,15 @@ PiecewiseLinear jsonSchedule(const nlohmann::json& v, const std::string& context
                   "a number, a \"t:value,...\" string or [[t, value], ...]", v);
 }
 
+nlohmann::json jsonFileOrInline(const std::string& text, const std::string& option) {
+  if (text.empty() || text.front() != '{') return readJsonFile(text);
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(option + ": not valid JSON: " + e.what());
+  }
+}
+
 double parseFiniteNumber(const std::string& text, const std::string& context) {
   const char* begin = text.c_str();
   char* end = nullptr;

@@ -69,6 +69,9 @@ InputError wrongType(const std::string& context, const std::string& field,
 /// that far, the last field it read) for unreadable files, syntax errors and
 /// numbers that overflow a double.
 nlohmann::json readJsonFile(const std::string& path);
+/// Inline JSON (text starting with '{') or a JSON file's path, as a
+/// command-line value; InputError naming `option` or the file.
+nlohmann::json jsonFileOrInline(const std::string& text, const std::string& option);
 /// A whole decimal number from text (a command-line value); InputError naming
 /// `context` for anything else ("12abc", "", "nan", "1e999").
 double parseFiniteNumber(const std::string& text, const std::string& context);
