@@ -55,7 +55,8 @@ PiecewiseLinear jsonSchedule(const nlohmann::json& v, const std::string& context
 }
 
 nlohmann::json jsonFileOrInline(const std::string& text, const std::string& option) {
-  if (text.empty() || text.front() != '{') return readJsonFile(text);
+  if (text.empty()) throw InputError(option + ": no value (a JSON file or inline JSON)");
+  if (text.front() != '{') return readJsonFile(text);
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
