@@ -82,18 +82,19 @@ bool usesLambda(ControllerType t) {
 
 }  // namespace
 
+void checkDelay(const std::string& context, const std::string& field, double delay_s) {
+  if (delay_s > 0 && delay_s < kMinDelay_s) {
+    throw outOfRange(context, field, delay_s,
+                     "0 or [" + formatNumber(kMinDelay_s) +
+                         ", inf) s (the step is limited to the delay)");
+  }
+}
+
 void validate(const ControllerParameters& c, const std::string& context) {
   const std::string ctx = context + " (" + controllerTypeName(c.type) + " controller)";
   controllerTable().validate(c, ctx);
-  for (const auto& [field, delay] :
-       {std::pair{"delay_s", c.delay_s}, {"tau_s", c.tau_s}}) {
-    if (delay > 0 && delay < kMinDelay_s) {
-      throw outOfRange(ctx, field, delay,
-                       "0 or [" + formatNumber(kMinDelay_s) +
-                           ", inf) s (the step is "
-                           "limited to the delay)");
-    }
-  }
+  checkDelay(ctx, "delay_s", c.delay_s);
+  checkDelay(ctx, "tau_s", c.tau_s);
   if (usesLambda(c.type) && !(c.lambda_m.minValue() > 0.0)) {
     throw outOfRange(ctx, "lambda_m", c.lambda_m.minValue(), "(0, inf) m");
   }

@@ -81,6 +81,10 @@ struct ControllerParameters {
 /// Physiological delays are 10-50 ms.
 constexpr double kMinDelay_s = 1e-3;
 
+/// InputError naming `context` and `field` unless `delay_s` is 0 or at least
+/// kMinDelay_s: the one check of every delay (controllers, protocols, studies).
+void checkDelay(const std::string& context, const std::string& field, double delay_s);
+
 /// The controller block of a protocol (`controllers` entries), one table.
 const FieldTable<ControllerParameters>& controllerTable();
 

@@ -184,10 +184,7 @@ KistemakerProtocol kistemakerProtocolFromJson(const nlohmann::json& j,
                        "[0, end_time_s) s, strictly increasing");
     }
   }
-  if (p.delay_s > 0 && p.delay_s < kMinDelay_s) {
-    throw outOfRange(path, "delay_s", p.delay_s,
-                     "0 or [" + formatNumber(kMinDelay_s) + ", inf) s");
-  }
+  checkDelay(path, "delay_s", p.delay_s);
   for (const auto& [field, dt] :
        {std::pair{"dt_out_s", p.dt_out_s}, {"score_dt_s", p.score_dt_s}}) {
     if (!(dt <= p.end_time_s)) throw outOfRange(path, field, dt, "(0, end_time_s] s");

@@ -98,10 +98,7 @@ void validate(const ReflexSettings& st, const std::string& context) {
     throw InputError(context + ": release_s = " + formatNumber(st.release_s) +
                      " must be below end_s = " + formatNumber(st.end_s));
   }
-  if (st.tau_s > 0 && st.tau_s < kMinDelay_s) {
-    throw outOfRange(context, "tau_s", st.tau_s,
-                     "0 or [" + formatNumber(kMinDelay_s) + ", inf) s");
-  }
+  checkDelay(context, "tau_s", st.tau_s);
 }
 
 std::string reflexRunName(double omega) {
