@@ -328,23 +328,8 @@ PYBIND11_MODULE(_ehtm, m) {
     std::string context;
     const json j = inputJson(eps_source, "equilibrium file", &context);
     const EpsFile eps = epsFromJson(j, from, context);
-    TransferSettings t;
-    const json s = toJson(settings, "transfer");
-    if (!s.is_object()) throw InputError("transfer: settings must be a dict");
-    for (const auto& item : s.items()) {
-      if (item.key() == "iterations") {
-        t.iterations =
-            static_cast<int>(jsonNumber(item.value(), "transfer", "iterations"));
-      } else if (item.key() == "kp" || item.key() == "kd_s" || item.key() == "delay_s") {
-        const double v = jsonNumber(item.value(), "transfer", item.key());
-        (item.key() == "kp" ? t.kp : item.key() == "kd_s" ? t.kd_s : t.delay_s) = v;
-      } else if (item.key() == "integrator") {
-        integratorTable().read(item.value(), t.integrator, "transfer: integrator");
-      } else {
-        throw InputError("transfer: unknown field '" + item.key() +
-                         "' (known: iterations, kp, kd_s, delay_s, integrator)");
-      }
-    }
+    const TransferSettings t =
+        transferTable().read(toJson(settings, "transfer"), "transfer");
     TransferResult r;
     {
       py::gil_scoped_release release;

@@ -6,6 +6,7 @@
 
 #include "common/output_file.h"
 #include "ehtm/commands.h"
+#include "ehtm/options.h"
 #include "optimise/transfer.h"
 
 namespace ehtm::cli {
@@ -35,9 +36,7 @@ void addTransferCommand(CLI::App& app) {
   tr->add_option("--to-model", o->to_model, "target arm model")
       ->required()
       ->check(CLI::ExistingFile);
-  tr->add_option("--iterations", o->transfer.iterations, "hybrid iterations (iterations)")
-      ->check(CLI::Range(1, 100))
-      ->capture_default_str();
+  addFieldOption(tr, "--iterations", transferTable(), "iterations", o->transfer);
   tr->add_option("--out", o->out, "target equilibrium file")->required();
   tr->callback([o] {
     const ArmModel from = readArmModel(o->model);

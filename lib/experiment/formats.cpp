@@ -9,6 +9,7 @@
 #include "muscle/muscle_file.h"
 #include "optimise/eps_file.h"
 #include "optimise/equilibrium_search.h"
+#include "optimise/transfer.h"
 #include "sim/integrator_settings.h"
 #include "sim/single_muscle.h"
 
@@ -28,8 +29,8 @@ std::string allFormatsMarkdown() {
        {muscleFormatMarkdown(), armModelFormatMarkdown(), armProtocolFormatMarkdown(),
         controllerTable().markdown(), integratorTable().markdown(),
         kistemakerProtocolFormatMarkdown(), searchTable().markdown(), epsFormatMarkdown(),
-        singleMuscleTable().markdown(), isometricTable().markdown(),
-        reflexTable().markdown()}) {
+        transferTable().markdown(), singleMuscleTable().markdown(),
+        isometricTable().markdown(), reflexTable().markdown()}) {
     md += part + "\n";
   }
   return md;

@@ -10,6 +10,23 @@
 
 namespace ehtm {
 
+const FieldTable<TransferSettings>& transferTable() {
+  using T = TransferSettings;
+  static const FieldTable<T> table = [] {
+    FieldTable<T> t("Transfer settings",
+                    "The settings of `ehtm transfer` (paper section 4.4).");
+    t.integer("iterations", &T::iterations, Range::from(1, 100),
+              "hybrid iterations on the target arm")
+        .number("kp", &T::kp, "-", Range::any(), "position gain of Eq. 4")
+        .number("kd_s", &T::kd_s, "s", Range::any(), "speed gain of Eq. 4")
+        .number("delay_s", &T::delay_s, "s", Range::nonNegative(),
+                "neural delay of the length feedback: 0 or at least 0.001")
+        .object("integrator", &T::integrator, integratorTable(), "the integrator");
+    return t;
+  }();
+  return table;
+}
+
 double lambdaScale(const ArmMuscle& from, const ArmMuscle& to) {
   return (to.params.l_CEopt + to.params.l_SEE0) /
          (from.params.l_CEopt + from.params.l_SEE0);
@@ -17,8 +34,8 @@ double lambdaScale(const ArmMuscle& from, const ArmMuscle& to) {
 
 TransferResult transferEquilibria(const ArmModel& from, const EpsFile& eps,
                                   const ArmModel& to, const TransferSettings& settings) {
-  if (settings.iterations < 1)
-    throw outOfRange("transfer", "iterations", settings.iterations, "[1, inf)");
+  transferTable().validate(settings, "transfer");
+  checkDelay("transfer", "delay_s", settings.delay_s);
   validate(settings.integrator, "transfer: integrator");
   if (!(eps.t1_s > 0))
     throw outOfRange("transfer: " + eps.model, "t1_s", eps.t1_s, "(0, inf) s");

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "arm/arm_model.h"
+#include "common/field_table.h"
 #include "control/controller.h"
 #include "optimise/eps_file.h"
 #include "sim/integrator_settings.h"
@@ -26,6 +27,10 @@ struct TransferSettings {
   double delay_s{0.0};
   IntegratorSettings integrator{};
 };
+
+/// The transfer's settings, one table (the options of `ehtm transfer`, a dict
+/// from Python).
+const FieldTable<TransferSettings>& transferTable();
 
 struct TransferResult {
   EpsFile
