@@ -100,23 +100,38 @@ class MuscleRun(_Series):
             setattr(self, c, self[c])
 
 
-class Muscle:
+def _source(value):
+    """A path (a str, or anything path-like) or a dict, as the C++ readers take it."""
+    return value if isinstance(value, (str, dict)) else str(value)
+
+
+class _Model:
+    """A C++ model read from a file or a dict through its format's table."""
+
+    _cpp = None  # the C++ class
+    _format = ""  # the file format, for messages
+
+    def __init__(self, value):
+        if isinstance(value, self._cpp):
+            self._model = value
+        elif isinstance(value, dict):
+            self._model = self._cpp.from_source(value)
+        else:
+            raise InputError(f"{type(self).__name__}: expected a dict of the {self._format}'s "
+                             "fields, got a " + type(value).__name__)
+
+    @classmethod
+    def from_file(cls, path):
+        return cls(cls._cpp.from_source(str(path)))
+
+
+class Muscle(_Model):
     """One muscle-tendon unit: `Muscle(dict)` with the muscle file's fields
     (F_max, l_CEopt, l_SEE0 required; Table 1 defaults), or
     `Muscle.from_file(path)`."""
 
-    def __init__(self, params):
-        if isinstance(params, _ehtm.MuscleModel):
-            self._model = params
-        elif isinstance(params, dict):
-            self._model = _ehtm.MuscleModel.from_source(params)
-        else:
-            raise InputError("Muscle: expected a dict of the muscle file's fields, got a "
-                             + type(params).__name__)
-
-    @classmethod
-    def from_file(cls, path):
-        return cls(_ehtm.MuscleModel.from_source(str(path)))
+    _cpp = _ehtm.MuscleModel
+    _format = "muscle file"
 
     def to_dict(self):
         """Every parameter, defaults included (reads back to the same muscle)."""
@@ -152,22 +167,12 @@ def simulate_muscle(muscle, l_mtu, stim=0.0, duration=1.0, dt_out=0.001, integra
     return _checked(_ehtm.simulate_muscle(model, settings), MuscleRun)
 
 
-class Arm:
+class Arm(_Model):
     """The elbow with its muscles: `Arm(dict)` with the arm model file's fields,
     or `Arm.from_file(path)`."""
 
-    def __init__(self, model):
-        if isinstance(model, _ehtm.ArmModel):
-            self._model = model
-        elif isinstance(model, dict):
-            self._model = _ehtm.ArmModel.from_source(model)
-        else:
-            raise InputError("Arm: expected a dict of the arm model's fields, got a "
-                             + type(model).__name__)
-
-    @classmethod
-    def from_file(cls, path):
-        return cls(_ehtm.ArmModel.from_source(str(path)))
+    _cpp = _ehtm.ArmModel
+    _format = "arm model"
 
     @property
     def name(self):
@@ -181,10 +186,8 @@ class Arm:
         """Runs a protocol (a path or a dict with the protocol file's fields);
         returns a Run with the rows of `ehtm simulate`. SimulationError (with
         the partial run) if it fails part way."""
-        if not isinstance(protocol, (str, dict)):
-            protocol = str(protocol)
         ids = self.muscle_ids
-        return _checked(self._model.simulate(protocol), lambda r: Run(r, ids))
+        return _checked(self._model.simulate(_source(protocol)), lambda r: Run(r, ids))
 
     def torque_angle(self):
         """Isometric torque at full activation over 0-150 deg: numpy arrays
@@ -205,9 +208,7 @@ def transfer(source, equilibria, target, **settings):
     Arm to another, as `ehtm transfer` (iterations=3, kp, kd_s, delay_s,
     integrator). Returns the target's equilibrium file as a dict, with
     angle_error_deg per iteration and equilibrium."""
-    if not isinstance(equilibria, (str, dict)):
-        equilibria = str(equilibria)
-    return _ehtm.transfer(source._model, equilibria, target._model, settings)
+    return _ehtm.transfer(source._model, _source(equilibria), target._model, settings)
 
 
 def isometric(arm, out_dir="", **settings):
@@ -251,9 +252,7 @@ def kistemaker(protocol, source, target, out_dir="", reoptimise=False, threads=2
     `protocol` a path or a dict with the Kistemaker protocol's fields;
     `out_dir` (optional) receives the same files as the CLI and caches the
     equilibria. Returns a Study."""
-    if not isinstance(protocol, (str, dict)):
-        protocol = str(protocol)
-    records, runs, markdown = _ehtm.kistemaker(protocol, source._model, target._model,
+    records, runs, markdown = _ehtm.kistemaker(_source(protocol), source._model, target._model,
                                                str(out_dir), bool(reoptimise), int(threads))
     return Study(records, runs, markdown)
 
