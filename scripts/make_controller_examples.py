@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Writes the controller example protocols in experiments/examples/ for both
-arms: lambda, both hybrids and the stretch reflex.
+arms: lambda, both hybrids, Golgi tendon organ feedback and the stretch reflex.
 
 The lambda targets are the fibre lengths of the hand-found co-contraction
 that holds the elbow at 90 deg (cocontraction_hold_90deg_<arm>.json), measured
@@ -19,6 +19,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 EHTM = os.path.join(ROOT, "build", "apps", "ehtm")
 EXAMPLES = os.path.join(ROOT, "experiments", "examples")
 KP, KD = 3.0, 1.0
+GOLGI_GAIN = 0.1
 LOAD = [{"type": "elbow_torque", "schedule": "0:0,1:0,1:1"}]
 
 
@@ -75,6 +76,25 @@ def main():
                 p["hold_until_s"] = 0.5  # the feedback builds the activation while locked
             p["controllers"] = controllers
             write(f"{kind}_hold_90deg_{arm}.json", p)
+        # Golgi tendon organ feedback on the co-contraction hold: each muscle's
+        # reference is its own tendon force there, so the term is 0 at rest and
+        # acts only on the load's change; positive force feedback (gain 1,
+        # 20 ms: Geyer and Herr 2010) stiffens the hold against the load of the
+        # other examples (with golgi_gain 0 it is the plain co-contraction).
+        golgi = {}
+        for m in model["muscles"]:
+            golgi[m["id"]] = {"type": "alpha", "stim_open": stim[m["id"]], "golgi_gain": GOLGI_GAIN,
+                              "golgi_delay_s": 0.02,
+                              "golgi_reference": round(float(row[m["id"] + "_F_MTU"]) / m["params"]["F_max"], 9)}
+        p = {k: v for k, v in base.items() if k not in ("stimulation", "description")}
+        p["duration_s"] = 2.0
+        p["loads"] = LOAD
+        p["description"] = (f"The co-contraction hold of cocontraction_hold_90deg_{arm}.json with excitatory Golgi "
+                            f"tendon organ feedback (gain {GOLGI_GAIN}, 20 ms, each reference the muscle's tendon "
+                            "force at the hold) against a 1 N m flexing torque from 1 s; with golgi_gain 0 (the "
+                            "plain co-contraction) the same load deflects the elbow further")
+        p["controllers"] = golgi
+        write(f"golgi_hold_90deg_{arm}.json", p)
         reflex = {"description": (f"Stretch reflex ({arm} arm): released at 100 deg under gravity, the flexors "
                                   "run the reflex (omega 2 %, t_contr 0.1 s, tau 20 ms); extensors passive"),
                   "start_angle_deg": 100, "duration_s": 1.0, "dt_out_s": 0.001,

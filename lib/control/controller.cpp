@@ -59,7 +59,15 @@ const FieldTable<ControllerParameters>& controllerTable() {
         .boolean("reflex_hold_while_stretched", &C::reflex_hold_while_stretched,
                  "umat41's latch: the reflex stays on while stretched")
         .schedule("external", &C::external, "-", Range::unitClosed(),
-                  "input of a higher control layer, added before clipping");
+                  "input of a higher control layer, added before clipping")
+        .number("golgi_gain", &C::golgi_gain, "-", Range::any(),
+                "Golgi tendon organ gain G: G (F_SEE(t - golgi_delay_s) / F_max - "
+                "golgi_reference) is added before clipping; > 0 excitatory (positive "
+                "force feedback), < 0 inhibitory (autogenic inhibition), 0 off")
+        .number("golgi_delay_s", &C::golgi_delay_s, "s", Range::nonNegative(),
+                "delay of the tendon force feedback: 0 or at least 0.001")
+        .number("golgi_reference", &C::golgi_reference, "-", Range::from(0, 10),
+                "F_ref: the tendon force / F_max at which the Golgi term is 0");
     return t;
   }();
   return table;
@@ -95,20 +103,27 @@ void validate(const ControllerParameters& c, const std::string& context) {
   controllerTable().validate(c, ctx);
   checkDelay(ctx, "delay_s", c.delay_s);
   checkDelay(ctx, "tau_s", c.tau_s);
+  checkDelay(ctx, "golgi_delay_s", c.golgi_delay_s);
   if (usesLambda(c.type) && !(c.lambda_m.minValue() > 0.0)) {
     throw outOfRange(ctx, "lambda_m", c.lambda_m.minValue(), "(0, inf) m");
   }
+}
+
+bool usesGolgi(const ControllerParameters& c) {
+  return c.golgi_gain != 0.0;
 }
 
 double historyDelay(const ControllerParameters& c) {
   double d = 0.0;
   if (usesLambda(c.type)) d = std::max(d, c.delay_s);
   if (c.type == ControllerType::kReflex) d = std::max(d, c.tau_s);
+  if (usesGolgi(c)) d = std::max(d, c.golgi_delay_s);
   return d;
 }
 
 bool needsHistory(const ControllerParameters& c) {
-  return (usesLambda(c.type) && c.delay_s > 0.0) || c.type == ControllerType::kReflex;
+  return (usesLambda(c.type) && c.delay_s > 0.0) || c.type == ControllerType::kReflex ||
+         (usesGolgi(c) && c.golgi_delay_s > 0.0);
 }
 
 std::vector<double> controllerBreakpoints(const ControllerParameters& c) {
@@ -142,6 +157,13 @@ bool reflexFires(const ControllerParameters& c, double eps, bool was_on) {
   return eps > c.omega || (c.reflex_hold_while_stretched && was_on && eps >= 0.0);
 }
 
+// umat41's zero-filled ring buffer: no delayed signal before the first sample.
+bool beforeHistory(const ControllerParameters& c, double delay_s, double t,
+                   const MuscleHistory& h) {
+  return delay_s > 0.0 && c.history_start == HistoryStart::kZero &&
+         t - delay_s < h.t_start;
+}
+
 }  // namespace
 
 void recordSample(const ControllerParameters& c, const FibreSample& now,
@@ -163,10 +185,12 @@ void recordSample(const ControllerParameters& c, const FibreSample& now,
 
 StimulationParts computeStimulation(const ControllerParameters& c, double t,
                                     double t_active, const MuscleHistory& h,
-                                    const FibreSample& now, double l_CEopt) {
+                                    const FibreSample& now, double l_CEopt,
+                                    double F_max) {
   StimulationParts s;
   s.l_CE_delayed = now.l_CE;
   s.v_CE_delayed = now.v_CE;
+  s.F_SEE_delayed = now.F_SEE;
   double internal = 0.0;
   if (usesOpenLoop(c.type)) s.open_loop = clamp01(c.stim_open.valueOnPiece(t_active, t));
   if (usesLambda(c.type)) {
@@ -175,10 +199,7 @@ StimulationParts computeStimulation(const ControllerParameters& c, double t,
     s.v_CE_delayed = del.v_CE;
     const double lambda = c.lambda_m.valueOnPiece(t_active, t);
     const double dlambda = c.lambda_m.slopeOnPiece(t_active, t);
-    // umat41's zero-filled ring buffer: no delayed signal before the first sample.
-    const bool before_history = c.delay_s > 0.0 &&
-                                c.history_start == HistoryStart::kZero &&
-                                t - c.delay_s < h.t_start;
+    const bool before_history = beforeHistory(c, c.delay_s, t, h);
     const bool gated =
         before_history || (c.feedback_only_when_stretched && !(del.l_CE > lambda));
     s.feedback =
@@ -208,8 +229,14 @@ StimulationParts computeStimulation(const ControllerParameters& c, double t,
       internal = s.reflex;
       break;
   }
+  if (usesGolgi(c)) {
+    if (c.golgi_delay_s > 0.0) s.F_SEE_delayed = h.line.at(t - c.golgi_delay_s).F_SEE;
+    s.golgi = beforeHistory(c, c.golgi_delay_s, t, h)
+                  ? 0.0
+                  : c.golgi_gain * (s.F_SEE_delayed / F_max - c.golgi_reference);
+  }
   s.external = c.external.valueOnPiece(t_active, t);
-  s.total = clamp01(internal + s.external);
+  s.total = clamp01(internal + s.golgi + s.external);
   return s;
 }
 

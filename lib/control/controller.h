@@ -11,7 +11,21 @@
 //   hybrid, standard (Eq. 6):    STIM = clamp01(clamp01(STIM_open) + clamp01(L))
 //   stretch reflex (Eqs. 7-9):   l_CEref = l_CE(t_contr); for t >= t_contr + tau,
 //       eps = (l_CE(t - tau) - l_CEref) / l_CEref, STIM = 1 if eps > omega else 0
-//   external (section 4.3):      added to any of the above, the sum clipped to [0, 1].
+//   Golgi tendon organ:          G_F = golgi_gain (F_del / F_max - golgi_reference),
+//       F_del = F_SEE(t - golgi_delay_s), the muscle's own tendon force;
+//   external (section 4.3):      G_F and the external input are added to any of
+//       the above, the sum clipped to [0, 1]: STIM = clamp01(internal + G_F + ext).
+//
+// The Golgi term is the force feedback the paper names as its next step
+// (section 5). A positive gain is excitatory, the positive force feedback of
+// Geyer and Herr (2010, IEEE TNSRE 18:263) for the stance leg (their
+// S = S0 + G F(t - dt) / F_max, with golgi_reference 0 and a 20 ms delay in
+// the ankle); a negative gain is inhibitory, the autogenic (Ib) inhibition of
+// the classical Golgi reflex, which unloads a muscle as its tendon force rises
+// above golgi_reference F_max. G_F is linear and signed; only the total STIM
+// is clipped, like the external input. It reads its own delay line sample (the
+// tendon force is recorded with l_CE and v_CE on accepted steps) and, with
+// history_start zero, is 0 until t = start + golgi_delay_s.
 //
 // Feedback gating: with `feedback_only_when_stretched` (umat41's behaviour)
 // L acts only while l_del > lambda and is 0 otherwise; by default (false) L
@@ -73,7 +87,13 @@ struct ControllerParameters {
   bool reflex_hold_while_stretched{false};
   PiecewiseLinear external =
       PiecewiseLinear::constant(0.0);  ///< parallel input [-], in [0, 1]
+  double golgi_gain{0.0};       ///< G of the Golgi term [-]: > 0 excitatory, < 0 inhibitory
+  double golgi_delay_s{0.0};    ///< delay of the tendon force feedback [s]
+  double golgi_reference{0.0};  ///< F_ref [-], the tendon force / F_max where G_F = 0
 };
+
+/// Whether the Golgi tendon organ term acts (a gain other than 0).
+bool usesGolgi(const ControllerParameters& c);
 
 /// The shortest neural delay [s] a controller may have (0 is no delay). The
 /// integrator's step is limited to the delay (kMaxStepPerDelay), so a delay
@@ -125,12 +145,16 @@ struct StimulationParts {
   double open_loop{0};  ///< clamp01(STIM_open) where the type uses it
   double feedback{0};   ///< the lambda term L as it enters (after gating)
   double reflex{0};     ///< 0 or 1
+  double golgi{0};      ///< the Golgi term G_F [-] (signed, before clipping)
   double external{0};
   double total{0};  ///< in [0, 1]
   /// The (delayed) fibre length [m] and speed [m/s] the feedback read: at
   /// t - delay for lambda and the hybrids, t - tau for the reflex (once it
   /// acts); the current ones otherwise.
   double l_CE_delayed{0}, v_CE_delayed{0};
+  /// The tendon force the Golgi term read [N]: at t - golgi_delay_s (the
+  /// current one without delay or without the term).
+  double F_SEE_delayed{0};
 };
 
 /// The lambda term L of Eq. 4 (before gating and clipping).
@@ -139,9 +163,11 @@ double lambdaTerm(double kp, double kd_s, double l_del, double v_del, double lam
 double clamp01(double x);
 
 /// STIM at time t (schedules on the piece in force at t_active), from the
-/// history (for delayed values) and the muscle's current sample.
+/// history (for delayed values) and the muscle's current sample; l_CEopt [m]
+/// and F_max [N] scale the length and force feedback.
 StimulationParts computeStimulation(const ControllerParameters& c, double t,
                                     double t_active, const MuscleHistory& history,
-                                    const FibreSample& now, double l_CEopt);
+                                    const FibreSample& now, double l_CEopt,
+                                    double F_max);
 
 }  // namespace ehtm

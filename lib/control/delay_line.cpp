@@ -1,6 +1,7 @@
 #include "control/delay_line.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "common/cubic_hermite.h"
 
@@ -25,9 +26,17 @@ void DelayLine::dropBefore(double t_oldest_query) {
 }
 
 FibreSample DelayLine::at(double t) const {
-  if (samples_.empty()) return {t, 0.0, 0.0};
-  if (t <= samples_.front().t) return {t, samples_.front().l_CE, samples_.front().v_CE};
-  if (t >= samples_.back().t) return {t, samples_.back().l_CE, samples_.back().v_CE};
+  if (samples_.empty()) return {t, 0.0, 0.0, 0.0, 0.0};
+  if (t <= samples_.front().t) {
+    FibreSample f = samples_.front();
+    f.t = t;
+    return f;
+  }
+  if (t >= samples_.back().t) {
+    FibreSample b = samples_.back();
+    b.t = t;
+    return b;
+  }
   const auto after =
       std::upper_bound(samples_.begin(), samples_.end(), t,
                        [](double x, const FibreSample& s) { return x < s.t; });
@@ -39,7 +48,12 @@ FibreSample DelayLine::at(double t) const {
   const CubicHermite p(b.t - a.t, (t - a.t) / (b.t - a.t));
   const double l = p.value(a.l_CE, a.v_CE, b.l_CE, b.v_CE);
   const double v = p.slope(a.l_CE, a.v_CE, b.l_CE, b.v_CE);
-  return {t, l, v};
+  if (std::isfinite(a.dF_SEE_dt) && std::isfinite(b.dF_SEE_dt)) {
+    return {t, l, v, p.value(a.F_SEE, a.dF_SEE_dt, b.F_SEE, b.dF_SEE_dt),
+            p.slope(a.F_SEE, a.dF_SEE_dt, b.F_SEE, b.dF_SEE_dt)};
+  }
+  const double w = (t - a.t) / (b.t - a.t);
+  return {t, l, v, a.F_SEE + w * (b.F_SEE - a.F_SEE), (b.F_SEE - a.F_SEE) / (b.t - a.t)};
 }
 
 }  // namespace ehtm

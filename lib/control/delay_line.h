@@ -1,8 +1,13 @@
 #pragma once
-// The neural delay line: past samples (t, l_CE, v_CE) of one muscle, read at
-// t - delay by cubic Hermite interpolation (v_CE is the slope of l_CE; the
-// delayed v_CE is the slope of that cubic), so that the delayed signals have
-// no kink at the samples and an error of O(h^4) in l_CE. It never
+// The neural delay line: past samples (t, l_CE, v_CE, F_SEE) of one muscle,
+// read at t - delay by cubic Hermite interpolation (v_CE is the slope of l_CE;
+// the delayed v_CE is the slope of that cubic), so that the delayed signals
+// have no kink at the samples and an error of O(h^4) in l_CE. The tendon force
+// F_SEE (for the Golgi tendon organ) is interpolated the same way with its
+// slope dF_SEE/dt where the muscle gives one (the EHTM: the SEE's stiffness
+// times its lengthening speed, exact), linearly where it does not (NaN: the
+// three-element muscle, whose rigid tendon's force has no cheap slope), an
+// error of O(h^2) that stays continuous. It never
 // extrapolates: before its first sample it returns the first sample (the
 // initial value), and a query later than its last sample returns the last
 // one. Samples are added by the simulation on accepted integrator steps only
@@ -17,6 +22,10 @@ struct FibreSample {
   double t;     ///< [s]
   double l_CE;  ///< [m]
   double v_CE;  ///< [m/s]
+  /// Tendon force [N]: F_SEE of the EHTM, F_MTU of the three-element muscle
+  /// (its tendon is rigid and carries the whole MTU force).
+  double F_SEE{0.0};
+  double dF_SEE_dt{0.0};  ///< its slope [N/s]; NaN: unknown (linear interpolation)
 };
 
 class DelayLine {

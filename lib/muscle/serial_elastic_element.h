@@ -19,6 +19,15 @@ inline double serialElasticForce(const MuscleModel& muscle, double l_SEE) {
   return p.dF_SEE0 + d.K_SEEl * (l_SEE - d.l_SEEnll);
 }
 
+/// dF_SEE/dl_SEE [N/m]: continuous, 0 while slack.
+inline double serialElasticStiffness(const MuscleModel& muscle, double l_SEE) {
+  const MuscleParameters& p = muscle.params();
+  const DerivedConstants& d = muscle.derived();
+  if (l_SEE <= p.l_SEE0) return 0.0;
+  if (l_SEE < d.l_SEEnll) return d.nu_SEE * d.K_SEEnl * std::pow(l_SEE - p.l_SEE0, d.nu_SEE - 1);
+  return d.K_SEEl;
+}
+
 /// The inverse: the SEE length that carries a force F >= 0 (l_SEE0 for F = 0).
 inline double serialElasticLengthAtForce(const MuscleModel& muscle, double F) {
   const MuscleParameters& p = muscle.params();

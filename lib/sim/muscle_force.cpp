@@ -1,5 +1,6 @@
 #include "sim/muscle_force.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "common/input_error.h"
@@ -7,6 +8,7 @@
 #include "muscle/activation_dynamics.h"
 #include "muscle/hill3_muscle.h"
 #include "muscle/initial_equilibrium.h"
+#include "muscle/serial_elastic_element.h"
 #include "sim/value_cast.h"
 
 namespace ehtm {
@@ -102,12 +104,30 @@ void MuscleForce::equilibrateFibre(SimTK::State& s) const {
     setFibreLength(s, l_CE);
   }
   if (has_history_) {
+    // The tendon force at rest there, for the Golgi term's history.
+    const double q = activity(muscle_.params().activation, activationState(s),
+                              l_CE / muscle_.params().l_CEopt);
+    const double F_tendon =
+        type_ == MuscleType::kEhtm
+            ? contractionDynamics(muscle_, {l_CE, l_MTU, 0.0, q}).F_SEE
+            : hill3Forces(muscle_, l_CE, 0.0, q).F_MTU;
     MuscleHistory h;
-    recordSample(controller_, {s.getTime(), l_CE, 0.0}, &h);
+    recordSample(controller_, {s.getTime(), l_CE, 0.0, F_tendon, 0.0}, &h);
     SimTK::Value<MuscleHistory>::updDowncast(
         forces_.updDiscreteVariable(s, history_index_))
         .upd() = h;
   }
+}
+
+FibreSample MuscleForce::sampleOf(double t, const MuscleOutputs& o) const {
+  // The Golgi organ senses the force in the tendon: the SEE's of the EHTM (its
+  // slope exact: the SEE's stiffness times its lengthening speed), the whole
+  // MTU's of the three-element muscle (its tendon is rigid; no slope).
+  if (type_ == MuscleType::kHill3)
+    return {t, o.l_CE, o.forces.v_CE, o.forces.F_MTU, std::nan("")};
+  const double l_SEE = o.l_MTU - o.l_CE;
+  return {t, o.l_CE, o.forces.v_CE, o.forces.F_SEE,
+          serialElasticStiffness(muscle_, l_SEE) * (o.v_MTU - o.forces.v_CE)};
 }
 
 MuscleOutputs MuscleForce::evaluate(const SimTK::State& s) const {
@@ -136,7 +156,7 @@ MuscleOutputs MuscleForce::evaluate(const SimTK::State& s) const {
     o.F_parallel_damping = h.F_damp;
   }
   o.stim = computeStimulation(controller_, s.getTime(), clock_.activeTime(s), history(s),
-                              {s.getTime(), o.l_CE, o.forces.v_CE}, p.l_CEopt);
+                              sampleOf(s.getTime(), o), p.l_CEopt, p.F_max);
   return o;
 }
 
@@ -162,7 +182,7 @@ void MuscleForce::realizeAcceleration(const SimTK::State& s) const {
   MuscleHistory& update =
       updValueOf<MuscleHistory>(forces_.updDiscreteVarUpdateValue(s, history_index_));
   update = history(s);  // reuses the update's capacity: no allocation once warm
-  recordSample(controller_, {s.getTime(), o.l_CE, o.forces.v_CE}, &update);
+  recordSample(controller_, sampleOf(s.getTime(), o), &update);
   forces_.markDiscreteVarUpdateValueRealized(s, history_index_);
 }
 

@@ -102,6 +102,8 @@ class MuscleForce : public SimTK::Force::Custom::Implementation {
               ControllerParameters controller, const ScheduleClock& clock,
               MuscleType type);
   MuscleOutputs evaluate(const SimTK::State& s) const;
+  /// The delay line's sample of the outputs (l_CE, v_CE, tendon force).
+  FibreSample sampleOf(double t, const MuscleOutputs& o) const;
 
   const SimTK::GeneralForceSubsystem& forces_;
   std::string name_;

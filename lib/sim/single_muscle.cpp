@@ -14,7 +14,8 @@ namespace ehtm {
 
 const char* singleMuscleCsvHeader() {
   return "t,stim,q,l_CE,v_CE,l_MTU,v_MTU,F_MTU,F_CE,F_PEE,F_SEE,F_SDE,stim_open,stim_"
-         "feedback,stim_reflex,stim_external,l_CE_delayed,v_CE_delayed";
+         "feedback,stim_reflex,stim_golgi,stim_external,l_CE_delayed,v_CE_delayed,F_SEE_"
+         "delayed";
 }
 
 std::vector<double> rowValues(const SingleMuscleRow& r) {
@@ -33,9 +34,11 @@ std::vector<double> rowValues(const SingleMuscleRow& r) {
           r.stim_open,
           r.stim_feedback,
           r.stim_reflex,
+          r.stim_golgi,
           r.stim_external,
           r.l_CE_delayed,
-          r.v_CE_delayed};
+          r.v_CE_delayed,
+          r.F_SEE_delayed};
 }
 
 SimulationStats runSingleMuscleCsv(const MuscleParameters& params,
@@ -114,7 +117,7 @@ SimulationStats runSingleMuscle(const MuscleParameters& params,
         const StimulationParts& st = o.stim;
         row({s.getTime(), st.total, o.q, o.l_CE, f.v_CE, o.l_MTU, o.v_MTU, f.F_MTU,
              f.F_CE, f.F_PEE, f.F_SEE, f.F_SDE, st.open_loop, st.feedback, st.reflex,
-             st.external, st.l_CE_delayed, st.v_CE_delayed});
+             st.golgi, st.external, st.l_CE_delayed, st.v_CE_delayed, st.F_SEE_delayed});
       },
       hooks);
 }

@@ -31,8 +31,10 @@ const FieldTable<SingleMuscleProtocol>& singleMuscleTable();
 
 struct SingleMuscleRow {
   double t, stim, q, l_CE, v_CE, l_MTU, v_MTU, F_MTU, F_CE, F_PEE, F_SEE, F_SDE;
-  double stim_open, stim_feedback, stim_reflex, stim_external;  ///< STIM's sources [-]
+  double stim_open, stim_feedback, stim_reflex, stim_golgi,
+      stim_external;                  ///< STIM's sources [-]
   double l_CE_delayed, v_CE_delayed;  ///< what the feedback read [m], [m/s]
+  double F_SEE_delayed;               ///< what the Golgi term read [N]
 };
 
 /// The CSV header of SingleMuscleRow, in order (SI units).

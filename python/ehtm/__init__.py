@@ -71,7 +71,7 @@ def _checked(result, make):
 
 class MuscleSeries:
     """One muscle's columns of an arm run: stim, stim_open, stim_feedback,
-    stim_reflex, stim_external, q [-], l_CE [m], v_CE [m/s], l_MTU [m], F_MTU [N]."""
+    stim_reflex, stim_golgi, stim_external, q [-], l_CE [m], v_CE [m/s], l_MTU [m], F_MTU [N]."""
 
     def __init__(self, series, muscle_id):
         prefix = muscle_id + "_"

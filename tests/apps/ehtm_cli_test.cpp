@@ -38,7 +38,8 @@ TEST(EhtmCli, MuscleWritesTheDocumentedColumns) {
   std::getline(in, header);
   EXPECT_EQ(header,
             "t,stim,q,l_CE,v_CE,l_MTU,v_MTU,F_MTU,F_CE,F_PEE,F_SEE,F_SDE,stim_open,stim_"
-            "feedback,stim_reflex,stim_external,l_CE_delayed,v_CE_delayed");
+            "feedback,stim_reflex,stim_golgi,stim_external,l_CE_delayed,v_CE_delayed,F_SEE_"
+            "delayed");
   int rows = 0;
   std::string line, last;
   while (std::getline(in, line)) {
@@ -86,7 +87,7 @@ TEST(EhtmCli, SimulateRunsBothArmsAndWritesPerMuscleColumns) {
     std::getline(in, header);
     const std::string prefix =
         "t,angle_deg,omega_deg_s,BILH_stim,BILH_stim_open,BILH_stim_feedback,BILH_stim_"
-        "reflex,"
+        "reflex,BILH_stim_golgi,"
         "BILH_stim_external,BILH_q,BILH_l_CE,BILH_v_CE,BILH_l_MTU,BILH_F_MTU,";
     EXPECT_EQ(header.rfind(prefix, 0), 0u) << header;
     EXPECT_NE(header.find("ECRL_F_MTU"), std::string::npos);

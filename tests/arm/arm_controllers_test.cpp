@@ -225,3 +225,46 @@ TEST(ArmControllers, ReflexFiresAfterStartPlusDelayAndActivationRisesSmoothly) {
 
 }  // namespace
 }  // namespace ehtm
+
+namespace ehtm {
+namespace {
+
+// experiments/examples/golgi_hold_90deg_viva.json: the co-contraction hold
+// with positive force feedback (gain 0.1, 20 ms, each reference the muscle's
+// own tendon force at the hold). Before the load the term is ~0 (the arm
+// stays at 90 deg); against the 1 N m flexing torque it stiffens the hold:
+// the deflection at 2 s falls from 3.8 deg (gain 0) to 2.0 deg. Inhibitory
+// feedback (autogenic inhibition, gain -0.2) unloads the muscles: 7.9 deg.
+TEST(ArmControllers, GolgiFeedbackChangesTheDeflectionUnderALoad) {
+  const ArmModel model = test::femaleArm();
+  const ArmProtocol base = readArmProtocol(
+      test::sourcePath("experiments/examples/golgi_hold_90deg_viva.json"), model);
+  const auto deflection = [&](double gain, double* at_load) {
+    ArmSetup setup = base.setup;
+    for (ControllerParameters& c : setup.controllers) c.golgi_gain = gain;
+    const ArmSystem arm(model, setup);
+    double end = 0;
+    const SimulationStats stats = arm.run(
+        arm.initialState(base.start_angle_rad, initialActivationStates(model, base)),
+        base.integrator, base.duration_s, 0.01, [&](const SimTK::State& s) {
+          const double a = arm.angle(s) * kDegPerRad;
+          if (std::fabs(s.getTime() - 1.0) < 1e-9) *at_load = a;
+          end = a;
+        });
+    EXPECT_FALSE(stats.failed) << stats.failure;
+    return end - 90.0;
+  };
+  double at_load_plain = 0, at_load_golgi = 0, at_load_inhibited = 0;
+  const double plain = deflection(0.0, &at_load_plain);
+  const double excited = deflection(0.1, &at_load_golgi);
+  const double inhibited = deflection(-0.2, &at_load_inhibited);
+  EXPECT_NEAR(at_load_golgi, 90.0, 0.01);  // the term is 0 at the hold
+  EXPECT_NEAR(at_load_plain, 90.0, 0.01);
+  EXPECT_GT(plain, 3.0);
+  EXPECT_LT(excited, 0.6 * plain);
+  EXPECT_GT(excited, 0.0);
+  EXPECT_GT(inhibited, 1.5 * plain);
+}
+
+}  // namespace
+}  // namespace ehtm

@@ -74,7 +74,8 @@ TEST(KistemakerStudy, LambdaShiftIsALinearRampWithItsSlope) {
     MuscleHistory history;
     const FibreSample rest{t0, from, 0.0};
     recordSample(c, rest, &history);
-    const StimulationParts s = computeStimulation(c, t0, t0, history, rest, l_opt);
+    const StimulationParts s = computeStimulation(c, t0, t0, history, rest, l_opt,
+                                                  model.muscles[i].params.F_max);
     EXPECT_NEAR(s.feedback, -c.kd_s * (to - from) / T / l_opt, 1e-12);
   }
 }

@@ -184,3 +184,45 @@ TEST(SingleMuscle, ADelayedLambdaControllerReadsTheFibreOneDelayAgo) {
 
 }  // namespace
 }  // namespace ehtm
+
+namespace ehtm {
+namespace {
+
+// Golgi feedback on an isometric MTU: the run settles where STIM = 0.6 +
+// G (F_SEE / F_max - F_ref) and F_SEE is the fibre's static equilibrium force
+// at the activation that STIM holds (a fixed point the simulation must find);
+// the term read the tendon force one delay ago.
+TEST(SingleMuscle, GolgiFeedbackSettlesAtItsFixedPointAndReadsTheDelayedForce) {
+  const MuscleParameters p = bicepsLongHead(ActivationModel::kZajac);
+  const double l_MTU = 0.31;
+  SingleMuscleProtocol protocol;
+  protocol.l_MTU_m = PiecewiseLinear::constant(l_MTU);
+  protocol.controller.stim_open = PiecewiseLinear::parse("0:0,0.1:0,0.1:0.6", "stim");
+  protocol.controller.golgi_gain = -0.8;  // autogenic inhibition
+  protocol.controller.golgi_delay_s = 0.02;
+  protocol.controller.golgi_reference = 0.1;
+  protocol.duration_s = 2.0;
+  const auto rows = run(p, protocol);
+  ASSERT_EQ(rows.size(), 2001u);
+  const SingleMuscleRow& end = rows.back();
+  EXPECT_NEAR(end.stim, 0.6 - 0.8 * (end.F_SEE / p.F_max - 0.1), 1e-6);
+  const MuscleModel muscle(p);
+  const FibreEquilibrium eq =
+      solveFibreEquilibrium(muscle, l_MTU, steadyActivationState(p.activation, end.stim));
+  const double F_static = contractionDynamics(muscle, {eq.l_CE, l_MTU, 0.0, eq.q}).F_SEE;
+  EXPECT_NEAR(end.F_SEE, F_static, 1e-4 * p.F_max);
+  // Inhibition lowers the force measurably against the same STIM without it.
+  SingleMuscleProtocol plain = protocol;
+  plain.controller.golgi_gain = 0.0;
+  EXPECT_LT(end.F_SEE, 0.9 * run(p, plain).back().F_SEE);
+  for (std::size_t k = 40; k < rows.size(); ++k) {
+    // 1 ms rows: 20 rows before is t - delay (cubic Hermite with the SEE's exact
+    // slope: 0.012 N at most here; linear interpolation was off by 1.3 N).
+    EXPECT_NEAR(rows[k].F_SEE_delayed, rows[k - 20].F_SEE, 1e-4 * p.F_max) << rows[k].t;
+    EXPECT_NEAR(rows[k].stim_golgi, -0.8 * (rows[k].F_SEE_delayed / p.F_max - 0.1),
+                1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace ehtm
