@@ -310,13 +310,15 @@ PYBIND11_MODULE(_ehtm, m) {
       for (const KistemakerControllerResult& c : arm.runs) {
         py::dict rec;
         rec["arm"] = arm.label;
-        rec["controller"] = controllerTypeName(c.controller);
+        rec["controller"] = c.controller.label();
+        rec["type"] = controllerTypeName(c.controller.type);
+        rec["command"] = commandFormNames().name(c.controller.command);
         rec["mse_deg2"] = c.score.mse_deg2;
         rec["paper_mse_deg2"] = c.paper_mse_deg2;
         rec["peak_velocity_deg_s"] = c.score.peak_velocity_deg_s;
         rec["settling_time_s"] = c.score.settling_time_s;
         records.append(rec);
-        series[py::str(arm.label + "_" + controllerTypeName(c.controller))] =
+        series[py::str(arm.label + "_" + c.controller.label())] =
             seriesDict(c.series, c.run.stats);
       }
     }

@@ -31,6 +31,13 @@ class EnumNames {
     throw InputError(context + ": field '" + field + "' = \"" + text +
                      "\" is not one of " + list());
   }
+  /// Whether `text` is one of the names.
+  bool contains(const std::string& text) const {
+    for (const auto& [n, v] : items_) {
+      if (text == n) return true;
+    }
+    return false;
+  }
   /// "a, b, c"
   std::string list(const char* separator = ", ") const {
     std::string out;

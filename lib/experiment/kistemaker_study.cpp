@@ -54,6 +54,33 @@ PiecewiseLinear shifting(const std::vector<double>& values,
 
 }  // namespace
 
+const EnumNames<CommandForm>& commandFormNames() {
+  static const EnumNames<CommandForm> names{{"shift", CommandForm::kShift},
+                                            {"intermittent", CommandForm::kIntermittent}};
+  return names;
+}
+
+std::string StudyController::label() const {
+  if (!name.empty()) return name;
+  return (command == CommandForm::kIntermittent ? "intermittent_" : "") +
+         std::string(controllerTypeName(type));
+}
+
+namespace {
+bool same(double a, double b) {
+  return a == b || (std::isnan(a) && std::isnan(b));
+}
+}  // namespace
+
+bool operator==(const StudyController& a, const StudyController& b) {
+  return a.name == b.name && a.type == b.type && a.command == b.command &&
+         same(a.kp, b.kp) && same(a.kd_s, b.kd_s) &&
+         same(a.lambda_shift_duration_s, b.lambda_shift_duration_s) &&
+         a.kp_by_group == b.kp_by_group && a.kd_s_by_group == b.kd_s_by_group &&
+         a.intermittent.levels == b.intermittent.levels &&
+         a.intermittent.hold_s == b.intermittent.hold_s;
+}
+
 std::vector<double> KistemakerProtocol::equilibriumAngles() const {
   std::vector<double> a{start_angle_deg};
   a.insert(a.end(), target_angles_deg.begin(), target_angles_deg.end());
@@ -77,33 +104,103 @@ const FieldTable<KistemakerArm>& armTable() {
   return table;
 }
 
+const FieldTable<IntermittentCommand>& intermittentTable() {
+  using I = IntermittentCommand;
+  static const FieldTable<I> table = [] {
+    FieldTable<I> t("Kistemaker protocol: intermittent command",
+                    "A row's `intermittent` pieces (experiment/kistemaker_study.h): piece "
+                    "j holds E_- + g_j (E_+ - E_-) for hold_j after each switch, then "
+                    "the command stays at the step's equilibrium E_+.");
+    t.numbers("levels", &I::levels, "-", Range::from(-5, 5),
+              "g_j of each piece: 1 the target, > 1 beyond it (a burst), < 0 back "
+              "past the start (a brake)")
+        .numbers("hold_s", &I::hold_s, "s", Range::positive(),
+                 "how long each piece is held; as many as levels, their sum less than "
+                 "the time to the next switch");
+    return t;
+  }();
+  return table;
+}
+
+const FieldTable<StudyController>& rowTable() {
+  using R = StudyController;
+  static const FieldTable<R> table = [] {
+    FieldTable<R> t("Kistemaker protocol: controller row",
+                    "An object entry of `controllers` (a name alone is the paper's row "
+                    "of that type: the shift command with the protocol's gains).");
+    t.string("name", &R::name,
+             "the row's name in tables and file names (letters, digits, _ and -); "
+             "default the type's name, intermittent_<type> for that command")
+        .choice("type", &R::type, controllerTypeNames(),
+                "alpha, lambda, hybrid_kistemaker or hybrid_standard")
+        .required()
+        .choice("command", &R::command, commandFormNames(),
+                "shift (the paper's) or intermittent (pieces, see intermittent)")
+        .number("kp", &R::kp, "-", Range::any(), "position gain of Eq. 4")
+        .defaultText("the protocol's")
+        .number("kd_s", &R::kd_s, "s", Range::any(), "speed gain of Eq. 4")
+        .defaultText("the protocol's")
+        .number("lambda_shift_duration_s", &R::lambda_shift_duration_s, "s",
+                Range::nonNegative(), "the shift command's duration")
+        .defaultText("the protocol's")
+        .numberMap("kp_by_group", &R::kp_by_group, "-", Range::any(),
+                   "kp per muscle group of the arms (a group left out: kp)")
+        .numberMap("kd_s_by_group", &R::kd_s_by_group, "s", Range::any(),
+                   "kd_s per muscle group of the arms (a group left out: kd_s)")
+        .object("intermittent", &R::intermittent, intermittentTable(),
+                "the intermittent command's pieces");
+    return t;
+  }();
+  return table;
+}
+
 FieldTable<KistemakerProtocol>::Field controllerListField() {
   auto f = FieldTable<KistemakerProtocol>::describe(
-      "controllers", "array of strings", "-",
-      "alpha, lambda, hybrid_kistemaker, hybrid_standard; each once", "all four",
-      "the controllers simulated on each arm, in the table's order");
+      "controllers", "array of strings or objects", "-",
+      "alpha, lambda, hybrid_kistemaker, hybrid_standard, or a controller row; names "
+      "unique",
+      "the four types", "the rows simulated on each arm, in the table's order");
   f.read = [](const nlohmann::json& v, KistemakerProtocol& p, const std::string& ctx) {
     if (!v.is_array() || v.empty())
-      throw wrongType(ctx, "controllers", "a non-empty array of controller names", v);
+      throw wrongType(ctx, "controllers", "a non-empty array of controllers", v);
     p.controllers.clear();
-    for (const auto& name : v) {
-      if (!name.is_string()) throw wrongType(ctx, "controllers", "controller names", v);
-      const ControllerType c =
-          controllerTypeNames().parse(name.get<std::string>(), ctx, "controllers");
-      if (c == ControllerType::kReflex ||
-          std::find(p.controllers.begin(), p.controllers.end(), c) !=
-              p.controllers.end()) {
-        throw InputError(ctx + ": field 'controllers' = " + v.dump() +
-                         ": each of alpha, lambda, hybrid_kistemaker, hybrid_standard at "
-                         "most once");
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const std::string rctx = ctx + ": controllers[" + std::to_string(i) + "]";
+      StudyController row;
+      if (v[i].is_string()) {
+        row.type = controllerTypeNames().parse(v[i].get<std::string>(), ctx, "controllers");
+      } else if (v[i].is_object()) {
+        row = rowTable().read(v[i], rctx);
+      } else {
+        throw wrongType(ctx, "controllers", "controller names or objects", v[i]);
       }
-      p.controllers.push_back(c);
+      if (row.type == ControllerType::kReflex) {
+        throw InputError(rctx + ": field 'type' = \"reflex\": the study's rows are alpha, "
+                         "lambda, hybrid_kistemaker or hybrid_standard");
+      }
+      for (const StudyController& other : p.controllers) {
+        if (other.label() == row.label()) {
+          throw InputError(rctx + ": a second row named '" + row.label() +
+                           "' (give it a 'name')");
+        }
+      }
+      p.controllers.push_back(row);
     }
   };
   f.write = [](const KistemakerProtocol& p, nlohmann::json& j) {
     j["controllers"] = nlohmann::json::array();
-    for (ControllerType c : p.controllers)
-      j["controllers"].push_back(controllerTypeName(c));
+    for (const StudyController& c : p.controllers) {
+      if (c == StudyController(c.type)) {
+        j["controllers"].push_back(controllerTypeName(c.type));
+        continue;
+      }
+      nlohmann::json row = rowTable().write(c);
+      for (const char* unset : {"kp", "kd_s", "lambda_shift_duration_s"}) {
+        if (row.contains(unset) && !std::isfinite(row[unset].get<double>()))
+          row.erase(unset);
+      }
+      j["controllers"].push_back(row);
+    }
   };
   return f;
 }
@@ -165,7 +262,88 @@ const FieldTable<KistemakerProtocol>& protocolTable() {
 }  // namespace
 
 std::string kistemakerProtocolFormatMarkdown() {
-  return protocolTable().markdown() + "\n" + armTable().markdown();
+  return protocolTable().markdown() + "\n" + armTable().markdown() + "\n" +
+         rowTable().markdown() + "\n" + intermittentTable().markdown();
+}
+
+namespace {
+
+// The time from switch k to the next switch or the end [s].
+double stepTime(const KistemakerProtocol& p, std::size_t k) {
+  const double next =
+      k + 1 < p.switch_times_s.size() ? p.switch_times_s[k + 1] : p.end_time_s;
+  return next - p.switch_times_s[k];
+}
+
+double shortestStep(const KistemakerProtocol& p) {
+  double shortest = INFINITY;
+  for (std::size_t k = 0; k < p.switch_times_s.size(); ++k)
+    shortest = std::min(shortest, stepTime(p, k));
+  return shortest;
+}
+
+double rowShift(const StudyController& row, const KistemakerProtocol& p) {
+  return std::isnan(row.lambda_shift_duration_s) ? p.lambda_shift_duration_s
+                                                 : row.lambda_shift_duration_s;
+}
+
+bool validName(const std::string& name) {
+  return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+  });
+}
+
+}  // namespace
+
+void validateRow(const StudyController& row, const KistemakerProtocol& p,
+                 const ArmModel* model, const std::string& ctx) {
+  const std::string rctx = ctx + ": controller row '" + row.label() + "'";
+  if (!validName(row.label())) {
+    throw InputError(rctx + ": field 'name' must be letters, digits, _ and - (it names "
+                            "the row's files)");
+  }
+  for (const auto& [field, value] :
+       {std::pair{"kp", row.kp}, {"kd_s", row.kd_s}}) {
+    if (std::isinf(value)) throw outOfRange(rctx, field, value, "finite numbers");
+  }
+  if (row.command == CommandForm::kShift) {
+    const double shift = rowShift(row, p);
+    if (!(shift <= shortestStep(p))) {
+      throw outOfRange(std::isnan(row.lambda_shift_duration_s) ? ctx : rctx,
+                       "lambda_shift_duration_s", shift,
+                       "[0, time to the next switch or the end] s");
+    }
+  } else {
+    const IntermittentCommand& c = row.intermittent;
+    if (c.levels.empty() || c.levels.size() != c.hold_s.size()) {
+      throw InputError(rctx + ": fields 'intermittent.levels' and 'intermittent.hold_s' "
+                              "must have the same, non-zero length");
+    }
+    double total = 0;
+    for (std::size_t j = 0; j < c.hold_s.size(); ++j) {
+      if (!(c.hold_s[j] > 0) || !std::isfinite(c.hold_s[j]))
+        throw outOfRange(rctx, "intermittent.hold_s", c.hold_s[j], "(0, inf) s");
+      if (!(c.levels[j] >= -5 && c.levels[j] <= 5))
+        throw outOfRange(rctx, "intermittent.levels", c.levels[j], "[-5, 5]");
+      total += c.hold_s[j];
+    }
+    if (!(total < shortestStep(p))) {
+      throw outOfRange(rctx, "intermittent.hold_s", total,
+                       "a sum in (0, " + formatNumber(shortestStep(p)) +
+                           ") s: less than the time to the next switch or the end");
+    }
+  }
+  if (model == nullptr) return;
+  for (const auto* by_group : {&row.kp_by_group, &row.kd_s_by_group}) {
+    for (const auto& item : *by_group) {
+      if (model->groupMembers(item.first).empty()) {
+        throw InputError(rctx + ": field '" +
+                         (by_group == &row.kp_by_group ? "kp_by_group" : "kd_s_by_group") +
+                         "' names \"" + item.first + "\", which is not a muscle group of " +
+                         model->name);
+      }
+    }
+  }
 }
 
 KistemakerProtocol kistemakerProtocolFromJson(const nlohmann::json& j,
@@ -189,18 +367,24 @@ KistemakerProtocol kistemakerProtocolFromJson(const nlohmann::json& j,
        {std::pair{"dt_out_s", p.dt_out_s}, {"score_dt_s", p.score_dt_s}}) {
     if (!(dt <= p.end_time_s)) throw outOfRange(path, field, dt, "(0, end_time_s] s");
   }
-  for (std::size_t k = 0; k < p.switch_times_s.size(); ++k) {
-    const double next =
-        k + 1 < p.switch_times_s.size() ? p.switch_times_s[k + 1] : p.end_time_s;
-    if (!(p.switch_times_s[k] + p.lambda_shift_duration_s <= next)) {
-      throw outOfRange(path, "lambda_shift_duration_s", p.lambda_shift_duration_s,
-                       "[0, time to the next switch or the end] s");
-    }
+  if (!(p.lambda_shift_duration_s <= shortestStep(p))) {
+    throw outOfRange(path, "lambda_shift_duration_s", p.lambda_shift_duration_s,
+                     "[0, time to the next switch or the end] s");
   }
+  for (const StudyController& row : p.controllers) validateRow(row, p, nullptr, path);
   validate(p.integrator, path + ": integrator");
   for (const KistemakerArm* arm : {&p.source_arm, &p.target_arm}) {
-    for (const auto& item : arm->paper_mse_deg2)
-      controllerTypeNames().parse(item.first, path + ": " + arm->label, "paper_mse_deg2");
+    for (const auto& item : arm->paper_mse_deg2) {
+      // A row's name, or a type's (a row the protocol does not simulate).
+      const bool known =
+          controllerTypeNames().contains(item.first) ||
+          std::any_of(p.controllers.begin(), p.controllers.end(),
+                      [&](const StudyController& r) { return r.label() == item.first; });
+      if (!known) {
+        throw InputError(path + ": " + arm->label + ": field 'paper_mse_deg2' names '" +
+                         item.first + "', which is neither a controller type nor a row of 'controllers'");
+      }
+    }
   }
   if (p.source_arm.label == p.target_arm.label) {
     throw InputError(path + ": source_arm and target_arm have the same label '" +
@@ -284,8 +468,42 @@ void writeReferenceCsv(const Signal& reference, const std::string& path) {
   out.commit();
 }
 
-ArmSetup kistemakerSetup(const ArmModel& model, const EpsFile& eps, ControllerType type,
-                         const KistemakerProtocol& p) {
+namespace {
+
+// The intermittent command: from each switch, piece j holds
+// E_- + g_j (E_+ - E_-) for hold_j, then E_+ (kistemaker_study.h).
+PiecewiseLinear intermittentPieces(const std::vector<double>& values,
+                                   const std::vector<double>& switches,
+                                   const IntermittentCommand& c, bool clip01) {
+  std::vector<PiecewiseLinear::Point> points{{switches.front(), values[0]}};
+  for (std::size_t k = 0; k < switches.size(); ++k) {
+    const double from = values[k], to = values[k + 1];
+    double t = switches[k];
+    if (k > 0) points.push_back({t, from});
+    for (std::size_t j = 0; j < c.levels.size(); ++j) {
+      double v = from + c.levels[j] * (to - from);
+      if (clip01) v = clamp01(v);
+      points.push_back({t, v});
+      t += c.hold_s[j];
+      points.push_back({t, v});
+    }
+    points.push_back({t, to});
+  }
+  return PiecewiseLinear(points, "intermittent command");
+}
+
+double groupValue(const std::map<std::string, double>& by_group, const std::string& group,
+                  double row_value, double protocol_value) {
+  const auto it = by_group.find(group);
+  if (it != by_group.end()) return it->second;
+  return std::isnan(row_value) ? protocol_value : row_value;
+}
+
+}  // namespace
+
+ArmSetup kistemakerSetup(const ArmModel& model, const EpsFile& eps,
+                         const StudyController& row, const KistemakerProtocol& p) {
+  validateRow(row, p, &model, "protocol");
   std::vector<const EquilibriumPoint*> eq;
   for (double a : p.equilibriumAngles()) eq.push_back(&equilibriumAt(eps, a));
   ArmSetup setup;
@@ -302,11 +520,22 @@ ArmSetup kistemakerSetup(const ArmModel& model, const EpsFile& eps, ControllerTy
       lambda.push_back(e->lambda_m.at(m.id));
     }
     ControllerParameters c;
-    c.type = type;
-    c.stim_open = switching(stim, p.switch_times_s);
-    c.lambda_m = shifting(lambda, p.switch_times_s, p.lambda_shift_duration_s);
-    c.kp = p.kp;
-    c.kd_s = p.kd_s;
+    c.type = row.type;
+    if (row.command == CommandForm::kShift) {
+      c.stim_open = switching(stim, p.switch_times_s);
+      c.lambda_m = shifting(lambda, p.switch_times_s, rowShift(row, p));
+    } else {
+      c.stim_open = intermittentPieces(stim, p.switch_times_s, row.intermittent, true);
+      c.lambda_m = intermittentPieces(lambda, p.switch_times_s, row.intermittent, false);
+      if (row.type != ControllerType::kAlpha && !(c.lambda_m.minValue() > 0)) {
+        throw outOfRange("protocol: controller row '" + row.label() + "' (muscle " + m.id +
+                             " of " + model.name + ")",
+                         "intermittent.levels", c.lambda_m.minValue(),
+                         "levels whose lambda pieces stay > 0 m");
+      }
+    }
+    c.kp = groupValue(row.kp_by_group, m.group, row.kp, p.kp);
+    c.kd_s = groupValue(row.kd_s_by_group, m.group, row.kd_s, p.kd_s);
     c.delay_s = p.delay_s;
     setup.controllers.push_back(c);
   }
@@ -314,10 +543,10 @@ ArmSetup kistemakerSetup(const ArmModel& model, const EpsFile& eps, ControllerTy
 }
 
 KistemakerRun runKistemaker(
-    const ArmModel& model, const EpsFile& eps, ControllerType type,
+    const ArmModel& model, const EpsFile& eps, const StudyController& controller,
     const KistemakerProtocol& p,
     const std::function<void(const ArmSystem&, const SimTK::State&)>& row) {
-  const ArmSystem arm(model, kistemakerSetup(model, eps, type, p));
+  const ArmSystem arm(model, kistemakerSetup(model, eps, controller, p));
   // At rest in the first equilibrium: its steady activations, fibres in equilibrium.
   const EquilibriumPoint& first = equilibriumAt(eps, p.start_angle_deg);
   std::vector<double> activation;
@@ -339,6 +568,22 @@ KistemakerRun runKistemaker(
       // Without rows only q and u are read.
       row ? SimTK::Stage::Dynamics : SimTK::Stage::Velocity);
   return run;
+}
+
+std::vector<double> referencePeakVelocities(const Signal& reference,
+                                            const KistemakerProtocol& p) {
+  Signal speed;
+  for (std::size_t i = 0; i + 1 < reference.t.size(); ++i) {
+    speed.t.push_back(0.5 * (reference.t[i] + reference.t[i + 1]));
+    speed.value.push_back((reference.value[i + 1] - reference.value[i]) /
+                          (reference.t[i + 1] - reference.t[i]));
+  }
+  std::vector<double> peaks;
+  for (std::size_t k = 0; k < p.switch_times_s.size(); ++k) {
+    peaks.push_back(peakAbs(speed, p.switch_times_s[k],
+                            p.switch_times_s[k] + stepTime(p, k)));
+  }
+  return peaks;
 }
 
 KistemakerScore scoreRun(const KistemakerRun& run, const Signal& reference,
@@ -439,6 +684,34 @@ EpsFile kistemakerSourceEquilibria(const KistemakerProtocol& p, const ArmModel& 
 
 namespace {
 
+// Kistemaker et al.'s question: which rows reach the reference's peak
+// velocity on each step (the subjects' speed, when the reference is measured).
+std::string speedAnswer(const KistemakerStudyResult& r) {
+  const std::vector<double>& ref = r.reference_peak_velocity_deg_s;
+  std::string md = "\n## Which controllers are as fast as the reference\n\n"
+                   "A row reaches the reference's speed on a step when its peak angular "
+                   "velocity there is at least the reference's (";
+  for (std::size_t k = 0; k < ref.size(); ++k)
+    md += (k ? ", " : "") + std::string("step ") + std::to_string(k + 1) + ": " +
+          cell(ref[k], "%.1f") + " deg/s";
+  md += ").\n\n";
+  for (const KistemakerArmResult& arm : r.arms) {
+    for (std::size_t k = 0; k < ref.size(); ++k) {
+      std::string fast, slow;
+      for (const KistemakerControllerResult& c : arm.runs) {
+        const double peak = step(c.score.peak_velocity_deg_s, k);
+        std::string& list = peak >= ref[k] ? fast : slow;
+        list += (list.empty() ? "" : ", ") + c.controller.label() + " (" +
+                cell(peak, "%.0f") + ")";
+      }
+      md += "- " + arm.label + ", step " + std::to_string(k + 1) + ": " +
+            (fast.empty() ? "none reaches it" : "reach it: " + fast) +
+            (slow.empty() ? "" : "; slower: " + slow) + "\n";
+    }
+  }
+  return md;
+}
+
 std::string tableMarkdown(const KistemakerStudyResult& r, const KistemakerProtocol& p,
                           const KistemakerStudyOptions& o) {
   std::string md =
@@ -465,13 +738,13 @@ std::string tableMarkdown(const KistemakerStudyResult& r, const KistemakerProtoc
       const KistemakerScore& sc = c.score;
       const double peak1 = step(sc.peak_velocity_deg_s, 0);
       const double peak2 = step(sc.peak_velocity_deg_s, 1);
-      md += "| " + arm.label + " | " + controllerTypeName(c.controller) + " | " +
+      md += "| " + arm.label + " | " + c.controller.label() + " | " +
             cell(sc.mse_deg2, "%.2f") + " | " + cell(c.paper_mse_deg2, "%.2f") + " | " +
             cell(peak1, "%.1f") + " | " + cell(peak2, "%.1f") + " | " +
             cell(settling(sc, 0), "%.3f") + " | " + cell(settling(sc, 1), "%.3f") +
             " |\n";
-      if (c.controller == ControllerType::kAlpha) alpha_peak = {peak1, peak2};
-      if (c.controller == ControllerType::kHybridKistemaker) hybrid_peak = {peak1, peak2};
+      if (c.controller.label() == "alpha") alpha_peak = {peak1, peak2};
+      if (c.controller.label() == "hybrid_kistemaker") hybrid_peak = {peak1, peak2};
     }
     if (std::isfinite(alpha_peak[1]) && std::isfinite(hybrid_peak[1])) {
       ratios += "- " + arm.label +
@@ -481,7 +754,7 @@ std::string tableMarkdown(const KistemakerStudyResult& r, const KistemakerProtoc
                 cell(hybrid_peak[0] / alpha_peak[0], "%.2f") + "\n";
     }
   }
-  return md + "\n" + ratios;
+  return md + "\n" + ratios + speedAnswer(r);
 }
 
 }  // namespace
@@ -493,7 +766,7 @@ std::string kistemakerTableCsv(const KistemakerStudyResult& result) {
   for (const KistemakerArmResult& arm : result.arms) {
     for (const KistemakerControllerResult& c : arm.runs) {
       const KistemakerScore& sc = c.score;
-      csv += arm.label + "," + controllerTypeName(c.controller) + "," +
+      csv += arm.label + "," + c.controller.label() + "," +
              cell(sc.mse_deg2, "%.4f") + "," + cell(c.paper_mse_deg2, "%.2f") + "," +
              cell(step(sc.peak_velocity_deg_s, 0), "%.2f") + "," +
              cell(step(sc.peak_velocity_deg_s, 1), "%.2f") + "," +
@@ -542,6 +815,7 @@ KistemakerStudyResult runKistemakerStudy(const KistemakerProtocol& p,
 
   // 3. The reference.
   result.reference = o.reference ? *o.reference : referenceSignal(p);
+  result.reference_peak_velocity_deg_s = referencePeakVelocities(result.reference, p);
   if (writing) writeReferenceCsv(result.reference, file("reference.csv"));
 
   // 4. Every arm and controller; each run's series is written as it ends.
@@ -553,13 +827,14 @@ KistemakerStudyResult runKistemakerStudy(const KistemakerProtocol& p,
     KistemakerArmResult& arm_result = result.arms.emplace_back();
     arm_result.label = arm.label;
     arm_result.eps = eps;
-    for (ControllerType type : p.controllers) {
-      progress("simulating " + arm.label + " with " + controllerTypeName(type));
+    for (const StudyController& row : p.controllers) {
+      const std::string name = row.label();
+      progress("simulating " + arm.label + " with " + name);
       KistemakerControllerResult c;
-      c.controller = type;
+      c.controller = row;
       c.series.columns = seriesColumns(model);
       c.run = runKistemaker(
-          model, eps, type, p, [&](const ArmSystem& a, const SimTK::State& s) {
+          model, eps, row, p, [&](const ArmSystem& a, const SimTK::State& s) {
             std::vector<double> r{s.getTime(), a.angle(s) * kDegPerRad,
                                   a.angularSpeed(s) * kDegPerRad,
                                   sampleAt(result.reference, s.getTime())};
@@ -569,19 +844,19 @@ KistemakerStudyResult runKistemakerStudy(const KistemakerProtocol& p,
             }
             c.series.rows.push_back(std::move(r));
           });
-      const std::string base = file(arm.label + "_" + controllerTypeName(type));
+      const std::string base = file(arm.label + "_" + name);
       if (writing) {
         writeCsv(c.series, base + ".csv");
-        writeSto(c.series, arm.label + "_" + controllerTypeName(type), base + ".sto");
+        writeSto(c.series, arm.label + "_" + name, base + ".sto");
       }
       if (c.run.stats.failed) {
         throw SimulationError(
-            arm.label + " " + controllerTypeName(type) + ": " + c.run.stats.failure +
+            arm.label + " " + name + ": " + c.run.stats.failure +
                 (writing ? " (rows up to then are in " + base + ".csv)" : ""),
             c.run.stats.simulated_time_s);
       }
       c.score = scoreRun(c.run, result.reference, p);
-      const auto paper = arm.paper_mse_deg2.find(controllerTypeName(type));
+      const auto paper = arm.paper_mse_deg2.find(name);
       c.paper_mse_deg2 = paper == arm.paper_mse_deg2.end() ? NAN : paper->second;
       arm_result.runs.push_back(std::move(c));
     }

@@ -9,7 +9,31 @@
 // Scored against a reference trajectory: a documented reconstruction
 // (minimum-jerk steps, experiments/kistemaker2006/README.md) unless the user
 // gives measured data.
+//
+// Each row of the study is a controller type with a command form
+// (StudyController):
+//   shift (the paper's): at each switch the stimulations jump to the next
+//     equilibrium's and the lambda targets move to its fibre lengths linearly
+//     over lambda_shift_duration_s;
+//   intermittent (intermittent equilibrium-point control): at each switch the
+//     command is sent out in a few piecewise-constant pieces instead. With E_-
+//     and E_+ the equilibria before and after the switch (each muscle's STIM
+//     and lambda), piece j holds C_j = E_- + g_j (E_+ - E_-) for hold_j, and
+//     then the command stays at E_+. g_j > 1 sends a command beyond the target
+//     (a burst: more agonist, less antagonist), 0 < g_j < 1 part of the way,
+//     g_j < 0 back past the start (a brake). The STIM pieces are clipped to
+//     [0, 1] like every STIM; the lambda pieces must stay > 0.
+// Kistemaker et al.'s exact intermittent scheme is not available here. The
+// form follows what their abstract reports: the subjects' speed was reached
+// only when the control signals were sent out intermittently, in discrete
+// pieces, rather than as one continuous shift. It also follows the triphasic
+// burst-brake pattern of fast single-joint movements. Piecewise-constant
+// pieces, the same g_j and hold_j for every step and every muscle, scaled by
+// each step's own equilibria, are the smallest such family: two numbers per
+// piece, so it can be tuned (`ehtm tune`) and transferred to another arm by
+// its equilibria alone.
 
+#include <cmath>
 #include <functional>
 #include <map>
 #include <nlohmann/json_fwd.hpp>
@@ -36,6 +60,37 @@ struct KistemakerArm {
   std::map<std::string, double> paper_mse_deg2;
 };
 
+/// How a row's command moves from one equilibrium to the next (see above).
+enum class CommandForm { kShift, kIntermittent };
+const EnumNames<CommandForm>& commandFormNames();  ///< "shift", "intermittent"
+
+/// The pieces of an intermittent command, the same for every step and muscle.
+struct IntermittentCommand {
+  std::vector<double> levels{1.5};  ///< g_j of each piece [-]: 1 is the target
+  std::vector<double> hold_s{0.1};  ///< how long each piece is held [s], > 0
+};
+
+/// One row of the study: a controller type, its command form and its own
+/// settings (NaN: the protocol's kp, kd_s, lambda_shift_duration_s).
+struct StudyController {
+  StudyController() = default;
+  /// The paper's row for a type: the shift command, the protocol's gains.
+  StudyController(ControllerType t) : type(t) {}  // NOLINT(google-explicit-constructor)
+  std::string name;  ///< the row's name in tables and file names; empty: label()
+  ControllerType type{ControllerType::kAlpha};
+  CommandForm command{CommandForm::kShift};
+  double kp{NAN};                       ///< [-]
+  double kd_s{NAN};                     ///< [s]
+  double lambda_shift_duration_s{NAN};  ///< [s], shift command only
+  /// Gains per muscle group of the arm (a group left out: kp, kd_s).
+  std::map<std::string, double> kp_by_group, kd_s_by_group;
+  IntermittentCommand intermittent;
+
+  /// name, or the type's name (prefixed "intermittent_" for that command).
+  std::string label() const;
+};
+bool operator==(const StudyController& a, const StudyController& b);
+
 struct KistemakerProtocol {
   double start_angle_deg{45};
   std::vector<double> target_angles_deg{95, 145};
@@ -57,10 +112,10 @@ struct KistemakerProtocol {
   IntegratorSettings integrator{};
   KistemakerArm source_arm;  ///< optimised (required in a file)
   KistemakerArm target_arm;  ///< transferred to, no optimiser (required in a file)
-  /// The controllers simulated on each arm, in the table's order.
-  std::vector<ControllerType> controllers{ControllerType::kAlpha, ControllerType::kLambda,
-                                          ControllerType::kHybridKistemaker,
-                                          ControllerType::kHybridStandard};
+  /// The rows simulated on each arm, in the table's order.
+  std::vector<StudyController> controllers{
+      ControllerType::kAlpha, ControllerType::kLambda, ControllerType::kHybridKistemaker,
+      ControllerType::kHybridStandard};
 
   /// start, then the targets: the equilibria the study needs.
   std::vector<double> equilibriumAngles() const;
@@ -88,9 +143,17 @@ Signal referenceSignal(const KistemakerProtocol& p);
 Signal readReferenceCsv(const std::string& path);
 void writeReferenceCsv(const Signal& reference, const std::string& path);
 
-/// The controllers of one run: schedules that switch between the equilibria.
-ArmSetup kistemakerSetup(const ArmModel& model, const EpsFile& eps, ControllerType type,
-                         const KistemakerProtocol& p);
+/// InputError naming `context` and the field: the row's own settings (holds
+/// that overrun the next switch, a shift that does, groups of `model` it
+/// names that the model lacks).
+void validateRow(const StudyController& row, const KistemakerProtocol& p,
+                 const ArmModel* model, const std::string& context);
+
+/// The controllers of one run: schedules that switch between the equilibria
+/// in the row's command form, with the row's gains. InputError if an
+/// intermittent lambda piece is not positive.
+ArmSetup kistemakerSetup(const ArmModel& model, const EpsFile& eps,
+                         const StudyController& row, const KistemakerProtocol& p);
 
 struct KistemakerRun {
   Signal angle_deg, omega_deg_s;
@@ -99,7 +162,7 @@ struct KistemakerRun {
 
 /// Runs one arm under one controller; `row` gets every output state.
 KistemakerRun runKistemaker(
-    const ArmModel& model, const EpsFile& eps, ControllerType type,
+    const ArmModel& model, const EpsFile& eps, const StudyController& controller,
     const KistemakerProtocol& p,
     const std::function<void(const ArmSystem&, const SimTK::State&)>& row);
 
@@ -108,6 +171,11 @@ struct KistemakerScore {
   std::vector<double> peak_velocity_deg_s;  ///< per step
   std::vector<double> settling_time_s;      ///< per step; < 0: never settled
 };
+
+/// The reference's peak angular velocity on each step [deg/s], by finite
+/// differences of its samples (375 deg/s for a 50 deg, 0.25 s minimum-jerk step).
+std::vector<double> referencePeakVelocities(const Signal& reference,
+                                            const KistemakerProtocol& p);
 
 KistemakerScore scoreRun(const KistemakerRun& run, const Signal& reference,
                          const KistemakerProtocol& p);
@@ -129,7 +197,7 @@ struct KistemakerStudyOptions {
 };
 
 struct KistemakerControllerResult {
-  ControllerType controller;
+  StudyController controller;
   KistemakerRun run;
   TimeSeries series;  ///< t, angle_deg, omega_deg_s, reference_deg, per muscle stim, q,
                       ///< l_CE, F_MTU
@@ -145,6 +213,8 @@ struct KistemakerArmResult {
 
 struct KistemakerStudyResult {
   Signal reference;
+  /// The reference's peak angular velocity per step [deg/s] (finite differences).
+  std::vector<double> reference_peak_velocity_deg_s;
   std::vector<KistemakerArmResult> arms;  ///< source, then target
   /// The transfer's angle error per iteration and equilibrium [deg] (empty if
   /// the cached equilibria were used).

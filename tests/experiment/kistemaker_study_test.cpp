@@ -4,6 +4,8 @@
 
 #include "arm_fixtures.h"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 
 #include "arm/arm_model.h"
@@ -104,6 +106,104 @@ TEST(KistemakerStudy, ShiftLongerThanTheStepIsAnErrorNamingTheField) {
     const std::string what = e.what();
     EXPECT_NE(what.find(path), std::string::npos) << what;
     EXPECT_NE(what.find("lambda_shift_duration_s"), std::string::npos) << what;
+  }
+}
+
+}  // namespace
+}  // namespace ehtm
+
+namespace ehtm {
+namespace {
+
+StudyController intermittentRow(ControllerType type, std::vector<double> levels,
+                                std::vector<double> holds) {
+  StudyController row(type);
+  row.command = CommandForm::kIntermittent;
+  row.intermittent = {std::move(levels), std::move(holds)};
+  return row;
+}
+
+// Piece j holds E_- + g_j (E_+ - E_-) for hold_j from the switch, then E_+;
+// STIM pieces are clipped to [0, 1], lambda pieces are not.
+TEST(KistemakerStudy, IntermittentCommandHoldsEachPieceThenTheTarget) {
+  const ArmModel model = test::femaleArm();
+  EpsFile eps = twoEquilibria(model);
+  for (auto& [id, stim] : eps.equilibria[1].stimulation) stim = 0.4;  // 0.1 -> 0.4
+  const StudyController row =
+      intermittentRow(ControllerType::kHybridKistemaker, {4.0, 0.5}, {0.05, 0.1});
+  const ArmSetup setup = kistemakerSetup(model, eps, row, oneStep(0.0));
+  for (std::size_t i = 0; i < model.muscles.size(); ++i) {
+    const ControllerParameters& c = setup.controllers[i];
+    const std::string& id = model.muscles[i].id;
+    const double l0 = eps.equilibria[0].lambda_m.at(id);
+    const double l1 = eps.equilibria[1].lambda_m.at(id);
+    EXPECT_DOUBLE_EQ(c.stim_open.value(0.1), 0.1);
+    EXPECT_DOUBLE_EQ(c.stim_open.value(0.22), 1.0);  // 0.1 + 4 (0.3) = 1.3, clipped
+    EXPECT_DOUBLE_EQ(c.stim_open.value(0.3), 0.1 + 0.5 * 0.3);
+    EXPECT_DOUBLE_EQ(c.stim_open.value(0.36), 0.4);
+    EXPECT_DOUBLE_EQ(c.lambda_m.value(0.22), l0 + 4.0 * (l1 - l0));
+    EXPECT_DOUBLE_EQ(c.lambda_m.value(0.3), l0 + 0.5 * (l1 - l0));
+    EXPECT_DOUBLE_EQ(c.lambda_m.value(0.9), l1);
+    EXPECT_DOUBLE_EQ(c.lambda_m.slope(0.22), 0.0);  // pieces are constant
+    EXPECT_DOUBLE_EQ(c.kp, 3.0);
+  }
+  // The switch times of the pieces are breakpoints the integrator stops at.
+  const std::vector<double> b = controllerBreakpoints(setup.controllers[0]);
+  for (double t : {0.2, 0.25, 0.35})
+    EXPECT_NE(std::find_if(b.begin(), b.end(),
+                           [&](double x) { return std::fabs(x - t) < 1e-12; }),
+              b.end())
+        << t;
+}
+
+TEST(KistemakerStudy, RowGainsOverrideTheProtocolsByGroup) {
+  const ArmModel model = test::femaleArm();
+  StudyController row(ControllerType::kLambda);
+  row.kp = 5.0;
+  row.kp_by_group["BEF"] = 7.0;
+  row.kd_s_by_group["MEE"] = 0.2;
+  const ArmSetup setup = kistemakerSetup(model, twoEquilibria(model), row, oneStep(0.1));
+  for (std::size_t i = 0; i < model.muscles.size(); ++i) {
+    const std::string& g = model.muscles[i].group;
+    EXPECT_EQ(setup.controllers[i].kp, g == "BEF" ? 7.0 : 5.0) << g;
+    EXPECT_EQ(setup.controllers[i].kd_s, g == "MEE" ? 0.2 : 1.0) << g;
+  }
+  row.kd_s_by_group["ELBOW"] = 1.0;
+  EXPECT_THROW(kistemakerSetup(model, twoEquilibria(model), row, oneStep(0.1)),
+               InputError);
+}
+
+// Bad rows are input errors naming the file and the field.
+TEST(KistemakerStudy, BadControllerRowsNameTheField) {
+  const std::string head = R"({"start_angle_deg": 45, "target_angles_deg": [95, 145],
+      "switch_times_s": [0.0, 1.5], "end_time_s": 3.0, "source_arm": {"label": "a"},
+      "target_arm": {"label": "b"}, "controllers": [)";
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {R"({"type": "alpha", "command": "intermittent", "intermittent": {"levels": [2], "hold_s": [-0.1]}})",
+       "hold_s"},
+      {R"({"type": "alpha", "command": "intermittent", "intermittent": {"levels": [2], "hold_s": [1.6]}})",
+       "hold_s"},
+      {R"({"type": "alpha", "command": "intermittent", "intermittent": {"levels": [2, 1], "hold_s": [0.1]}})",
+       "levels"},
+      {R"({"type": "alpha", "command": "intermittent", "intermittent": {"levels": [9], "hold_s": [0.1]}})",
+       "levels"},
+      {R"({"type": "alpha", "holds": 2})", "holds"},
+      {R"({"type": "reflex"})", "type"},
+      {R"({"type": "alpha", "name": "a/b"})", "name"},
+      {R"("alpha", {"type": "alpha"})", "second row"},
+      {R"({"type": "lambda", "lambda_shift_duration_s": 2})", "lambda_shift_duration_s"},
+      {R"({"type": "lambda", "command": "burst"})", "command"}};
+  const std::string path = testing::TempDir() + "/kistemaker_bad_row.json";
+  for (const auto& [row, field] : cases) {
+    std::ofstream(path) << head << row << "]}";
+    try {
+      readKistemakerProtocol(path);
+      ADD_FAILURE() << row;
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(path), std::string::npos) << what;
+      EXPECT_NE(what.find(field), std::string::npos) << what;
+    }
   }
 }
 
