@@ -6,6 +6,7 @@ add_executable(ehtm
   ehtm/optimise_command.cpp
   ehtm/transfer_command.cpp
   ehtm/kistemaker_command.cpp
+  ehtm/tune_command.cpp
   ehtm/stability_commands.cpp
   ehtm/formats_command.cpp
   ehtm/options.cpp
@@ -15,3 +16,11 @@ target_link_libraries(ehtm PRIVATE ehtm_experiment CLI11::CLI11 ehtm_warnings)
 
 add_executable(ehtm_bench ehtm_bench/main.cpp)
 target_link_libraries(ehtm_bench PRIVATE ehtm_experiment CLI11::CLI11 ehtm_warnings)
+
+# The tuner's algorithms against pagmo's CMA-ES (scripts/bench.sh installs
+# libpagmo-dev); only a benchmark, so only where pagmo is found.
+find_package(pagmo QUIET CONFIG)
+if(pagmo_FOUND)
+  add_executable(ehtm_bench_tuning ehtm_bench/tuning_peers.cpp)
+  target_link_libraries(ehtm_bench_tuning PRIVATE ehtm_experiment Pagmo::pagmo ehtm_warnings)
+endif()

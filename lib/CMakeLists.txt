@@ -74,6 +74,8 @@ add_library(ehtm_experiment
   experiment/minimum_jerk.cpp
   experiment/reflex_study.cpp
   experiment/scores.cpp
+  experiment/tuning.cpp
+  experiment/tuning_settings.cpp
 )
 target_include_directories(ehtm_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ehtm_experiment PUBLIC ehtm_optimise PRIVATE ehtm_warnings)

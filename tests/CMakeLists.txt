@@ -47,7 +47,7 @@ ehtm_test(experiment_tests
   SOURCES experiment/minimum_jerk_test.cpp experiment/scores_test.cpp
           experiment/stability_test.cpp experiment/integrator_accuracy_test.cpp
           experiment/kistemaker_study_test.cpp experiment/formats_test.cpp
-          experiment/loader_fuzz_test.cpp
+          experiment/loader_fuzz_test.cpp experiment/tuning_test.cpp
   LIBS ehtm_experiment)
 
 # The main job's outputs, bit for bit, against the reference run.

@@ -22,6 +22,7 @@ void addCalibrateCommand(CLI::App& app);
 void addOptimiseCommand(CLI::App& app);
 void addTransferCommand(CLI::App& app);
 void addKistemakerCommand(CLI::App& app);
+void addTuneCommand(CLI::App& app);
 void addStabilityCommands(CLI::App& app);
 void addFormatsCommand(CLI::App& app);
 

@@ -6,6 +6,8 @@
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -31,6 +33,44 @@ CLI::Option* addFieldOption(CLI::App* cmd, const std::string& option,
         table.readField(field, optionValue(text, list), target, option);
       },
       help);
+}
+
+/// An option applied later, to a struct read from a file after parsing (the
+/// file's value stands unless the option is given): returns the function that
+/// applies it, through the table, naming the option. Lists of strings are
+/// comma separated.
+template <class T>
+std::function<void(T&)> addFieldOverride(CLI::App* cmd, const std::string& option,
+                                         const FieldTable<T>& table,
+                                         const std::string& field) {
+  const auto& f = table.field(field);
+  auto text = std::make_shared<std::string>();
+  auto given = std::make_shared<bool>(false);
+  const std::string help = f.doc + (f.unit == "-" ? "" : " [" + f.unit + "]") + "; " +
+                           f.allowed + "; default: the protocol's (" + f.name + ")";
+  cmd->add_option_function<std::string>(
+      option,
+      [text, given](const std::string& value) {
+        *text = value;
+        *given = true;
+      },
+      help);
+  return [&table, field, option, text, given, type = f.type](T& target) {
+    if (!*given) return;
+    nlohmann::json value;
+    if (type == "array of strings") {
+      value = nlohmann::json::array();
+      std::size_t begin = 0;
+      while (begin <= text->size()) {
+        const std::size_t comma = std::min(text->find(',', begin), text->size());
+        if (comma > begin) value.push_back(text->substr(begin, comma - begin));
+        begin = comma + 1;
+      }
+    } else {
+      value = optionValue(*text, type == "array of numbers");
+    }
+    table.readField(field, value, target, option);
+  };
 }
 
 /// A flag that sets a boolean field to true.

@@ -215,6 +215,7 @@ const FieldTable<KistemakerProtocol>& protocolTable() {
     t.note("movement_duration_source", "string", "where movement_duration_s comes from");
     t.note("lambda_shift_source", "string", "where lambda_shift_duration_s comes from");
     t.note("paper_mse_source", "string", "where the paper's MSEs come from");
+    t.note("controllers_source", "string", "where the rows and their tuned values come from");
     t.number("start_angle_deg", &P::start_angle_deg, "deg", Range::from(-180, 180),
              "the first equilibrium, where the arm rests at t = 0")
         .required();
@@ -252,7 +253,8 @@ const FieldTable<KistemakerProtocol>& protocolTable() {
         .object("source_arm", &P::source_arm, armTable(), "the optimised arm")
         .required()
         .object("target_arm", &P::target_arm, armTable(), "the arm transferred to")
-        .required();
+        .required()
+        .object("tuning", &P::tuning, tuningTable(), "how `ehtm tune` tunes the rows");
     t.custom(controllerListField());
     return t;
   }();
@@ -260,6 +262,10 @@ const FieldTable<KistemakerProtocol>& protocolTable() {
 }
 
 }  // namespace
+
+const FieldTable<KistemakerProtocol>& kistemakerProtocolTable() {
+  return protocolTable();
+}
 
 std::string kistemakerProtocolFormatMarkdown() {
   return protocolTable().markdown() + "\n" + armTable().markdown() + "\n" +
@@ -373,6 +379,7 @@ KistemakerProtocol kistemakerProtocolFromJson(const nlohmann::json& j,
   }
   for (const StudyController& row : p.controllers) validateRow(row, p, nullptr, path);
   validate(p.integrator, path + ": integrator");
+  validate(p.tuning, path + ": tuning");
   for (const KistemakerArm* arm : {&p.source_arm, &p.target_arm}) {
     for (const auto& item : arm->paper_mse_deg2) {
       // A row's name, or a type's (a row the protocol does not simulate).
@@ -776,6 +783,43 @@ std::string kistemakerTableCsv(const KistemakerStudyResult& result) {
   return csv;
 }
 
+KistemakerEquilibria kistemakerEquilibria(const KistemakerProtocol& p,
+                                          const ArmModel& source, const ArmModel& target,
+                                          const KistemakerStudyOptions& o) {
+  const auto progress = [&](const std::string& line) {
+    if (o.progress) o.progress(line);
+  };
+  const bool writing = !o.out_dir.empty();
+  if (writing) makeOutputFolder(o.out_dir);
+  KistemakerEquilibria e;
+
+  // 1. The source arm's equilibria (cached).
+  bool fresh = true;
+  e.source = kistemakerSourceEquilibria(p, source, o, &fresh);
+
+  // 2. Transfer to the target arm (cached with the source's file).
+  const std::string target_eps_path =
+      writing ? o.out_dir + "/" + p.target_arm.label + "_eps.json" : "";
+  if (!fresh && exists(target_eps_path)) {
+    e.target = readEpsFile(target_eps_path, target);
+    progress("transferred equilibria of " + target.name + " from " + target_eps_path);
+  } else {
+    progress("transferring to " + target.name + " (" +
+             std::to_string(p.transfer_iterations) + " hybrid iterations)");
+    const TransferResult r =
+        transferEquilibria(source, e.source, target, kistemakerTransferSettings(p));
+    e.target = r.eps;
+    if (writing) writeEpsFile(e.target, target_eps_path);
+    e.transfer_error_deg = r.angle_error_deg;
+    for (std::size_t k = 0; k < r.angle_error_deg.size(); ++k) {
+      std::string line = "  iteration " + std::to_string(k + 1) + " angle errors (deg):";
+      for (double err : r.angle_error_deg[k]) line += " " + cell(err, "%.3f");
+      progress(line);
+    }
+  }
+  return e;
+}
+
 KistemakerStudyResult runKistemakerStudy(const KistemakerProtocol& p,
                                          const ArmModel& source, const ArmModel& target,
                                          const KistemakerStudyOptions& o) {
@@ -783,35 +827,14 @@ KistemakerStudyResult runKistemakerStudy(const KistemakerProtocol& p,
     if (o.progress) o.progress(line);
   };
   const bool writing = !o.out_dir.empty();
-  if (writing) makeOutputFolder(o.out_dir);
   const auto file = [&](const std::string& name) { return o.out_dir + "/" + name; };
   KistemakerStudyResult result;
 
-  // 1. The source arm's equilibria (cached).
-  bool fresh = true;
-  const EpsFile source_eps = kistemakerSourceEquilibria(p, source, o, &fresh);
-
-  // 2. Transfer to the target arm (cached with the source's file).
-  const std::string target_eps_path =
-      writing ? file(p.target_arm.label + "_eps.json") : "";
-  EpsFile target_eps;
-  if (!fresh && exists(target_eps_path)) {
-    target_eps = readEpsFile(target_eps_path, target);
-    progress("transferred equilibria of " + target.name + " from " + target_eps_path);
-  } else {
-    progress("transferring to " + target.name + " (" +
-             std::to_string(p.transfer_iterations) + " hybrid iterations)");
-    const TransferResult r =
-        transferEquilibria(source, source_eps, target, kistemakerTransferSettings(p));
-    target_eps = r.eps;
-    if (writing) writeEpsFile(target_eps, target_eps_path);
-    result.transfer_error_deg = r.angle_error_deg;
-    for (std::size_t k = 0; k < r.angle_error_deg.size(); ++k) {
-      std::string line = "  iteration " + std::to_string(k + 1) + " angle errors (deg):";
-      for (double e : r.angle_error_deg[k]) line += " " + cell(e, "%.3f");
-      progress(line);
-    }
-  }
+  // 1, 2. The source arm's equilibria and their transfer (cached).
+  const KistemakerEquilibria equilibria = kistemakerEquilibria(p, source, target, o);
+  const EpsFile& source_eps = equilibria.source;
+  const EpsFile& target_eps = equilibria.target;
+  result.transfer_error_deg = equilibria.transfer_error_deg;
 
   // 3. The reference.
   result.reference = o.reference ? *o.reference : referenceSignal(p);

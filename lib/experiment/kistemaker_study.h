@@ -46,6 +46,7 @@
 #include "control/controller.h"
 #include "experiment/minimum_jerk.h"
 #include "experiment/scores.h"
+#include "experiment/tuning_settings.h"
 #include "optimise/eps_file.h"
 #include "optimise/equilibrium_search.h"
 #include "optimise/transfer.h"
@@ -117,10 +118,14 @@ struct KistemakerProtocol {
       ControllerType::kAlpha, ControllerType::kLambda, ControllerType::kHybridKistemaker,
       ControllerType::kHybridStandard};
 
+  TuningSettings tuning{};  ///< how `ehtm tune` tunes the rows
+
   /// start, then the targets: the equilibria the study needs.
   std::vector<double> equilibriumAngles() const;
 };
 
+/// The protocol's table (its fields, for command-line options bound to them).
+const FieldTable<KistemakerProtocol>& kistemakerProtocolTable();
 /// The protocol format (its field tables as Markdown).
 std::string kistemakerProtocolFormatMarkdown();
 /// InputError naming the file and the field.
@@ -228,6 +233,20 @@ struct KistemakerStudyResult {
 EpsFile kistemakerSourceEquilibria(const KistemakerProtocol& p, const ArmModel& source,
                                    const KistemakerStudyOptions& options,
                                    bool* fresh = nullptr);
+
+struct KistemakerEquilibria {
+  EpsFile source, target;
+  /// The transfer's angle error per iteration and equilibrium [deg] (empty if
+  /// the cached ones were used).
+  std::vector<std::vector<double>> transfer_error_deg;
+};
+
+/// The study's first two stages: the source arm's equilibria
+/// (kistemakerSourceEquilibria) and their transfer to the target arm, cached
+/// in out_dir together.
+KistemakerEquilibria kistemakerEquilibria(const KistemakerProtocol& p,
+                                          const ArmModel& source, const ArmModel& target,
+                                          const KistemakerStudyOptions& options);
 
 /// Optimises (or reuses) the source arm's equilibria, transfers them to the
 /// target arm, runs every controller on both, scores them. InputError for bad
