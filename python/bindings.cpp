@@ -27,6 +27,7 @@
 #include "experiment/kistemaker_study.h"
 #include "experiment/reflex_study.h"
 #include "experiment/scores.h"
+#include "experiment/tuning.h"
 #include "muscle/contraction_dynamics.h"
 #include "muscle/muscle_file.h"
 #include "muscle/muscle_model.h"
@@ -323,6 +324,44 @@ PYBIND11_MODULE(_ehtm, m) {
       }
     }
     return py::make_tuple(records, series, r.markdown);
+  });
+
+  m.def("tune", [](const py::object& protocol_source, const ArmModel& source,
+                   const ArmModel& target, const std::string& out_dir, bool reoptimise,
+                   int threads) {
+    std::string context;
+    const json j = inputJson(protocol_source, "Kistemaker protocol", &context);
+    const KistemakerProtocol p = kistemakerProtocolFromJson(j, context);
+    TuningOptions o;
+    o.context = context;
+    o.out_dir = out_dir;
+    o.reoptimise = reoptimise;
+    o.threads = threads;
+    TuningResult r;
+    {
+      py::gil_scoped_release release;
+      r = tuneKistemaker(p, source, target, o);
+    }
+    py::list records;
+    for (const TunedRow& row : r.rows) {
+      for (const auto& [arm, stage, score] :
+           {std::tuple{p.source_arm.label, "before", &row.source_before},
+            {p.source_arm.label, "after", &row.source_after},
+            {p.target_arm.label, "before", &row.target_before},
+            {p.target_arm.label, "after", &row.target_after}}) {
+        py::dict rec;
+        rec["row"] = row.before.label();
+        rec["arm"] = arm;
+        rec["stage"] = stage;
+        rec["mse_deg2"] = score->mse_deg2;
+        rec["peak_velocity_deg_s"] = score->peak_velocity_deg_s;
+        rec["settling_time_s"] = score->settling_time_s;
+        records.append(rec);
+      }
+    }
+    const py::object loads = py::module_::import("json").attr("loads");
+    return py::make_tuple(records, loads(kistemakerProtocolToJson(r.tuned).dump()),
+                          r.evaluations, r.wall_time_s, r.markdown);
   });
 
   m.def("transfer", [](const ArmModel& from, const py::object& eps_source,

@@ -3,7 +3,9 @@
 # NDEBUG undefined) and prints the speed tables of apps/ehtm_bench.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh
+# pagmo: the CMA-ES the tuner's algorithm is measured against (only here).
+scripts/setup.sh libpagmo-dev
 scripts/build.sh
 build/apps/ehtm_bench
+build/apps/ehtm_bench_tuning 300
 PYTHONPATH=build/python /usr/bin/python3 scripts/bench_python.py

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what ehtm-arm needs from Debian 12's packages (run as root, or with
-# sudo available). Does nothing when everything is already there.
+# sudo available). Does nothing when everything is already there. Arguments
+# are further packages (scripts/bench.sh: the benchmarks' peers).
 set -euo pipefail
 
 packages=(
@@ -15,6 +16,7 @@ packages=(
   python3 python3-matplotlib  # plots (scripts/plot_*.py)
   python3-dev pybind11-dev python3-pybind11  # the Python package (python/)
   python3-numpy python3-pytest python3-pandas  # its arrays, tests, DataFrames
+  "$@"
 )
 
 missing=()

@@ -5,9 +5,9 @@
 // messages as a file, naming the option. Nothing about a field is said twice.
 
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 #include <functional>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 

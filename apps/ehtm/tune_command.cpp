@@ -37,7 +37,8 @@ void addTuneCommand(CLI::App& app) {
       "tuning.csv and tuned_protocol.json (for ehtm kistemaker --protocol) into --out.");
   cmd->add_option("--out", o->out, "output folder (also the equilibrium cache)")
       ->capture_default_str();
-  cmd->add_option("--protocol", o->protocol, "Kistemaker protocol (JSON), its rows the start")
+  cmd->add_option("--protocol", o->protocol,
+                  "Kistemaker protocol (JSON), its rows the start")
       ->capture_default_str();
   cmd->add_option("--female-model,--source-model", o->source_model, "arm tuned on")
       ->capture_default_str();
@@ -46,12 +47,11 @@ void addTuneCommand(CLI::App& app) {
   cmd->add_option("--reference", o->reference,
                   "measured reference trajectory, CSV with t [s], angle_deg");
   const auto& tuning = tuningTable();
-  for (const auto& [option, field] :
-       {std::pair{"--rows", "rows"},
-        {"--algorithm", "algorithm"},
-        {"--max-evaluations", "max_evaluations"},
-        {"--starts", "starts"},
-        {"--seed", "seed"}}) {
+  for (const auto& [option, field] : {std::pair{"--rows", "rows"},
+                                      {"--algorithm", "algorithm"},
+                                      {"--max-evaluations", "max_evaluations"},
+                                      {"--starts", "starts"},
+                                      {"--seed", "seed"}}) {
     auto apply = addFieldOverride(cmd, option, tuning, field);
     o->overrides.push_back([apply](KistemakerProtocol& p) { apply(p.tuning); });
   }
@@ -66,11 +66,12 @@ void addTuneCommand(CLI::App& app) {
   cmd->callback([o] {
     KistemakerProtocol p = readKistemakerProtocol(o->protocol);
     for (const auto& apply : o->overrides) apply(p);
-    p = kistemakerProtocolFromJson(kistemakerProtocolToJson(p),
-                                   o->protocol + " (with the command-line options)");
+    const std::string context = o->protocol + " (with the command-line options)";
+    p = kistemakerProtocolFromJson(kistemakerProtocolToJson(p), context);
     const ArmModel source = readArmModel(o->source_model);
     const ArmModel target = readArmModel(o->target_model);
     TuningOptions t = o->tuning;
+    t.context = context;
     t.out_dir = o->out;
     if (!o->reference.empty()) {
       t.reference = readReferenceCsv(o->reference);

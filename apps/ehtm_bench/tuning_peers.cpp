@@ -57,7 +57,8 @@ double seconds(std::chrono::steady_clock::time_point since) {
 
 int main(int argc, char** argv) {
   const int budget = argc > 1 ? std::stoi(argv[1]) : 300;
-  KistemakerProtocol p = readKistemakerProtocol("experiments/kistemaker2006/protocol.json");
+  KistemakerProtocol p =
+      readKistemakerProtocol("experiments/kistemaker2006/protocol.json");
   const ArmModel female = readArmModel("models/viva_female_arm.json");
   const ArmModel male = readArmModel("models/thums_v3_male_arm.json");
   KistemakerStudyOptions cache;
@@ -71,11 +72,13 @@ int main(int argc, char** argv) {
   intermittent.intermittent = {{1.5, 0.8}, {0.08, 0.05}};
   rows.push_back(intermittent);
 
-  std::printf("Tuning on %s, %d simulations per row; MSE against the reconstructed "
-              "reference [deg^2]\n\n",
-              female.name.c_str(), budget);
-  std::printf("| row | parameters | start | sbplx | neldermead | bobyqa | cobyla | "
-              "pagmo cmaes (seed 1) |\n|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "Tuning on %s, %d simulations per row; MSE against the reconstructed "
+      "reference [deg^2]\n\n",
+      female.name.c_str(), budget);
+  std::printf(
+      "| row | parameters | start | sbplx | neldermead | bobyqa | cobyla | "
+      "pagmo cmaes (seed 1) |\n|---|---|---|---|---|---|---|---|\n");
   for (const StudyController& row : rows) {
     const std::vector<TuningParameter> q =
         tuningParameters(row, p, female, p.tuning, "bench");

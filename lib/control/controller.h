@@ -87,8 +87,8 @@ struct ControllerParameters {
   bool reflex_hold_while_stretched{false};
   PiecewiseLinear external =
       PiecewiseLinear::constant(0.0);  ///< parallel input [-], in [0, 1]
-  double golgi_gain{0.0};       ///< G of the Golgi term [-]: > 0 excitatory, < 0 inhibitory
-  double golgi_delay_s{0.0};    ///< delay of the tendon force feedback [s]
+  double golgi_gain{0.0};     ///< G of the Golgi term [-]: > 0 excitatory, < 0 inhibitory
+  double golgi_delay_s{0.0};  ///< delay of the tendon force feedback [s]
   double golgi_reference{0.0};  ///< F_ref [-], the tendon force / F_max where G_F = 0
 };
 
@@ -167,7 +167,6 @@ double clamp01(double x);
 /// and F_max [N] scale the length and force feedback.
 StimulationParts computeStimulation(const ControllerParameters& c, double t,
                                     double t_active, const MuscleHistory& history,
-                                    const FibreSample& now, double l_CEopt,
-                                    double F_max);
+                                    const FibreSample& now, double l_CEopt, double F_max);
 
 }  // namespace ehtm

@@ -107,10 +107,11 @@ const FieldTable<KistemakerArm>& armTable() {
 const FieldTable<IntermittentCommand>& intermittentTable() {
   using I = IntermittentCommand;
   static const FieldTable<I> table = [] {
-    FieldTable<I> t("Kistemaker protocol: intermittent command",
-                    "A row's `intermittent` pieces (experiment/kistemaker_study.h): piece "
-                    "j holds E_- + g_j (E_+ - E_-) for hold_j after each switch, then "
-                    "the command stays at the step's equilibrium E_+.");
+    FieldTable<I> t(
+        "Kistemaker protocol: intermittent command",
+        "A row's `intermittent` pieces (experiment/kistemaker_study.h): piece "
+        "j holds E_- + g_j (E_+ - E_-) for hold_j after each switch, then "
+        "the command stays at the step's equilibrium E_+.");
     t.numbers("levels", &I::levels, "-", Range::from(-5, 5),
               "g_j of each piece: 1 the target, > 1 beyond it (a burst), < 0 back "
               "past the start (a brake)")
@@ -168,14 +169,16 @@ FieldTable<KistemakerProtocol>::Field controllerListField() {
       const std::string rctx = ctx + ": controllers[" + std::to_string(i) + "]";
       StudyController row;
       if (v[i].is_string()) {
-        row.type = controllerTypeNames().parse(v[i].get<std::string>(), ctx, "controllers");
+        row.type =
+            controllerTypeNames().parse(v[i].get<std::string>(), ctx, "controllers");
       } else if (v[i].is_object()) {
         row = rowTable().read(v[i], rctx);
       } else {
         throw wrongType(ctx, "controllers", "controller names or objects", v[i]);
       }
       if (row.type == ControllerType::kReflex) {
-        throw InputError(rctx + ": field 'type' = \"reflex\": the study's rows are alpha, "
+        throw InputError(rctx +
+                         ": field 'type' = \"reflex\": the study's rows are alpha, "
                          "lambda, hybrid_kistemaker or hybrid_standard");
       }
       for (const StudyController& other : p.controllers) {
@@ -194,10 +197,16 @@ FieldTable<KistemakerProtocol>::Field controllerListField() {
         j["controllers"].push_back(controllerTypeName(c.type));
         continue;
       }
+      // Only what differs from the type's paper row (and the type itself).
       nlohmann::json row = rowTable().write(c);
-      for (const char* unset : {"kp", "kd_s", "lambda_shift_duration_s"}) {
-        if (row.contains(unset) && !std::isfinite(row[unset].get<double>()))
-          row.erase(unset);
+      const nlohmann::json paper = rowTable().write(StudyController(c.type));
+      for (auto it = row.begin(); it != row.end();) {
+        const bool unset = it->is_number_float() && !std::isfinite(it->get<double>());
+        const bool same =
+            it.key() != "type" && paper.contains(it.key()) && paper[it.key()] == *it;
+        const bool unused =
+            c.command == CommandForm::kShift && it.key() == "intermittent";
+        it = unset || same || unused ? row.erase(it) : std::next(it);
       }
       j["controllers"].push_back(row);
     }
@@ -215,7 +224,8 @@ const FieldTable<KistemakerProtocol>& protocolTable() {
     t.note("movement_duration_source", "string", "where movement_duration_s comes from");
     t.note("lambda_shift_source", "string", "where lambda_shift_duration_s comes from");
     t.note("paper_mse_source", "string", "where the paper's MSEs come from");
-    t.note("controllers_source", "string", "where the rows and their tuned values come from");
+    t.note("controllers_source", "string",
+           "where the rows and their tuned values come from");
     t.number("start_angle_deg", &P::start_angle_deg, "deg", Range::from(-180, 180),
              "the first equilibrium, where the arm rests at t = 0")
         .required();
@@ -305,11 +315,11 @@ void validateRow(const StudyController& row, const KistemakerProtocol& p,
                  const ArmModel* model, const std::string& ctx) {
   const std::string rctx = ctx + ": controller row '" + row.label() + "'";
   if (!validName(row.label())) {
-    throw InputError(rctx + ": field 'name' must be letters, digits, _ and - (it names "
-                            "the row's files)");
+    throw InputError(rctx +
+                     ": field 'name' must be letters, digits, _ and - (it names "
+                     "the row's files)");
   }
-  for (const auto& [field, value] :
-       {std::pair{"kp", row.kp}, {"kd_s", row.kd_s}}) {
+  for (const auto& [field, value] : {std::pair{"kp", row.kp}, {"kd_s", row.kd_s}}) {
     if (std::isinf(value)) throw outOfRange(rctx, field, value, "finite numbers");
   }
   if (row.command == CommandForm::kShift) {
@@ -322,8 +332,9 @@ void validateRow(const StudyController& row, const KistemakerProtocol& p,
   } else {
     const IntermittentCommand& c = row.intermittent;
     if (c.levels.empty() || c.levels.size() != c.hold_s.size()) {
-      throw InputError(rctx + ": fields 'intermittent.levels' and 'intermittent.hold_s' "
-                              "must have the same, non-zero length");
+      throw InputError(rctx +
+                       ": fields 'intermittent.levels' and 'intermittent.hold_s' "
+                       "must have the same, non-zero length");
     }
     double total = 0;
     for (std::size_t j = 0; j < c.hold_s.size(); ++j) {
@@ -343,10 +354,11 @@ void validateRow(const StudyController& row, const KistemakerProtocol& p,
   for (const auto* by_group : {&row.kp_by_group, &row.kd_s_by_group}) {
     for (const auto& item : *by_group) {
       if (model->groupMembers(item.first).empty()) {
-        throw InputError(rctx + ": field '" +
-                         (by_group == &row.kp_by_group ? "kp_by_group" : "kd_s_by_group") +
-                         "' names \"" + item.first + "\", which is not a muscle group of " +
-                         model->name);
+        throw InputError(
+            rctx + ": field '" +
+            (by_group == &row.kp_by_group ? "kp_by_group" : "kd_s_by_group") +
+            "' names \"" + item.first + "\", which is not a muscle group of " +
+            model->name);
       }
     }
   }
@@ -388,8 +400,9 @@ KistemakerProtocol kistemakerProtocolFromJson(const nlohmann::json& j,
           std::any_of(p.controllers.begin(), p.controllers.end(),
                       [&](const StudyController& r) { return r.label() == item.first; });
       if (!known) {
-        throw InputError(path + ": " + arm->label + ": field 'paper_mse_deg2' names '" +
-                         item.first + "', which is neither a controller type nor a row of 'controllers'");
+        throw InputError(
+            path + ": " + arm->label + ": field 'paper_mse_deg2' names '" + item.first +
+            "', which is neither a controller type nor a row of 'controllers'");
       }
     }
   }
@@ -535,8 +548,8 @@ ArmSetup kistemakerSetup(const ArmModel& model, const EpsFile& eps,
       c.stim_open = intermittentPieces(stim, p.switch_times_s, row.intermittent, true);
       c.lambda_m = intermittentPieces(lambda, p.switch_times_s, row.intermittent, false);
       if (row.type != ControllerType::kAlpha && !(c.lambda_m.minValue() > 0)) {
-        throw outOfRange("protocol: controller row '" + row.label() + "' (muscle " + m.id +
-                             " of " + model.name + ")",
+        throw outOfRange("protocol: controller row '" + row.label() + "' (muscle " +
+                             m.id + " of " + model.name + ")",
                          "intermittent.levels", c.lambda_m.minValue(),
                          "levels whose lambda pieces stay > 0 m");
       }
@@ -587,8 +600,8 @@ std::vector<double> referencePeakVelocities(const Signal& reference,
   }
   std::vector<double> peaks;
   for (std::size_t k = 0; k < p.switch_times_s.size(); ++k) {
-    peaks.push_back(peakAbs(speed, p.switch_times_s[k],
-                            p.switch_times_s[k] + stepTime(p, k)));
+    peaks.push_back(
+        peakAbs(speed, p.switch_times_s[k], p.switch_times_s[k] + stepTime(p, k)));
   }
   return peaks;
 }
@@ -695,9 +708,10 @@ namespace {
 // velocity on each step (the subjects' speed, when the reference is measured).
 std::string speedAnswer(const KistemakerStudyResult& r) {
   const std::vector<double>& ref = r.reference_peak_velocity_deg_s;
-  std::string md = "\n## Which controllers are as fast as the reference\n\n"
-                   "A row reaches the reference's speed on a step when its peak angular "
-                   "velocity there is at least the reference's (";
+  std::string md =
+      "\n## Which controllers are as fast as the reference\n\n"
+      "A row reaches the reference's speed on a step when its peak angular "
+      "velocity there is at least the reference's (";
   for (std::size_t k = 0; k < ref.size(); ++k)
     md += (k ? ", " : "") + std::string("step ") + std::to_string(k + 1) + ": " +
           cell(ref[k], "%.1f") + " deg/s";
@@ -773,8 +787,8 @@ std::string kistemakerTableCsv(const KistemakerStudyResult& result) {
   for (const KistemakerArmResult& arm : result.arms) {
     for (const KistemakerControllerResult& c : arm.runs) {
       const KistemakerScore& sc = c.score;
-      csv += arm.label + "," + c.controller.label() + "," +
-             cell(sc.mse_deg2, "%.4f") + "," + cell(c.paper_mse_deg2, "%.2f") + "," +
+      csv += arm.label + "," + c.controller.label() + "," + cell(sc.mse_deg2, "%.4f") +
+             "," + cell(c.paper_mse_deg2, "%.2f") + "," +
              cell(step(sc.peak_velocity_deg_s, 0), "%.2f") + "," +
              cell(step(sc.peak_velocity_deg_s, 1), "%.2f") + "," +
              cell(settling(sc, 0), "%.3f") + "," + cell(settling(sc, 1), "%.3f") + "\n";

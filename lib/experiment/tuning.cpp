@@ -57,16 +57,17 @@ std::vector<TuningParameter> tuningParameters(const StudyController& row,
   using K = TuningParameter::Kind;
   std::vector<TuningParameter> out;
   const std::string rctx = context + ": row '" + row.label() + "'";
-  const auto add = [&](K kind, std::string group, int piece, std::string name, double start,
-                       const std::vector<double>& bounds, const char* bounds_field,
-                       double upper_cap = INFINITY) {
+  const auto add = [&](K kind, std::string group, int piece, std::string name,
+                       double start, const std::vector<double>& bounds,
+                       const char* bounds_field, double upper_cap = INFINITY) {
     const double upper = std::min(bounds[1], upper_cap);
     if (!(start >= bounds[0] && start <= upper)) {
       throw InputError(rctx + ": the start " + name + " = " + formatNumber(start) +
                        " lies outside field 'tuning." + bounds_field + "' = [" +
                        formatNumber(bounds[0]) + ", " + formatNumber(upper) + "]");
     }
-    out.push_back({kind, std::move(group), piece, std::move(name), start, bounds[0], upper});
+    out.push_back(
+        {kind, std::move(group), piece, std::move(name), start, bounds[0], upper});
   };
   const double kp = orDefault(row.kp, p.kp);
   const double kd = orDefault(row.kd_s, p.kd_s);
@@ -82,8 +83,9 @@ std::vector<TuningParameter> tuningParameters(const StudyController& row,
       }
     } else {
       if (!row.kp_by_group.empty() || !row.kd_s_by_group.empty()) {
-        throw InputError(rctx + ": has gains per group; tune it with "
-                                "'tuning.per_group_gains' true");
+        throw InputError(rctx +
+                         ": has gains per group; tune it with "
+                         "'tuning.per_group_gains' true");
       }
       add(K::kKp, "", -1, "kp", kp, s.kp_bounds, "kp_bounds");
       add(K::kKd, "", -1, "kd_s", kd, s.kd_s_bounds, "kd_s_bounds");
@@ -96,7 +98,8 @@ std::vector<TuningParameter> tuningParameters(const StudyController& row,
   }
   if (row.command == CommandForm::kIntermittent) {
     const IntermittentCommand& c = row.intermittent;
-    const double hold_cap = 0.999 * shortestStep(p) / static_cast<double>(c.levels.size());
+    const double hold_cap =
+        0.999 * shortestStep(p) / static_cast<double>(c.levels.size());
     for (std::size_t j = 0; j < c.levels.size(); ++j) {
       const std::string piece = "[" + std::to_string(j) + "]";
       add(K::kLevel, "", static_cast<int>(j), "intermittent.levels" + piece, c.levels[j],
@@ -178,8 +181,7 @@ double trampoline(unsigned n, const double* x, double*, void* data) {
 
 MinimiseResult minimiseBounded(const std::function<double(const std::vector<double>&)>& f,
                                const std::vector<TuningParameter>& parameters,
-                               const std::vector<double>& start,
-                               const TuningSettings& s,
+                               const std::vector<double>& start, const TuningSettings& s,
                                const std::function<void(int, double)>& batch) {
   const unsigned n = static_cast<unsigned>(parameters.size());
   if (n == 0) return {{}, f({}), 1};
@@ -191,9 +193,9 @@ MinimiseResult minimiseBounded(const std::function<double(const std::vector<doub
     step.push_back(q.upper > q.lower ? 0.1 * (q.upper - q.lower) : 1e-6);
   }
   // BOBYQA needs at least two dimensions; a one-parameter row uses Subplex.
-  const nlopt::algorithm algorithm =
-      n < 2 && s.algorithm == TuningAlgorithm::kBobyqa ? nlopt::LN_SBPLX
-                                                        : nloptAlgorithm(s.algorithm);
+  const nlopt::algorithm algorithm = n < 2 && s.algorithm == TuningAlgorithm::kBobyqa
+                                         ? nlopt::LN_SBPLX
+                                         : nloptAlgorithm(s.algorithm);
   nlopt::opt opt(algorithm, n);
   opt.set_lower_bounds(lower);
   opt.set_upper_bounds(upper);
@@ -279,8 +281,10 @@ std::string scoreCells(const KistemakerScore& before, const KistemakerScore& aft
   };
   std::string md = " | " + pair(before.mse_deg2, after.mse_deg2, "%.2f");
   for (std::size_t k = 0; k < 2; ++k) {
-    const double pb = k < before.peak_velocity_deg_s.size() ? before.peak_velocity_deg_s[k] : NAN;
-    const double pa = k < after.peak_velocity_deg_s.size() ? after.peak_velocity_deg_s[k] : NAN;
+    const double pb =
+        k < before.peak_velocity_deg_s.size() ? before.peak_velocity_deg_s[k] : NAN;
+    const double pa =
+        k < after.peak_velocity_deg_s.size() ? after.peak_velocity_deg_s[k] : NAN;
     md += " | " + pair(pb, pa, "%.0f");
   }
   for (std::size_t k = 0; k < 2; ++k) {
@@ -298,7 +302,8 @@ std::string tuningMarkdown(const TuningResult& r, const KistemakerProtocol& p,
   const TuningSettings& s = p.tuning;
   std::string md =
       "# Controller tuning: Kistemaker et al. (2006) fast elbow movements\n\n"
-      "Tuned on " + p.source_arm.label + " against " +
+      "Tuned on " +
+      p.source_arm.label + " against " +
       (o.reference ? "the reference " + o.reference_name
                    : std::string("the reconstructed minimum-jerk reference")) +
       "; the tuned rows are carried to " + p.target_arm.label +
@@ -307,10 +312,12 @@ std::string tuningMarkdown(const TuningResult& r, const KistemakerProtocol& p,
       tuningAlgorithmNames().name(s.algorithm) + ", at most " +
       std::to_string(s.max_evaluations) + " simulations per row and start, " +
       std::to_string(s.starts) + " start(s) per row (seed " + std::to_string(s.seed) +
-      "), gains " + (s.per_group_gains ? "per muscle group" : "one pair for all muscles") +
+      "), gains " +
+      (s.per_group_gains ? "per muscle group" : "one pair for all muscles") +
       "; neural delay " + fmt(p.delay_s, "%g") + " s. " + std::to_string(r.evaluations) +
       " simulations in " + fmt(r.wall_time_s, "%.1f") + " s wall on " +
-      std::to_string(threads) + " thread(s).\n\n"
+      std::to_string(threads) +
+      " thread(s).\n\n"
       "| row | arm | MSE (deg^2) | peak velocity step 1 (deg/s) | peak velocity step 2 "
       "(deg/s) | settling step 1 (s) | settling step 2 (s) |\n"
       "|---|---|---|---|---|---|---|\n";
@@ -325,21 +332,24 @@ std::string tuningMarkdown(const TuningResult& r, const KistemakerProtocol& p,
   for (const TunedRow& row : r.rows) {
     md += "\n## " + row.before.label() + "\n\n" + std::to_string(row.evaluations) +
           " simulations, " + fmt(row.wall_time_s, "%.1f") + " s; best from start " +
-          std::to_string(row.best_start + 1) + ".\n\n"
+          std::to_string(row.best_start + 1) +
+          ".\n\n"
           "| parameter | start | found | bounds |\n|---|---|---|---|\n";
     for (std::size_t i = 0; i < row.parameters.size(); ++i) {
       const TuningParameter& q = row.parameters[i];
-      md += "| " + q.name + " | " + fmt(q.start, "%.4g") + " | " + fmt(row.found[i], "%.4g") +
-            " | [" + fmt(q.lower, "%.4g") + ", " + fmt(q.upper, "%.4g") + "] |\n";
+      md += "| " + q.name + " | " + fmt(q.start, "%.4g") + " | " +
+            fmt(row.found[i], "%.4g") + " | [" + fmt(q.lower, "%.4g") + ", " +
+            fmt(q.upper, "%.4g") + "] |\n";
     }
   }
   return md;
 }
 
 std::string tuningCsv(const TuningResult& r, const KistemakerProtocol& p) {
-  std::string csv = "row,arm,stage,mse_deg2,peak_velocity_step1_deg_s,"
-                    "peak_velocity_step2_deg_s,settling_time_step1_s,"
-                    "settling_time_step2_s\n";
+  std::string csv =
+      "row,arm,stage,mse_deg2,peak_velocity_step1_deg_s,"
+      "peak_velocity_step2_deg_s,settling_time_step1_s,"
+      "settling_time_step2_s\n";
   const auto line = [&](const std::string& row, const std::string& arm, const char* stage,
                         const KistemakerScore& s) {
     const auto at = [](const std::vector<double>& v, std::size_t k) {
@@ -369,7 +379,7 @@ std::string tuningCsv(const TuningResult& r, const KistemakerProtocol& p) {
 TuningResult tuneKistemaker(const KistemakerProtocol& p, const ArmModel& source,
                             const ArmModel& target, const TuningOptions& o) {
   const auto start_time = std::chrono::steady_clock::now();
-  const std::string ctx = "protocol";
+  const std::string& ctx = o.context;
   validate(p.tuning, ctx + ": tuning");
   if (!(o.threads >= 1)) throw outOfRange("tuning", "threads", o.threads, "[1, inf)");
   const std::vector<std::size_t> rows = rowsToTune(p, ctx);
@@ -423,17 +433,19 @@ TuningResult tuneKistemaker(const KistemakerProtocol& p, const ArmModel& source,
           for (std::size_t i = 0; i < q.size(); ++i)
             x0[i] = std::uniform_real_distribution<double>(q[i].lower, q[i].upper)(rng);
         }
-        const std::string name = row.label() + " (start " + std::to_string(task.start + 1) + ")";
+        const std::string name =
+            row.label() + " (start " + std::to_string(task.start + 1) + ")";
         progress("tuning " + name + ": " + std::to_string(q.size()) + " parameters");
         task.found = minimiseBounded(
             [&](const std::vector<double>& x) {
               return tuningObjective(source, eq.source, withParameters(row, q, x), p,
-                               result.reference);
+                                     result.reference);
             },
-            q, x0, p.tuning, [&](int evaluations, double best) {
+            q, x0, p.tuning,
+            [&](int evaluations, double best) {
               progress("  " + name + ": " + std::to_string(evaluations) + "/" +
-                       std::to_string(p.tuning.max_evaluations) + " simulations, best MSE " +
-                       fmt(best, "%.3f") + " deg^2");
+                       std::to_string(p.tuning.max_evaluations) +
+                       " simulations, best MSE " + fmt(best, "%.3f") + " deg^2");
             });
       } catch (...) {
         errors[t] = std::current_exception();
@@ -442,7 +454,8 @@ TuningResult tuneKistemaker(const KistemakerProtocol& p, const ArmModel& source,
           std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     }
   };
-  const int threads = std::max(1, std::min<int>(o.threads, static_cast<int>(tasks.size())));
+  const int threads =
+      std::max(1, std::min<int>(o.threads, static_cast<int>(tasks.size())));
   std::vector<std::thread> pool;
   for (int i = 0; i < threads; ++i) pool.emplace_back(work);
   for (std::thread& t : pool) t.join();
@@ -474,7 +487,8 @@ TuningResult tuneKistemaker(const KistemakerProtocol& p, const ArmModel& source,
     result.rows.push_back(std::move(tuned));
   }
   result.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time)
+          .count();
   result.markdown = tuningMarkdown(result, p, o, threads);
   if (!o.out_dir.empty()) {
     writeTextFile(o.out_dir + "/tuning.md", result.markdown);

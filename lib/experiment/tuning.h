@@ -43,7 +43,8 @@ struct TuningParameter {
   Kind kind;
   std::string group;  ///< kp, kd_s: the muscle group (empty: all muscles)
   int piece{-1};      ///< level, hold: the piece j
-  std::string name;   ///< the row's field, e.g. "kp_by_group.BEF", "intermittent.levels[0]"
+  std::string
+      name;  ///< the row's field, e.g. "kp_by_group.BEF", "intermittent.levels[0]"
   double start, lower, upper;
 };
 
@@ -79,11 +80,11 @@ struct MinimiseResult {
 /// budget.
 MinimiseResult minimiseBounded(const std::function<double(const std::vector<double>&)>& f,
                                const std::vector<TuningParameter>& parameters,
-                               const std::vector<double>& start,
-                               const TuningSettings& s,
+                               const std::vector<double>& start, const TuningSettings& s,
                                const std::function<void(int, double)>& batch = {});
 
 struct TuningOptions {
+  std::string context{"protocol"};  ///< what error messages call the protocol
   /// Output folder: the study's equilibrium cache, tuning.md, tuning.csv and
   /// tuned_protocol.json (the protocol with the tuned rows). Empty: nothing
   /// is written or cached.

@@ -75,12 +75,11 @@ const FieldTable<TuningSettings>& tuningTable() {
 }
 
 void validate(const TuningSettings& s, const std::string& context) {
-  for (const auto& [field, bounds] :
-       {std::pair{"kp_bounds", &s.kp_bounds},
-        {"kd_s_bounds", &s.kd_s_bounds},
-        {"shift_bounds_s", &s.shift_bounds_s},
-        {"level_bounds", &s.level_bounds},
-        {"hold_bounds_s", &s.hold_bounds_s}}) {
+  for (const auto& [field, bounds] : {std::pair{"kp_bounds", &s.kp_bounds},
+                                      {"kd_s_bounds", &s.kd_s_bounds},
+                                      {"shift_bounds_s", &s.shift_bounds_s},
+                                      {"level_bounds", &s.level_bounds},
+                                      {"hold_bounds_s", &s.hold_bounds_s}}) {
     if (bounds->size() != 2 || !((*bounds)[0] <= (*bounds)[1])) {
       throw InputError(context + ": field '" + field +
                        "' must be [lower, upper] with lower <= upper, got " +

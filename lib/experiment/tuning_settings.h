@@ -23,16 +23,16 @@ struct TuningSettings {
   /// all but the alpha row of the shift command).
   std::vector<std::string> rows;
   TuningAlgorithm algorithm{TuningAlgorithm::kSubplex};
-  int max_evaluations{300};  ///< per row and start
-  int starts{1};             ///< 1: from the protocol's row; more: seeded others too
-  unsigned seed{1};          ///< of the extra starts
+  int max_evaluations{300};    ///< per row and start
+  int starts{1};               ///< 1: from the protocol's row; more: seeded others too
+  unsigned seed{1};            ///< of the extra starts
   bool per_group_gains{true};  ///< kp, kd_s per muscle group; false: one pair
   double xtol_rel{1e-4};       ///< NLopt's relative step tolerance
-  std::vector<double> kp_bounds{0.5, 15.0};             ///< [-]
-  std::vector<double> kd_s_bounds{0.0, 2.0};            ///< [s]
-  std::vector<double> shift_bounds_s{0.0, 0.5};         ///< lambda shift duration [s]
-  std::vector<double> level_bounds{-2.0, 3.0};          ///< intermittent g_j [-]
-  std::vector<double> hold_bounds_s{0.005, 0.3};        ///< intermittent hold_j [s]
+  std::vector<double> kp_bounds{0.5, 15.0};       ///< [-]
+  std::vector<double> kd_s_bounds{0.0, 2.0};      ///< [s]
+  std::vector<double> shift_bounds_s{0.0, 0.5};   ///< lambda shift duration [s]
+  std::vector<double> level_bounds{-2.0, 3.0};    ///< intermittent g_j [-]
+  std::vector<double> hold_bounds_s{0.005, 0.3};  ///< intermittent hold_j [s]
 };
 
 /// The `tuning` block (one table: file, options and docs).

@@ -24,7 +24,8 @@ inline double serialElasticStiffness(const MuscleModel& muscle, double l_SEE) {
   const MuscleParameters& p = muscle.params();
   const DerivedConstants& d = muscle.derived();
   if (l_SEE <= p.l_SEE0) return 0.0;
-  if (l_SEE < d.l_SEEnll) return d.nu_SEE * d.K_SEEnl * std::pow(l_SEE - p.l_SEE0, d.nu_SEE - 1);
+  if (l_SEE < d.l_SEEnll)
+    return d.nu_SEE * d.K_SEEnl * std::pow(l_SEE - p.l_SEE0, d.nu_SEE - 1);
   return d.K_SEEl;
 }
 

@@ -115,9 +115,13 @@ SimulationStats runSingleMuscle(const MuscleParameters& params,
         const MuscleOutputs& o = muscle.outputs(s);
         const ContractionResult& f = o.forces;
         const StimulationParts& st = o.stim;
-        row({s.getTime(), st.total, o.q, o.l_CE, f.v_CE, o.l_MTU, o.v_MTU, f.F_MTU,
-             f.F_CE, f.F_PEE, f.F_SEE, f.F_SDE, st.open_loop, st.feedback, st.reflex,
-             st.golgi, st.external, st.l_CE_delayed, st.v_CE_delayed, st.F_SEE_delayed});
+        row({s.getTime(),     st.total,        o.q,
+             o.l_CE,          f.v_CE,          o.l_MTU,
+             o.v_MTU,         f.F_MTU,         f.F_CE,
+             f.F_PEE,         f.F_SEE,         f.F_SDE,
+             st.open_loop,    st.feedback,     st.reflex,
+             st.golgi,        st.external,     st.l_CE_delayed,
+             st.v_CE_delayed, st.F_SEE_delayed});
       },
       hooks);
 }

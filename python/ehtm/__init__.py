@@ -22,7 +22,7 @@ from ._ehtm import InputError  # a ValueError: bad input, named by file or key a
 __all__ = [
     "Arm", "InputError", "Muscle", "MuscleRun", "Run", "SimulationError", "find_equilibria",
     "formats", "isometric", "kistemaker", "mse", "peak_velocity", "reflex", "settling_time",
-    "simulate_muscle", "transfer",
+    "simulate_muscle", "transfer", "tune", "Tuning",
 ]
 
 
@@ -255,6 +255,34 @@ def kistemaker(protocol, source, target, out_dir="", reoptimise=False, threads=2
     records, runs, markdown = _ehtm.kistemaker(_source(protocol), source._model, target._model,
                                                str(out_dir), bool(reoptimise), int(threads))
     return Study(records, runs, markdown)
+
+
+class Tuning:
+    """The result of `tune`: `records` (one dict per tuned row, arm and stage
+    "before" or "after": mse_deg2, peak_velocity_deg_s and settling_time_s per
+    step), `protocol` (the Kistemaker protocol with the tuned rows, a dict
+    that `kistemaker` takes), `evaluations`, `wall_time_s` and `markdown`
+    (tuning.md)."""
+
+    def __init__(self, records, protocol, evaluations, wall_time_s, markdown):
+        self.records = records
+        self.protocol = protocol
+        self.evaluations = evaluations
+        self.wall_time_s = wall_time_s
+        self.markdown = markdown
+
+    def to_pandas(self):
+        import pandas
+        return pandas.DataFrame(self.records)
+
+
+def tune(protocol, source, target, out_dir="", reoptimise=False, threads=2):
+    """Controller tuning of `ehtm tune`: the rows of the Kistemaker protocol
+    (a path or a dict; its `tuning` block says which rows, the bounds and the
+    budget) tuned on `source` and carried to `target` unchanged. Returns a
+    Tuning."""
+    return Tuning(*_ehtm.tune(_source(protocol), source._model, target._model, str(out_dir),
+                              bool(reoptimise), int(threads)))
 
 
 def mse(t, angle_deg, t_ref, reference_deg, from_s, to_s, dt_s=0.001):

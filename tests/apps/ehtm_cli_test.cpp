@@ -36,10 +36,11 @@ TEST(EhtmCli, MuscleWritesTheDocumentedColumns) {
   std::ifstream in(out);
   std::string header;
   std::getline(in, header);
-  EXPECT_EQ(header,
-            "t,stim,q,l_CE,v_CE,l_MTU,v_MTU,F_MTU,F_CE,F_PEE,F_SEE,F_SDE,stim_open,stim_"
-            "feedback,stim_reflex,stim_golgi,stim_external,l_CE_delayed,v_CE_delayed,F_SEE_"
-            "delayed");
+  EXPECT_EQ(
+      header,
+      "t,stim,q,l_CE,v_CE,l_MTU,v_MTU,F_MTU,F_CE,F_PEE,F_SEE,F_SDE,stim_open,stim_"
+      "feedback,stim_reflex,stim_golgi,stim_external,l_CE_delayed,v_CE_delayed,F_SEE_"
+      "delayed");
   int rows = 0;
   std::string line, last;
   while (std::getline(in, line)) {

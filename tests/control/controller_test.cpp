@@ -63,13 +63,13 @@ TEST(LambdaController, DelayZeroReadsTheCurrentValueAndDelayReadsTheHistory) {
   h.line.add({0.0, 0.1, 0.02});  // l_CE = 0.1 m + 0.02 m/s t
   h.line.add({0.5, 0.11, 0.02});
   // delay 0: the current sample, whatever the history says.
-  EXPECT_NEAR(computeStimulation(c, 0.5, 0.5, h, {0.5, 0.102, 0.0}, kLopt, kFmax).total, 0.06,
-              1e-12);
+  EXPECT_NEAR(computeStimulation(c, 0.5, 0.5, h, {0.5, 0.102, 0.0}, kLopt, kFmax).total,
+              0.06, 1e-12);
   // Reads l(0.25) = 0.105 m, v = 0.02 m/s from the line:
   // L = (3 * 0.005 + 1 s * 0.02 m/s) / 0.1 m.
   c.delay_s = 0.25;
-  EXPECT_NEAR(computeStimulation(c, 0.5, 0.5, h, {0.5, 0.102, 0.0}, kLopt, kFmax).total, 0.35,
-              1e-12);
+  EXPECT_NEAR(computeStimulation(c, 0.5, 0.5, h, {0.5, 0.102, 0.0}, kLopt, kFmax).total,
+              0.35, 1e-12);
 }
 
 // history_start: with `initial` a delayed lambda controller acts from t = 0
@@ -88,7 +88,8 @@ TEST(LambdaController, ZeroHistoryStartKeepsTheFeedbackOffForTheFirstDelay) {
     recordSample(c, {t, 0.1, 0.0}, &h);
     EXPECT_DOUBLE_EQ(computeStimulation(c, t, t, h, {t, 0.1, 0.0}, kLopt, kFmax).total,
                      expected);
-    EXPECT_EQ(computeStimulation(zero, t, t, h, {t, 0.1, 0.0}, kLopt, kFmax).total, 0.0) << t;
+    EXPECT_EQ(computeStimulation(zero, t, t, h, {t, 0.1, 0.0}, kLopt, kFmax).total, 0.0)
+        << t;
   }
   for (double t : {t0 + 0.02, t0 + 0.03}) {
     recordSample(c, {t, 0.1, 0.0}, &h);
@@ -99,7 +100,8 @@ TEST(LambdaController, ZeroHistoryStartKeepsTheFeedbackOffForTheFirstDelay) {
   // The open-loop part of a hybrid acts from the start.
   zero.type = ControllerType::kHybridKistemaker;
   zero.stim_open = PiecewiseLinear::constant(0.2);
-  EXPECT_DOUBLE_EQ(computeStimulation(zero, t0, t0, h, {t0, 0.1, 0.0}, kLopt, kFmax).total, 0.2);
+  EXPECT_DOUBLE_EQ(
+      computeStimulation(zero, t0, t0, h, {t0, 0.1, 0.0}, kLopt, kFmax).total, 0.2);
 }
 
 TEST(HybridControllers, DifferExactlyWhereTheLambdaTermIsNegative) {
@@ -143,11 +145,14 @@ TEST(ReflexController, InactiveBeforeStartPlusDelayThenBangBang) {
   recordSample(c, {0.21, 0.105, 0.0}, &h);
   recordSample(c, {0.215, 0.11, 0.0}, &h);
   // Before t_contr + tau nothing fires, however stretched the fibre is now.
-  EXPECT_EQ(computeStimulation(c, 0.219, 0.2, h, {0.219, 0.2, 0.0}, kLopt, kFmax).reflex, 0.0);
+  EXPECT_EQ(computeStimulation(c, 0.219, 0.2, h, {0.219, 0.2, 0.0}, kLopt, kFmax).reflex,
+            0.0);
   // At t = 0.23 the strain 20 ms ago (l(0.21) = 0.105, 5 %) exceeds 3 %.
-  EXPECT_EQ(computeStimulation(c, 0.23, 0.2, h, {0.23, 0.2, 0.0}, kLopt, kFmax).total, 1.0);
+  EXPECT_EQ(computeStimulation(c, 0.23, 0.2, h, {0.23, 0.2, 0.0}, kLopt, kFmax).total,
+            1.0);
   c.omega = 0.06;  // 5 % does not pass 6 %
-  EXPECT_EQ(computeStimulation(c, 0.23, 0.2, h, {0.23, 0.2, 0.0}, kLopt, kFmax).total, 0.0);
+  EXPECT_EQ(computeStimulation(c, 0.23, 0.2, h, {0.23, 0.2, 0.0}, kLopt, kFmax).total,
+            0.0);
 }
 
 TEST(Controllers, ExternalInputIsAddedAndTheSumClipped) {
@@ -160,7 +165,8 @@ TEST(Controllers, ExternalInputIsAddedAndTheSumClipped) {
   EXPECT_DOUBLE_EQ(p.external, 0.2);
   c.external = PiecewiseLinear::constant(0.6);
   EXPECT_DOUBLE_EQ(
-      computeStimulation(c, 0.5, 0.5, MuscleHistory{}, {0.5, 0.1, 0}, kLopt, kFmax).total, 1.0);
+      computeStimulation(c, 0.5, 0.5, MuscleHistory{}, {0.5, 0.1, 0}, kLopt, kFmax).total,
+      1.0);
 }
 
 std::string errorOf(const ControllerParameters& c) {
@@ -206,9 +212,8 @@ ControllerParameters golgiOnAlpha(double stim, double gain, double delay_s,
 // G_F = G (F_SEE / F_max - F_ref), added to the internal STIM before clipping.
 TEST(GolgiTerm, IsTheGainTimesTheForceAboveTheReference) {
   const ControllerParameters c = golgiOnAlpha(0.3, -0.5, 0.0, 0.1);
-  const StimulationParts s =
-      computeStimulation(c, 0.5, 0.5, MuscleHistory{}, {0.5, 0.1, 0.0, 400.0}, kLopt,
-                         kFmax);
+  const StimulationParts s = computeStimulation(c, 0.5, 0.5, MuscleHistory{},
+                                                {0.5, 0.1, 0.0, 400.0}, kLopt, kFmax);
   EXPECT_DOUBLE_EQ(s.golgi, -0.5 * (0.4 - 0.1));
   EXPECT_DOUBLE_EQ(s.total, 0.3 - 0.15);
   EXPECT_EQ(s.F_SEE_delayed, 400.0);
@@ -236,9 +241,8 @@ TEST(GolgiTerm, IsClippedOnlyInTheTotal) {
   // On a lambda controller too: clamp01(clamp01(L) + G_F).
   ControllerParameters l = lambdaController(0.1);
   l.golgi_gain = 0.5;
-  const StimulationParts s =
-      computeStimulation(l, 0.5, 0.5, MuscleHistory{}, {0.5, 0.11, 0.0, 200.0}, kLopt,
-                         kFmax);
+  const StimulationParts s = computeStimulation(l, 0.5, 0.5, MuscleHistory{},
+                                                {0.5, 0.11, 0.0, 200.0}, kLopt, kFmax);
   EXPECT_DOUBLE_EQ(s.total, clamp01(clamp01(0.3) + 0.1));
 }
 
@@ -260,9 +264,9 @@ TEST(GolgiTerm, ReadsTheTendonForceOneDelayAgo) {
   c.history_start = HistoryStart::kZero;
   MuscleHistory z;
   recordSample(c, {0.0, 0.1, 0.0, 300.0}, &z);
-  EXPECT_EQ(computeStimulation(c, 0.019, 0.019, z, {0.019, 0.1, 0, 300}, kLopt, kFmax)
-                .golgi,
-            0.0);
+  EXPECT_EQ(
+      computeStimulation(c, 0.019, 0.019, z, {0.019, 0.1, 0, 300}, kLopt, kFmax).golgi,
+      0.0);
   EXPECT_DOUBLE_EQ(
       computeStimulation(c, 0.02, 0.02, z, {0.02, 0.1, 0, 300}, kLopt, kFmax).golgi, 0.3);
 }

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "arm/arm_model.h"
 #include "common/input_error.h"
@@ -205,6 +206,35 @@ TEST(KistemakerStudy, BadControllerRowsNameTheField) {
       EXPECT_NE(what.find(field), std::string::npos) << what;
     }
   }
+}
+
+}  // namespace
+}  // namespace ehtm
+
+namespace ehtm {
+namespace {
+
+// The bundled protocol is tuning_start.json with the tuned rows that
+// scripts/update_tuned_rows.sh wrote: the same rows by name, type and
+// command, and every other field the same.
+TEST(KistemakerStudy, BundledProtocolIsItsTuningStartWithTheTunedRows) {
+  const KistemakerProtocol p = readKistemakerProtocol(
+      test::sourcePath("experiments/kistemaker2006/protocol.json"));
+  const KistemakerProtocol start = readKistemakerProtocol(
+      test::sourcePath("experiments/kistemaker2006/tuning_start.json"));
+  ASSERT_EQ(p.controllers.size(), start.controllers.size());
+  int tuned = 0;
+  for (std::size_t i = 0; i < p.controllers.size(); ++i) {
+    EXPECT_EQ(p.controllers[i].label(), start.controllers[i].label());
+    EXPECT_EQ(p.controllers[i].type, start.controllers[i].type);
+    EXPECT_EQ(p.controllers[i].command, start.controllers[i].command);
+    tuned += !(p.controllers[i] == start.controllers[i]);
+  }
+  EXPECT_EQ(tuned, static_cast<int>(start.tuning.rows.size()));
+  nlohmann::json a = kistemakerProtocolToJson(p), b = kistemakerProtocolToJson(start);
+  a.erase("controllers");
+  b.erase("controllers");
+  EXPECT_EQ(a, b);
 }
 
 }  // namespace

@@ -94,7 +94,8 @@ TEST(Tuning, RecoversTheParametersThatMadeTheReference) {
   EXPECT_NEAR(row.after.kd_s, 0.4, 0.002);
   EXPECT_NEAR(row.after.lambda_shift_duration_s, 0.15, 0.001);
   // The tuned protocol is written and reads back with the tuned row.
-  const KistemakerProtocol back = readKistemakerProtocol(study.dir + "/tuned_protocol.json");
+  const KistemakerProtocol back =
+      readKistemakerProtocol(study.dir + "/tuned_protocol.json");
   EXPECT_EQ(back.controllers[0], row.after);
   EXPECT_TRUE(std::filesystem::exists(study.dir + "/tuning.md"));
 }

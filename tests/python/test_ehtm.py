@@ -220,7 +220,9 @@ def test_the_readmes_python_example_runs():
     assert len(names["run"].angle_deg) == 2001
     assert names["f"]["F_MTU"].shape == (3,)
     assert names["r"].F_MTU[-1] > 0
-    assert len(names["study"].records) == 8
+    with open(os.path.join(ROOT, "experiments/kistemaker2006/protocol.json")) as f:
+        rows = len(json.load(f)["controllers"])
+    assert len(names["study"].records) == 2 * rows  # every row on both arms
 
 
 def test_transfer_isometric_and_reflex_match_the_cli():
@@ -246,3 +248,47 @@ def test_transfer_isometric_and_reflex_match_the_cli():
     assert [r["run"] for r in runs] == ["passive", "omega_5pct"]
     with pytest.raises(ehtm.InputError, match="'tau_s' = 1e-09"):
         ehtm.reflex(two, tau_s=1e-9)
+
+
+SMALL_STUDY = {
+    "start_angle_deg": 60, "target_angles_deg": [90], "switch_times_s": [0.1], "end_time_s": 0.5,
+    "source_arm": {"label": "small_a"}, "target_arm": {"label": "small_b"},
+    "controllers": ["lambda", {"type": "hybrid_kistemaker", "command": "intermittent",
+                               "intermittent": {"levels": [1.5], "hold_s": [0.05]}}],
+    "tuning": {"max_evaluations": 15, "per_group_gains": False},
+}
+
+
+def _cached_small_study(folder):
+    """A folder whose equilibrium cache holds the fixture equilibria for both arms."""
+    os.makedirs(folder)
+    for label in ("small_a", "small_b"):
+        with open(os.path.join(DATA, "two_muscle_eps.json")) as f, \
+                open(os.path.join(folder, label + "_eps.json"), "w") as out:
+            out.write(f.read())
+
+
+def test_tune_gives_the_clis_tuned_protocol():
+    two = ehtm.Arm.from_file(TWO_ARM)
+    with tempfile.TemporaryDirectory() as d:
+        cli_dir, py_dir = os.path.join(d, "cli"), os.path.join(d, "py")
+        _cached_small_study(cli_dir)
+        _cached_small_study(py_dir)
+        protocol = os.path.join(d, "p.json")
+        with open(protocol, "w") as f:
+            json.dump(SMALL_STUDY, f)
+        subprocess.run([BINARY, "tune", "--quiet", "--protocol", protocol, "--source-model",
+                        TWO_ARM, "--target-model", TWO_ARM, "--out", cli_dir],
+                       check=True, capture_output=True)
+        with open(os.path.join(cli_dir, "tuned_protocol.json")) as f:
+            cli = json.load(f)
+        t = ehtm.tune(SMALL_STUDY, two, two, out_dir=py_dir)
+    assert t.protocol == cli
+    assert t.evaluations == 2 * 15
+    after = [r for r in t.records if r["stage"] == "after" and r["arm"] == "small_a"]
+    before = [r for r in t.records if r["stage"] == "before" and r["arm"] == "small_a"]
+    assert [r["row"] for r in after] == ["lambda", "intermittent_hybrid_kistemaker"]
+    assert all(a["mse_deg2"] <= b["mse_deg2"] for a, b in zip(after, before))
+    bad = dict(SMALL_STUDY, tuning={"kp_bounds": [4, 10], "per_group_gains": False})
+    with pytest.raises(ehtm.InputError, match="tuning.kp_bounds"):
+        ehtm.tune(bad, two, two)
