@@ -19,7 +19,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 ARMS = [("viva_female", "VIVA female arm (optimised)"), ("thums_v3_male", "THUMS v3 male arm (transferred)")]
 CONTROLLERS = [("alpha", "alpha", "tab:blue"), ("lambda", "lambda", "tab:green"),
                ("hybrid_kistemaker", "hybrid (Kistemaker)", "tab:red"),
-               ("hybrid_standard", "hybrid (standard)", "tab:orange")]
+               ("hybrid_standard", "hybrid (standard)", "tab:orange"),
+               # tuned and intermittent rows (dashed), where the protocol has them
+               ("hybrid_kistemaker_tuned", "hybrid (Kistemaker), tuned", "tab:purple"),
+               ("intermittent_lambda", "lambda, intermittent", "tab:olive")]
 
 
 def read(path):
@@ -36,11 +39,15 @@ def main():
         for ax, (arm, title) in zip(axes, ARMS):
             ref = None
             for controller, legend, colour in CONTROLLERS:
-                data = read(os.path.join(folder, f"{arm}_{controller}.csv"))
-                ax.plot(data["t"], data[column], color=colour, label=legend, linewidth=1.4)
+                path = os.path.join(folder, f"{arm}_{controller}.csv")
+                if not os.path.exists(path):
+                    continue
+                data = read(path)
+                style = "--" if ("tuned" in controller or "intermittent" in controller) else "-"
+                ax.plot(data["t"], data[column], style, color=colour, label=legend, linewidth=1.4)
                 ref = data
             if column == "angle_deg":
-                ax.plot(ref["t"], ref["reference_deg"], "k--", label="reference (minimum jerk)", linewidth=1.2)
+                ax.plot(ref["t"], ref["reference_deg"], "k:", label="reference (minimum jerk)", linewidth=1.2)
             ax.set_title(title)
             ax.set_xlabel("time [s]")
             ax.grid(alpha=0.3)

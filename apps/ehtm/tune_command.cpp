@@ -16,7 +16,7 @@ namespace ehtm::cli {
 namespace {
 struct TuneOptions {
   std::string out{"results/tuning"};
-  std::string protocol{"experiments/kistemaker2006/protocol.json"};
+  std::string protocol{"experiments/kistemaker2006/tuning_start.json"};
   std::string source_model{"models/viva_female_arm.json"};
   std::string target_model{"models/thums_v3_male_arm.json"};
   std::string reference;
