@@ -27,3 +27,5 @@ execute_process(
 set(EHTM_PYTHON_INSTALL_DIR ${EHTM_PYTHON_PURELIB} CACHE PATH "where `cmake --install` puts ehtm")
 install(TARGETS _ehtm LIBRARY DESTINATION ${EHTM_PYTHON_INSTALL_DIR}/ehtm COMPONENT python)
 install(FILES ${EHTM_PYTHON_SOURCES} DESTINATION ${EHTM_PYTHON_INSTALL_DIR}/ehtm COMPONENT python)
+# The study runner's command (ehtm/study.py), on PATH after a root install.
+install(PROGRAMS ehtm-study DESTINATION bin COMPONENT python)

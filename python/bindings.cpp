@@ -9,8 +9,10 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -324,6 +326,54 @@ PYBIND11_MODULE(_ehtm, m) {
       }
     }
     return py::make_tuple(records, series, r.markdown);
+  });
+
+  // One sample of a parameter study (ehtm.study): a Kistemaker row on an arm,
+  // its scores as a dict; a failed run is reported, not raised.
+  m.def("kistemaker_sample", [](const py::object& protocol_source, const ArmModel& arm,
+                                const py::object& eps_source, const std::string& row_name,
+                                double stimulation_scale, double elbow_load_N_m,
+                                bool muscle_forces) {
+    std::string context, eps_context;
+    const KistemakerProtocol p = kistemakerProtocolFromJson(
+        inputJson(protocol_source, "protocol", &context), context);
+    const EpsFile eps =
+        epsFromJson(inputJson(eps_source, "equilibria", &eps_context), arm, eps_context);
+    const auto row =
+        std::find_if(p.controllers.begin(), p.controllers.end(),
+                     [&](const StudyController& c) { return c.label() == row_name; });
+    if (row == p.controllers.end())
+      throw InputError(context + ": no controller row named '" + row_name + "'");
+    double peak_force = NAN;
+    KistemakerRun run;
+    {
+      py::gil_scoped_release release;
+      std::function<void(const ArmSystem&, const SimTK::State&)> forces;
+      if (muscle_forces) {
+        peak_force = 0.0;
+        forces = [&](const ArmSystem& a, const SimTK::State& s) {
+          for (int i = 0; i < a.muscleCount(); ++i)
+            peak_force = std::max(peak_force, a.muscle(i).outputs(s).forces.F_MTU);
+        };
+      }
+      run = runKistemaker(arm, eps, *row, p, forces, {stimulation_scale, elbow_load_N_m});
+    }
+    py::dict out;
+    out["failed"] = run.stats.failed;
+    out["failure"] = run.stats.failure;
+    out["time_s"] = run.stats.simulated_time_s;
+    if (run.stats.failed) return out;
+    const KistemakerScore score = scoreRun(run, referenceSignal(p), p);
+    out["mse_deg2"] = score.mse_deg2;
+    for (std::size_t k = 0; k < score.peak_velocity_deg_s.size(); ++k) {
+      const std::string step = "step" + std::to_string(k + 1);
+      out[py::str("peak_velocity_" + step + "_deg_s")] = score.peak_velocity_deg_s[k];
+      out[py::str("settling_time_" + step + "_s")] =
+          score.settling_time_s[k] < 0 ? NAN : score.settling_time_s[k];
+    }
+    out["final_angle_deg"] = run.angle_deg.value.back();
+    out["peak_muscle_force_N"] = peak_force;
+    return out;
   });
 
   m.def("tune", [](const py::object& protocol_source, const ArmModel& source,

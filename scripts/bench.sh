@@ -9,3 +9,4 @@ scripts/build.sh
 build/apps/ehtm_bench
 build/apps/ehtm_bench_tuning 300
 PYTHONPATH=build/python /usr/bin/python3 scripts/bench_python.py
+PYTHONPATH=build/python /usr/bin/python3 scripts/bench_study.py

@@ -16,6 +16,9 @@ packages=(
   python3 python3-matplotlib  # plots (scripts/plot_*.py)
   python3-dev pybind11-dev python3-pybind11  # the Python package (python/)
   python3-numpy python3-pytest python3-pandas  # its arrays, tests, DataFrames
+  python3-distributed python3-dask python3-tqdm  # parameter studies (ehtm.study)
+  python3-openturns python3-scipy  # their samples and Sobol indices
+  openssl  # the study's TLS test makes its own certificates
   "$@"
 )
 

@@ -565,14 +565,36 @@ ArmSetup kistemakerSetup(const ArmModel& model, const EpsFile& eps,
 KistemakerRun runKistemaker(
     const ArmModel& model, const EpsFile& eps, const StudyController& controller,
     const KistemakerProtocol& p,
-    const std::function<void(const ArmSystem&, const SimTK::State&)>& row) {
-  const ArmSystem arm(model, kistemakerSetup(model, eps, controller, p));
-  // At rest in the first equilibrium: its steady activations, fibres in equilibrium.
+    const std::function<void(const ArmSystem&, const SimTK::State&)>& row,
+    const KistemakerVariation& variation) {
+  const double scale = variation.stimulation_scale;
+  if (!(scale >= 0 && std::isfinite(scale)))
+    throw outOfRange("variation", "stimulation_scale", scale, "[0, inf)");
+  if (!std::isfinite(variation.elbow_load_N_m))
+    throw outOfRange("variation", "elbow_load_N_m", variation.elbow_load_N_m,
+                     "finite numbers");
+  ArmSetup setup = kistemakerSetup(model, eps, controller, p);
+  if (scale != 1.0) {
+    for (ControllerParameters& c : setup.controllers) {
+      std::vector<PiecewiseLinear::Point> points = c.stim_open.points();
+      for (PiecewiseLinear::Point& q : points) q.value = clamp01(scale * q.value);
+      c.stim_open = PiecewiseLinear(points, "scaled stimulation");
+    }
+  }
+  if (variation.elbow_load_N_m != 0.0) {
+    ExternalLoad load;
+    load.kind = ExternalLoad::Kind::kElbowTorque;
+    load.schedule = PiecewiseLinear::constant(variation.elbow_load_N_m);
+    setup.loads.push_back(load);
+  }
+  const ArmSystem arm(model, setup);
+  // At rest in the first equilibrium: its steady activations (of the scaled
+  // stimulation), fibres in equilibrium.
   const EquilibriumPoint& first = equilibriumAt(eps, p.start_angle_deg);
   std::vector<double> activation;
   for (const ArmMuscle& m : model.muscles) {
-    activation.push_back(
-        steadyActivationState(m.params.activation, first.stimulation.at(m.id)));
+    activation.push_back(steadyActivationState(
+        m.params.activation, clamp01(scale * first.stimulation.at(m.id))));
   }
   KistemakerRun run;
   run.stats = arm.run(

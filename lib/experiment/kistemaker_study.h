@@ -165,11 +165,21 @@ struct KistemakerRun {
   SimulationStats stats;
 };
 
+/// What a parameter study may change in a run beside the model and the
+/// protocol (ehtm.study): pre-activation and a load.
+struct KistemakerVariation {
+  /// Every open-loop stimulation, the start's included, times this [-]
+  /// (clipped to [0, 1] like every STIM): the pre-activation of Bayer et al.
+  double stimulation_scale{1.0};
+  double elbow_load_N_m{0.0};  ///< a constant torque about the elbow (+ flexion) [N m]
+};
+
 /// Runs one arm under one controller; `row` gets every output state.
 KistemakerRun runKistemaker(
     const ArmModel& model, const EpsFile& eps, const StudyController& controller,
     const KistemakerProtocol& p,
-    const std::function<void(const ArmSystem&, const SimTK::State&)>& row);
+    const std::function<void(const ArmSystem&, const SimTK::State&)>& row,
+    const KistemakerVariation& variation = {});
 
 struct KistemakerScore {
   double mse_deg2;

@@ -1,0 +1,742 @@
+"""ehtm.study: parameter studies at scale on Dask (`ehtm-study run STUDY.json --out DIR`,
+or `python3 -m ehtm.study run ...`).
+
+A study file declares a base (a Kistemaker row on an arm, or an analytic test
+function), the parameters to vary (each a path into the inputs, a range and a
+unit), the outputs, and the method: `grid`, `sample` (Sobol low-discrepancy or
+random, seeded) or `sensitivity` (Saltelli's scheme with OpenTURNS: first-order
+and total Sobol indices with bootstrap confidence intervals).
+
+Samples go to Dask workers in chunks: an embedded LocalCluster on 127.0.0.1 by
+default (one worker process per core), or any running `dask scheduler` by its
+address. Rows are appended to `results.csv.part` as chunks arrive (flushed and
+synced per chunk); `--resume` skips the sample ids already there. When every
+sample is in, `results.csv` is written sorted by sample id, so the same study
+and seed give the same file whatever the number of workers. A sample that
+fails is recorded with its error and never stops the study.
+
+The file format is declared once, in FIELDS below; `ehtm-study format` prints it
+(the README's "Study file" section is that output).
+"""
+
+import argparse
+import copy
+import csv
+import functools
+import io
+import json
+import math
+import os
+import sys
+import time
+
+import numpy as np
+
+import ehtm
+from ehtm import InputError
+
+# The format, declared once: (name, type, unit, default, allowed, description).
+# "required" as the default makes a field required.
+FIELDS = {
+    "Study file": (
+        "A parameter study of `ehtm-study run` (experiments/sensitivity/study.json). "
+        "Paths in it are relative to the file's folder.",
+        [
+            ("description", "string", "-", '""', "free text", "what the study asks"),
+            ("base", "object", "-", "required", "see Study file: base", "what one sample runs"),
+            ("parameters", "array of objects", "-", "required", "see Study file: parameter; "
+             "names unique", "the inputs to vary"),
+            ("outputs", "array of strings", "-", "required",
+             "the base's outputs (see Study file: base)", "what each sample reports"),
+            ("method", "string", "-", "required", "grid, sample, sensitivity",
+             "grid: every combination of the parameters' levels; sample: `size` points; "
+             "sensitivity: Saltelli's design of `size` base points (size (d + 2) runs) and "
+             "first-order and total Sobol indices"),
+            ("sampler", "string", "-", '"sobol"', "sobol, random",
+             "method sample: scrambled Sobol low-discrepancy points (scipy.stats.qmc) or "
+             "uniform random ones"),
+            ("size", "integer", "-", "required for sample and sensitivity", "[1, 10^7]",
+             "points (sample) or Saltelli base points (sensitivity)"),
+            ("quick_size", "integer", "-", "size / 8, at least 4", "[1, size]",
+             "the size of `--quick`"),
+            ("seed", "integer", "-", "1", "[0, 2^32)", "of the sampler and the bootstrap"),
+            ("bootstrap", "integer", "-", "200", "[10, 10^5]",
+             "bootstrap resamples of the confidence intervals"),
+            ("confidence", "number", "-", "0.95", "(0, 1)", "level of the intervals"),
+            ("estimator", "string", "-", '"mauntz_kucherenko"',
+             "saltelli, martinez, jansen, mauntz_kucherenko",
+             "the OpenTURNS estimator of the indices from Saltelli's design (on the bundled "
+             "study, Mauntz-Kucherenko's intervals are 3 to 4 times narrower than Saltelli's)"),
+            ("chunk_size", "integer", "-", "8", "[1, 10^6]",
+             "samples per Dask task (task overhead is a few ms; a chunk should take at "
+             "least 0.1 s)"),
+            ("reference_ranking", "array of objects", "-", "[]",
+             'objects {"group": name, "effect_pct": number}, most influential first',
+             "a published ranking of parameter groups to compare ours with in report.md"),
+            ("ranking_outputs", "array of strings", "-", "all outputs", "outputs of the study",
+             "the outputs whose total indices rank the groups in report.md"),
+            ("sources", "string", "-", '""', "free text", "where the ranges come from"),
+        ],
+    ),
+    "Study file: base": (
+        "What one sample runs.",
+        [
+            ("kind", "string", "-", "required", "kistemaker, ishigami",
+             "kistemaker: one row of a Kistemaker protocol on one arm, scored against the "
+             "reconstructed reference (outputs mse_deg2, peak_velocity_step<k>_deg_s, "
+             "settling_time_step<k>_s (NaN: never), final_angle_deg, peak_muscle_force_N); "
+             "ishigami: the analytic test function y = sin x1 + 7 sin^2 x2 + 0.1 x3^4 sin x1 "
+             "(output y), whose Sobol indices are known"),
+            ("arm", "string", "-", "required (kistemaker)", "an arm model file", "the arm"),
+            ("protocol", "string", "-", "required (kistemaker)", "a Kistemaker protocol file",
+             "the movement, its integrator and its rows"),
+            ("controller", "string", "-", "required (kistemaker)", "a row of the protocol",
+             "the row each sample runs"),
+            ("equilibria", "string", "-", "optimised once, cached in the output folder",
+             "an equilibrium file of the arm", "the equilibria the row switches between; "
+             "a sample varies the muscles and the controller, never this command"),
+        ],
+    ),
+    "Study file: parameter": (
+        "One varied input: its path, range and unit.",
+        [
+            ("name", "string", "-", "required", "unique in the study", "its column in results.csv"),
+            ("path", "string", "-", "required",
+             "muscles.<*|group|id>.<muscle field> or muscles.<...>.activation.<field>; "
+             "row.<field> (kp, kd_s, lambda_shift_duration_s, kp_by_group.<group>, ...); "
+             "protocol.<field> (delay_s, ...); stimulation_scale; elbow_load_N_m; x1, x2, x3 "
+             "(ishigami)", "where the value goes"),
+            ("range", "array of numbers", "see unit", "required", "[lower, upper], lower < upper",
+             "the interval (of the value, or of the factor with mode scale)"),
+            ("mode", "string", "-", '"value"', "value, scale",
+             "value: the input is set to the number; scale: the base value is multiplied "
+             "by it (per muscle)"),
+            ("distribution", "string", "-", '"uniform"', "uniform, loguniform",
+             "how the range is sampled"),
+            ("unit", "string", "-", "required", "free text", "the unit of the range"),
+            ("levels", "integer", "-", "3", "[2, 1000]", "method grid: evenly spaced values"),
+            ("group", "string", "-", "the name", "free text",
+             "the parameter's group in the report's ranking"),
+        ],
+    ),
+}
+
+METHODS = ("grid", "sample", "sensitivity")
+SAMPLERS = ("sobol", "random")
+BASES = ("kistemaker", "ishigami")
+ESTIMATORS = ("saltelli", "martinez", "jansen", "mauntz_kucherenko")
+KISTEMAKER_OUTPUTS = ("mse_deg2", "final_angle_deg", "peak_muscle_force_N")
+ISHIGAMI_OUTPUTS = ("y",)
+
+
+def format_markdown():
+    """The study file's format as Markdown tables (from FIELDS)."""
+    out = []
+    for title, (intro, fields) in FIELDS.items():
+        out.append(f"### {title}\n\n{intro}\n\n| field | type | unit | default | allowed | "
+                   "description |\n|---|---|---|---|---|---|")
+        for name, kind, unit, default, allowed, doc in fields:
+            out.append(f"| `{name}` | {kind} | {unit} | {default} | {allowed} | {doc} |")
+        out.append("")
+    return "\n".join(out)
+
+
+# Reading and checking -----------------------------------------------------------
+
+def _known(section):
+    return [f[0] for f in FIELDS[section][1]]
+
+
+def _check_fields(obj, section, ctx):
+    if not isinstance(obj, dict):
+        raise InputError(f"{ctx}: must be an object, got {json.dumps(obj)}")
+    for key in obj:
+        if key not in _known(section):
+            raise InputError(f"{ctx}: unknown field '{key}' (known: {', '.join(_known(section))})")
+
+
+def _number(obj, key, ctx, default=None, lo=-math.inf, hi=math.inf, integer=False,
+            open_lo=False, open_hi=False):
+    if key not in obj:
+        if default is None:
+            raise InputError(f"{ctx}: required field '{key}' is missing")
+        return default
+    v = obj[key]
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or \
+            (integer and v != int(v)):
+        raise InputError(f"{ctx}: field '{key}' must be {'a whole' if integer else 'a finite'} "
+                         f"number, got {json.dumps(v)}")
+    if v < lo or v > hi or (open_lo and v == lo) or (open_hi and v == hi):
+        raise InputError(f"{ctx}: field '{key}' = {v} is outside the allowed range "
+                         f"{'(' if open_lo else '['}{lo}, {hi}{')' if open_hi else ']'}")
+    return int(v) if integer else float(v)
+
+
+def _string(obj, key, ctx, default=None, choices=None):
+    if key not in obj:
+        if default is None:
+            raise InputError(f"{ctx}: required field '{key}' is missing")
+        return default
+    v = obj[key]
+    if not isinstance(v, str):
+        raise InputError(f"{ctx}: field '{key}' must be a string, got {json.dumps(v)}")
+    if choices is not None and v not in choices:
+        raise InputError(f"{ctx}: field '{key}' = \"{v}\" is not one of {', '.join(choices)}")
+    return v
+
+
+def _file(base_dir, obj, key, ctx, required=True):
+    if key not in obj and not required:
+        return None
+    path = os.path.join(base_dir, _string(obj, key, ctx))
+    if not os.path.isfile(path):
+        raise InputError(f"{ctx}: field '{key}' = \"{obj[key]}\": no such file ({path})")
+    return path
+
+
+def read_study(path):
+    """The study file, checked: a dict with every default filled in and paths
+    resolved. InputError naming the file and the field."""
+    try:
+        with open(path) as f:
+            raw = json.load(f)
+    except OSError as e:
+        raise InputError(f"{path}: cannot read the study file ({e.strerror})") from None
+    except json.JSONDecodeError as e:
+        raise InputError(f"{path}: not valid JSON ({e.msg}, line {e.lineno})") from None
+    return check_study(raw, path, os.path.dirname(os.path.abspath(path)))
+
+
+def check_study(raw, ctx, base_dir):
+    _check_fields(raw, "Study file", ctx)
+    s = {"description": _string(raw, "description", ctx, "")}
+    b = raw.get("base")
+    if b is None:
+        raise InputError(f"{ctx}: required field 'base' is missing")
+    bctx = ctx + ": base"
+    _check_fields(b, "Study file: base", bctx)
+    kind = _string(b, "kind", bctx, choices=BASES)
+    base = {"kind": kind}
+    if kind == "kistemaker":
+        base["arm"] = _file(base_dir, b, "arm", bctx)
+        base["protocol"] = _file(base_dir, b, "protocol", bctx)
+        base["controller"] = _string(b, "controller", bctx)
+        base["equilibria"] = _file(base_dir, b, "equilibria", bctx, required=False)
+        protocol = _read_json(base["protocol"])
+        rows = [r if isinstance(r, str) else r.get("name") or _row_label(r)
+                for r in protocol.get("controllers", ["alpha", "lambda", "hybrid_kistemaker",
+                                                      "hybrid_standard"])]
+        if base["controller"] not in rows:
+            raise InputError(f"{bctx}: field 'controller' = \"{base['controller']}\" is not a "
+                             f"row of {base['protocol']} ({', '.join(rows)})")
+        steps = len(protocol.get("target_angles_deg", []))
+        outputs_allowed = list(KISTEMAKER_OUTPUTS) + [
+            f"{what}_step{k + 1}_{unit}" for k in range(steps)
+            for what, unit in (("peak_velocity", "deg_s"), ("settling_time", "s"))]
+    else:
+        for key in ("arm", "protocol", "controller", "equilibria"):
+            if key in b:
+                raise InputError(f"{bctx}: field '{key}' is for a kistemaker base")
+        outputs_allowed = list(ISHIGAMI_OUTPUTS)
+    s["base"] = base
+
+    params = raw.get("parameters")
+    if not isinstance(params, list) or not params:
+        raise InputError(f"{ctx}: field 'parameters' must be a non-empty array of objects")
+    s["parameters"] = []
+    for i, p in enumerate(params):
+        pctx = f"{ctx}: parameters[{i}]"
+        _check_fields(p, "Study file: parameter", pctx)
+        q = {"name": _string(p, "name", pctx), "path": _string(p, "path", pctx),
+             "mode": _string(p, "mode", pctx, "value", ("value", "scale")),
+             "distribution": _string(p, "distribution", pctx, "uniform",
+                                     ("uniform", "loguniform")),
+             "unit": _string(p, "unit", pctx),
+             "levels": _number(p, "levels", pctx, 3, 2, 1000, integer=True)}
+        q["group"] = _string(p, "group", pctx, q["name"])
+        r = p.get("range")
+        if not (isinstance(r, list) and len(r) == 2 and all(
+                isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
+                for x in r) and r[0] < r[1]):
+            raise InputError(f"{pctx}: field 'range' must be [lower, upper] with lower < upper, "
+                             f"got {json.dumps(r)}")
+        if q["distribution"] == "loguniform" and r[0] <= 0:
+            raise InputError(f"{pctx}: field 'range' = {json.dumps(r)}: a loguniform range "
+                             "must be positive")
+        q["range"] = [float(r[0]), float(r[1])]
+        _check_path(q, kind, pctx)
+        if any(q["name"] == other["name"] for other in s["parameters"]):
+            raise InputError(f"{pctx}: field 'name' = \"{q['name']}\" is used twice")
+        s["parameters"].append(q)
+
+    outs = raw.get("outputs")
+    if not isinstance(outs, list) or not outs or not all(isinstance(o, str) for o in outs):
+        raise InputError(f"{ctx}: field 'outputs' must be a non-empty array of output names")
+    for o in outs:
+        if o not in outputs_allowed:
+            raise InputError(f"{ctx}: field 'outputs' names \"{o}\", not an output of a {kind} "
+                             f"base ({', '.join(outputs_allowed)})")
+    s["outputs"] = list(outs)
+    s["method"] = _string(raw, "method", ctx, choices=METHODS)
+    s["sampler"] = _string(raw, "sampler", ctx, "sobol", SAMPLERS)
+    if s["method"] == "grid":
+        if "size" in raw:
+            raise InputError(f"{ctx}: field 'size' is not used by method grid (levels are)")
+        s["size"] = int(np.prod([q["levels"] for q in s["parameters"]]))
+    else:
+        s["size"] = _number(raw, "size", ctx, None, 1, 1e7, integer=True)
+    s["quick_size"] = _number(raw, "quick_size", ctx, max(4, s["size"] // 8) if
+                              s["method"] != "grid" else s["size"], 1, s["size"], integer=True)
+    s["seed"] = _number(raw, "seed", ctx, 1, 0, 2 ** 32 - 1, integer=True)
+    s["bootstrap"] = _number(raw, "bootstrap", ctx, 200, 10, 1e5, integer=True)
+    s["confidence"] = _number(raw, "confidence", ctx, 0.95, 0, 1, open_lo=True, open_hi=True)
+    s["estimator"] = _string(raw, "estimator", ctx, "mauntz_kucherenko", ESTIMATORS)
+    s["chunk_size"] = _number(raw, "chunk_size", ctx, 8, 1, 1e6, integer=True)
+    s["sources"] = _string(raw, "sources", ctx, "")
+    ranking = raw.get("reference_ranking", [])
+    if not isinstance(ranking, list) or not all(
+            isinstance(g, dict) and set(g) == {"group", "effect_pct"} and
+            isinstance(g["group"], str) and isinstance(g["effect_pct"], (int, float))
+            for g in ranking):
+        raise InputError(f"{ctx}: field 'reference_ranking' must be an array of "
+                         '{"group": name, "effect_pct": number}')
+    s["reference_ranking"] = ranking
+    ro = raw.get("ranking_outputs", s["outputs"])
+    if not isinstance(ro, list) or not all(o in s["outputs"] for o in ro):
+        raise InputError(f"{ctx}: field 'ranking_outputs' must list outputs of the study")
+    s["ranking_outputs"] = ro
+    s["file"] = ctx
+    return s
+
+
+def _row_label(row):
+    prefix = "intermittent_" if row.get("command") == "intermittent" else ""
+    return prefix + row.get("type", "")
+
+
+MUSCLE_FIELDS = ("dW_des", "dW_asc", "nu_CEdes", "nu_CEasc", "A_rel0", "B_rel0", "S_ecc",
+                 "F_ecc", "L_PEE0", "nu_PEE", "F_PEE", "dU_SEEnll", "dU_SEEl", "dF_SEE0", "D_SE",
+                 "R_SE", "F_max", "l_CEopt", "l_SEE0")
+ACTIVATION_FIELDS = ("q0", "m", "c", "eta", "k", "tau_q", "beta_q")
+
+
+def _check_path(q, kind, ctx):
+    parts = q["path"].split(".")
+    bad = InputError(f"{ctx}: field 'path' = \"{q['path']}\" is not a path of a {kind} base "
+                     "(see Study file: parameter)")
+    if kind == "ishigami":
+        if q["path"] not in ("x1", "x2", "x3") or q["mode"] != "value":
+            raise bad
+        return
+    if parts[0] == "muscles":
+        ok = (len(parts) == 3 and parts[2] in MUSCLE_FIELDS) or (
+            len(parts) == 4 and parts[2] == "activation" and parts[3] in ACTIVATION_FIELDS)
+        if not ok:
+            raise bad
+    elif parts[0] in ("row", "protocol"):
+        if len(parts) < 2:
+            raise bad
+    elif q["path"] in ("stimulation_scale", "elbow_load_N_m"):
+        pass
+    else:
+        raise bad
+    if q["mode"] == "scale" and parts[0] != "muscles":
+        raise InputError(f"{ctx}: field 'mode' = \"scale\" is for muscles.* paths")
+
+
+def _read_json(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+# Samples ------------------------------------------------------------------------
+
+def _to_range(u, q):
+    lo, hi = q["range"]
+    if q["distribution"] == "loguniform":
+        return math.exp(math.log(lo) + u * (math.log(hi) - math.log(lo)))
+    return lo + u * (hi - lo)
+
+
+def _distribution(study):
+    import openturns as ot
+    marginals = []
+    for q in study["parameters"]:
+        lo, hi = q["range"]
+        marginals.append(ot.LogUniform(math.log(lo), math.log(hi))
+                         if q["distribution"] == "loguniform" else ot.Uniform(lo, hi))
+    return ot.ComposedDistribution(marginals)
+
+
+def make_samples(study, size):
+    """The input points (rows: samples, columns: parameters), from the seed."""
+    params = study["parameters"]
+    d = len(params)
+    if study["method"] == "grid":
+        axes = [np.linspace(0, 1, q["levels"]) for q in params]
+        mesh = np.array(np.meshgrid(*axes, indexing="ij")).reshape(d, -1).T
+        return np.array([[_to_range(u, q) for u, q in zip(row, params)] for row in mesh])
+    if study["method"] == "sample":
+        if study["sampler"] == "sobol":
+            from scipy.stats import qmc
+            u = qmc.Sobol(d, scramble=True, seed=study["seed"]).random(size)
+        else:
+            u = np.random.default_rng(study["seed"]).random((size, d))
+        return np.array([[_to_range(x, q) for x, q in zip(row, params)] for row in u])
+    import openturns as ot
+    ot.RandomGenerator.SetSeed(study["seed"])
+    design = ot.SobolIndicesExperiment(_distribution(study), size, False).generate()
+    return np.array(design)
+
+
+# One sample on a worker ------------------------------------------------------------
+
+def _select(model, selector):
+    muscles = model["muscles"]
+    if selector == "*":
+        return muscles
+    chosen = [m for m in muscles if m["id"] == selector or m.get("group") == selector]
+    if not chosen:
+        raise InputError(f"no muscle or group '{selector}' in {model.get('name')}")
+    return chosen
+
+
+# The defaults of a muscle field not written in the model (Table 1), from the C++ table.
+@functools.lru_cache(maxsize=64)
+def _muscle_defaults(params_json):
+    return ehtm.Muscle(json.loads(params_json)).to_dict()
+
+
+def _apply(values, params, base):
+    """The inputs of one sample: (model dict, protocol dict, variation)."""
+    model = copy.deepcopy(base["model"]) if any(
+        q["path"].startswith("muscles.") for q in params) else base["model"]
+    protocol = copy.deepcopy(base["protocol"])
+    variation = {"stimulation_scale": 1.0, "elbow_load_N_m": 0.0}
+    for v, q in zip(values, params):
+        parts = q["path"].split(".")
+        if parts[0] == "muscles":
+            for m in _select(model, parts[1]):
+                p = m["params"]
+                target, key = (p.setdefault("activation", {}), parts[3]) if len(parts) == 4 \
+                    else (p, parts[2])
+                if q["mode"] == "scale":
+                    full = _muscle_defaults(json.dumps(p, sort_keys=True))
+                    current = full["activation"][key] if len(parts) == 4 else full[key]
+                    target[key] = current * v
+                else:
+                    target[key] = v
+        elif parts[0] == "protocol":
+            _set(protocol, parts[1:], v)
+        elif parts[0] == "row":
+            rows = protocol["controllers"]
+            for i, r in enumerate(rows):
+                label = r if isinstance(r, str) else r.get("name") or _row_label(r)
+                if label == base["controller"]:
+                    if isinstance(r, str):
+                        rows[i] = r = {"type": r}
+                    _set(r, parts[1:], v)
+        else:
+            variation[q["path"]] = v
+    return model, protocol, variation
+
+
+def _set(obj, keys, value):
+    for k in keys[:-1]:
+        obj = obj[int(k)] if isinstance(obj, list) else obj.setdefault(k, {})
+    if isinstance(obj, list):
+        obj[int(keys[-1])] = value
+    else:
+        obj[keys[-1]] = value
+
+
+def _ishigami(x):
+    return {"y": math.sin(x[0]) + 7 * math.sin(x[1]) ** 2 + 0.1 * x[2] ** 4 * math.sin(x[0])}
+
+
+def evaluate(values, params, outputs, base):
+    """One sample: its outputs (NaN where a run gives none) and an error text ("" if none)."""
+    try:
+        if base["kind"] == "ishigami":
+            result = _ishigami(values)
+        else:
+            model, protocol, variation = _apply(values, params, base)
+            arm = base["arm"] if model is base["model"] else ehtm.Arm(model)
+            result = ehtm._ehtm.kistemaker_sample(
+                protocol, arm._model, base["equilibria"], base["controller"],
+                float(variation["stimulation_scale"]), float(variation["elbow_load_N_m"]),
+                "peak_muscle_force_N" in outputs)
+            if result["failed"]:
+                return [math.nan] * len(outputs), (
+                    f"simulation failed at t = {result['time_s']:.6g} s: {result['failure']}")
+        return [float(result[o]) for o in outputs], ""
+    except (InputError, ehtm.SimulationError, RuntimeError, ValueError, KeyError) as e:
+        return [math.nan] * len(outputs), f"{type(e).__name__}: {e}"
+
+
+def run_chunk(base, params, outputs, chunk):
+    """A chunk on a worker: [(sample id, values)] -> rows (id, values, outputs, error)."""
+    if base["kind"] == "kistemaker" and "arm" not in base:
+        base = dict(base, arm=_worker_arm(json.dumps(base["model"], sort_keys=True)))
+    rows = []
+    for sample_id, values in chunk:
+        outs, error = evaluate(values, params, outputs, base)
+        rows.append((sample_id, list(values), outs, error))
+    return rows
+
+
+# The base arm, built once per worker process and reused by every chunk.
+@functools.lru_cache(maxsize=4)
+def _worker_arm(model_json):
+    return ehtm.Arm(json.loads(model_json))
+
+
+def prepare_base(study, out_dir, log):
+    """The base as the workers get it: dicts only (they travel), equilibria
+    found once here (cached in out_dir/base_equilibria.json)."""
+    b = study["base"]
+    if b["kind"] == "ishigami":
+        return {"kind": "ishigami"}
+    model = _read_json(b["arm"])
+    protocol = _read_json(b["protocol"])
+    if b["equilibria"]:
+        eps = _read_json(b["equilibria"])
+    else:
+        cache = os.path.join(out_dir, "base_equilibria.json")
+        if os.path.isfile(cache):
+            eps = _read_json(cache)
+            log(f"equilibria from {cache}")
+        else:
+            angles = [protocol["start_angle_deg"]] + list(protocol["target_angles_deg"])
+            log(f"optimising the base arm's equilibria at {angles} deg (once)")
+            eps = ehtm.find_equilibria(ehtm.Arm(model), angles, **protocol.get("optimisation", {}))
+            if not eps.pop("all_verified"):
+                raise ehtm.SimulationError("an equilibrium of the base arm did not hold", 0.0)
+            eps.pop("evaluations", None)
+            _write_atomic(cache, json.dumps(eps, indent=1))
+    # Checked once on the client: a bad base is an input error before any worker.
+    ehtm._ehtm.kistemaker_sample(protocol, ehtm.Arm(model)._model, eps, b["controller"], 1.0,
+                                 0.0, False)
+    return {"kind": "kistemaker", "model": model, "protocol": protocol, "equilibria": eps,
+            "controller": b["controller"]}
+
+
+# Files ---------------------------------------------------------------------------
+
+def _write_atomic(path, text):
+    with open(path + ".part", "w") as f:
+        f.write(text)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(path + ".part", path)
+
+
+def _header(study):
+    return ["sample_id"] + [q["name"] for q in study["parameters"]] + study["outputs"] + ["error"]
+
+
+def _format_row(row):
+    sample_id, values, outs, error = row
+    return [str(sample_id)] + [repr(float(v)) for v in values] + \
+        ["" if math.isnan(o) else repr(float(o)) for o in outs] + [error]
+
+
+def read_partial(path, study):
+    """Rows already in a results file (a cut-short last line is dropped)."""
+    if not os.path.exists(path):
+        return {}
+    with open(path, newline="") as f:
+        text = f.read()
+    if text and not text.endswith("\n"):
+        text = text[: text.rfind("\n") + 1]  # a row cut short by a kill
+    reader = csv.reader(io.StringIO(text))
+    header = next(reader, None)
+    if header != _header(study):
+        raise InputError(f"{path}: its columns are not this study's ({', '.join(_header(study))})")
+    d = len(study["parameters"])
+    rows = {}
+    for r in reader:
+        if len(r) != len(header):
+            continue
+        outs = [math.nan if x == "" else float(x) for x in r[1 + d:-1]]
+        rows[int(r[0])] = (int(r[0]), [float(x) for x in r[1:1 + d]], outs, r[-1])
+    return rows
+
+
+# The study -------------------------------------------------------------------------
+
+def _security(tls):
+    if not tls or not any(tls):
+        return None
+    if not all(tls):
+        raise InputError("--tls-ca-file, --tls-cert and --tls-key go together")
+    for option, path in zip(("--tls-ca-file", "--tls-cert", "--tls-key"), tls):
+        if not os.path.isfile(path):
+            raise InputError(f"{option}: no such file: {path}")
+    from distributed.security import Security
+    ca, cert, key = tls
+    return Security(tls_ca_file=ca, tls_client_cert=cert, tls_client_key=key,
+                    tls_scheduler_cert=cert, tls_scheduler_key=key, tls_worker_cert=cert,
+                    tls_worker_key=key, require_encryption=True)
+
+
+def run_study(path, out_dir, workers=None, scheduler=None, quick=False, resume=False, tls=None,
+              progress=True, log=None):
+    """Runs the study file `path` into `out_dir` (see the module's doc).
+    Returns a dict: rows (sorted by sample id), samples, timings, indices."""
+    log = log or (lambda line: print(line, file=sys.stderr, flush=True))
+    study = read_study(path)
+    security = _security(tls)
+    if workers is not None and (not isinstance(workers, int) or workers < 1):
+        raise InputError(f"--workers: {workers} is outside the allowed range [1, inf)")
+    if workers is not None and scheduler:
+        raise InputError("--workers: not with --scheduler (its workers are its own)")
+    os.makedirs(out_dir, exist_ok=True)
+    size = study["quick_size"] if quick else study["size"]
+    final = os.path.join(out_dir, "results.csv")
+    partial = final + ".part"
+    if not resume and (os.path.exists(partial) or os.path.exists(final)):
+        raise InputError(f"--out {out_dir}: has results of a study already (--resume goes on "
+                         "with them; or use another folder)")
+    samples = make_samples(study, size)
+    log(f"{study['method']} study of {len(study['parameters'])} parameters: {len(samples)} "
+        f"samples (seed {study['seed']}), outputs {', '.join(study['outputs'])}")
+    started = time.monotonic()
+    base = prepare_base(study, out_dir, log)
+    done = read_partial(partial, study) if resume else {}
+    if resume and not done and os.path.exists(final):
+        done = read_partial(final, study)
+    for sample_id, row in done.items():
+        if sample_id >= len(samples) or not np.array_equal(row[1], samples[sample_id]):
+            raise InputError(f"{partial}: sample {sample_id} is not this study's (another seed, "
+                             "size or --quick?)")
+    pending = [(i, samples[i].tolist()) for i in range(len(samples)) if i not in done]
+    if done:
+        log(f"resuming: {len(done)} samples done, {len(pending)} to go")
+    timings = {"samples": len(samples), "run": len(pending)}
+    if pending:
+        timings.update(_run_on_dask(study, base, pending, partial, done, workers, scheduler,
+                                    security, progress, log))
+    rows = [done[i] for i in sorted(done)]
+    lines = io.StringIO()
+    w = csv.writer(lines, lineterminator="\n")
+    w.writerow(_header(study))
+    for r in rows:
+        w.writerow(_format_row(r))
+    _write_atomic(final, lines.getvalue())
+    if os.path.exists(partial):
+        os.remove(partial)
+    timings["wall_s"] = time.monotonic() - started
+    failed = sum(1 for r in rows if r[3])
+    log(f"{len(rows)} samples in {final} ({failed} failed)")
+    result = {"study": study, "rows": rows, "samples": samples, "timings": timings,
+              "failed": failed}
+    from ehtm import study_report
+    result["indices"] = study_report.write_report(study, result, out_dir, quick)
+    return result
+
+
+def _run_on_dask(study, base, pending, partial, done, workers, scheduler, security, progress,
+                 log):
+    from distributed import Client, LocalCluster, as_completed
+    cluster = None
+    t0 = time.monotonic()
+    if scheduler:
+        client = Client(scheduler, security=security, timeout=30)
+        where = f"scheduler {scheduler}"
+    else:
+        n = workers or os.cpu_count() or 1
+        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+                               host="127.0.0.1", dashboard_address=None, security=security,
+                               protocol="tls://" if security else None)
+        client = Client(cluster, security=security)
+        where = f"a local cluster of {n} worker processes on 127.0.0.1"
+    n_workers = len(client.scheduler_info()["workers"])
+    log(f"running on {where} ({n_workers} workers), chunks of {study['chunk_size']}")
+    t_cluster = time.monotonic() - t0
+    # The task by its importable name: under `python3 -m ehtm.study` this
+    # module is __main__, which a worker's __main__ is not.
+    from ehtm.study import run_chunk as task
+    try:
+        base_future = client.scatter(base, broadcast=True)
+        k = study["chunk_size"]
+        futures = [client.submit(task, base_future, study["parameters"], study["outputs"],
+                                 pending[i:i + k], pure=False) for i in range(0, len(pending), k)]
+        new_file = not os.path.exists(partial)
+        bar = None
+        if progress:
+            from tqdm import tqdm
+            bar = tqdm(total=len(pending) + len(done), initial=len(done), unit="sample",
+                       file=sys.stderr, smoothing=0.1)
+        t1 = time.monotonic()
+        with open(partial, "a", newline="") as f:
+            w = csv.writer(f, lineterminator="\n")
+            if new_file:
+                w.writerow(_header(study))
+            for future in as_completed(futures):
+                chunk_rows = future.result()
+                for r in chunk_rows:
+                    w.writerow(_format_row(r))
+                    done[r[0]] = r
+                f.flush()
+                os.fsync(f.fileno())
+                if bar:
+                    bar.update(len(chunk_rows))
+        if bar:
+            bar.close()
+        t_run = time.monotonic() - t1
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+    return {"cluster_s": t_cluster, "run_s": t_run, "workers": n_workers,
+            "rate_per_s": len(pending) / t_run if t_run > 0 else math.nan}
+
+
+# Command line ---------------------------------------------------------------------
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(
+        prog="ehtm-study", description="Parameter studies of ehtm-arm on Dask. Exit codes: 0 "
+        "done, 2 bad input, 3 the study's base failed, 130 interrupted (--resume goes on), 1 "
+        "an internal error.")
+    sub = parser.add_subparsers(dest="command", required=True)
+    run = sub.add_parser("run", help="run a study file")
+    run.add_argument("study", help="the study file (JSON)")
+    run.add_argument("--out", required=True, help="output folder")
+    run.add_argument("--workers", type=int, help="local worker processes (default: one per core)")
+    run.add_argument("--scheduler", help="address of a running dask scheduler, "
+                     "e.g. tcp://HOST:8786 or tls://HOST:8786")
+    run.add_argument("--quick", action="store_true", help="the study's quick_size")
+    run.add_argument("--resume", action="store_true", help="go on with the results in --out")
+    run.add_argument("--tls-ca-file", help="TLS: the certificate authority's certificate")
+    run.add_argument("--tls-cert", help="TLS: this client's certificate")
+    run.add_argument("--tls-key", help="TLS: this client's private key")
+    run.add_argument("--no-progress", action="store_true", help="no progress bar")
+    sub.add_parser("format", help="print the study file format (Markdown)")
+    args = parser.parse_args(argv)
+    if args.command == "format":
+        print(format_markdown(), end="")
+        return 0
+    try:
+        r = run_study(args.study, args.out, workers=args.workers, scheduler=args.scheduler,
+                      quick=args.quick, resume=args.resume,
+                      tls=(args.tls_ca_file, args.tls_cert, args.tls_key),
+                      progress=not args.no_progress)
+    except InputError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    except ehtm.SimulationError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 3
+    except KeyboardInterrupt:
+        print(f"interrupted: the rows so far are in {args.out}/results.csv.part (--resume goes "
+              "on)", file=sys.stderr)
+        return 130
+    print(f"ehtm-study: {r['timings']['samples']} samples, {r['failed']} failed, "
+          f"{r['timings']['wall_s']:.1f} s; results in {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,196 @@
+"""The analysis and report of a parameter study (ehtm.study): Sobol indices by
+OpenTURNS from Saltelli's design (the study's estimator, bootstrap
+intervals), indices.csv, indices.md, indices.png and report.md."""
+
+import math
+import os
+
+import numpy as np
+
+
+ESTIMATOR_NAMES = {"saltelli": "Saltelli", "martinez": "Martinez", "jansen": "Jansen",
+                   "mauntz_kucherenko": "Mauntz-Kucherenko"}
+
+
+def sobol_indices(study, samples, outputs_matrix, size):
+    """First-order and total indices with their intervals, per output:
+    {output: {"first": [...], "first_lo": [...], ...}} or {output: {"error": text}}."""
+    import openturns as ot
+    d = len(study["parameters"])
+    out = {}
+    for j, name in enumerate(study["outputs"]):
+        y = outputs_matrix[:, j]
+        if not np.all(np.isfinite(y)):
+            bad = int(np.sum(~np.isfinite(y)))
+            out[name] = {"error": f"{bad} of {len(y)} samples have no value (failed runs or "
+                                  "never settled); Saltelli's estimator needs every one"}
+            continue
+        if np.ptp(y) == 0:
+            out[name] = {"error": "the output is constant over the samples"}
+            continue
+        ot.RandomGenerator.SetSeed(study["seed"])  # the bootstrap's resamples
+        estimator = {"saltelli": ot.SaltelliSensitivityAlgorithm,
+                     "martinez": ot.MartinezSensitivityAlgorithm,
+                     "jansen": ot.JansenSensitivityAlgorithm,
+                     "mauntz_kucherenko": ot.MauntzKucherenkoSensitivityAlgorithm}
+        algorithm = estimator[study["estimator"]](
+            ot.Sample(samples), ot.Sample(y.reshape(-1, 1)), size)
+        algorithm.setBootstrapSize(study["bootstrap"])
+        algorithm.setConfidenceLevel(study["confidence"])
+        first = algorithm.getFirstOrderIndices()
+        total = algorithm.getTotalOrderIndices()
+        fi = algorithm.getFirstOrderIndicesInterval()
+        ti = algorithm.getTotalOrderIndicesInterval()
+        out[name] = {
+            "first": [first[i] for i in range(d)],
+            "first_lo": [fi.getLowerBound()[i] for i in range(d)],
+            "first_hi": [fi.getUpperBound()[i] for i in range(d)],
+            "total": [total[i] for i in range(d)],
+            "total_lo": [ti.getLowerBound()[i] for i in range(d)],
+            "total_hi": [ti.getUpperBound()[i] for i in range(d)],
+        }
+    return out
+
+
+def group_ranking(study, indices):
+    """Groups by the mean over ranking_outputs of the sum of their members'
+    total indices (an upper bound of the group's own total index)."""
+    groups = []
+    for q in study["parameters"]:
+        if q["group"] not in groups:
+            groups.append(q["group"])
+    scores = {}
+    for g in groups:
+        members = [i for i, q in enumerate(study["parameters"]) if q["group"] == g]
+        values = [sum(indices[o]["total"][i] for i in members)
+                  for o in study["ranking_outputs"] if "total" in indices[o]]
+        scores[g] = float(np.mean(values)) if values else math.nan
+    return sorted(scores.items(), key=lambda kv: (-kv[1] if math.isfinite(kv[1]) else 0, kv[0]))
+
+
+def _f(x, fmt="%.3f"):
+    return "" if x is None or not math.isfinite(x) else fmt % x
+
+
+def write_report(study, result, out_dir, quick):
+    rows = result["rows"]
+    samples = np.array([r[1] for r in rows])
+    outputs = np.array([r[2] for r in rows], dtype=float)
+    timings = result["timings"]
+    names = [q["name"] for q in study["parameters"]]
+    indices = None
+    md = [f"# Parameter study: {study['file']}\n", study["description"] + "\n" if
+          study["description"] else "",
+          f"Method {study['method']}, {timings['samples']} samples"
+          f"{' (--quick)' if quick else ''}, seed {study['seed']}; {result['failed']} failed. "
+          f"This run simulated {timings['run']} of them in {_f(timings['wall_s'], '%.1f')} s wall"
+          + (f" on {timings['workers']} Dask workers ({_f(timings['rate_per_s'], '%.1f')} "
+             f"samples/s; cluster start {_f(timings['cluster_s'], '%.1f')} s)"
+             if "workers" in timings else "") + ".\n",
+          "| parameter | path | mode | range | unit | group |\n|---|---|---|---|---|---|"]
+    for q in study["parameters"]:
+        md.append(f"| {q['name']} | `{q['path']}` | {q['mode']} | [{q['range'][0]:g}, "
+                  f"{q['range'][1]:g}] | {q['unit']} | {q['group']} |")
+    if study["sources"]:
+        md.append("\nRanges: " + study["sources"])
+    md.append("\n| output | min | mean | max |\n|---|---|---|---|")
+    for j, o in enumerate(study["outputs"]):
+        y = outputs[:, j][np.isfinite(outputs[:, j])] if len(outputs) else np.array([])
+        md.append(f"| {o} | {_f(y.min() if y.size else None)} | "
+                  f"{_f(y.mean() if y.size else None)} | {_f(y.max() if y.size else None)} |")
+    failures = [r for r in rows if r[3]]
+    if failures:
+        md.append(f"\nFailed samples ({len(failures)}; their error is in results.csv), first: "
+                  f"{failures[0][0]}: {failures[0][3]}")
+    if study["method"] == "sensitivity":
+        size = study["quick_size"] if quick else study["size"]
+        indices = sobol_indices(study, samples, outputs, size)
+        _write_indices(study, indices, out_dir, names)
+        md.append(f"\n## Sobol indices\n\n{ESTIMATOR_NAMES[study['estimator']]}'s estimator "
+                  "on Saltelli's design (OpenTURNS), "
+                  f"{study['bootstrap']} bootstrap resamples, {study['confidence']:g} intervals: "
+                  "indices.md, indices.csv, indices.png.\n")
+        ranking = group_ranking(study, indices)
+        md.append(f"**Ranking** of the groups by their total index (summed over members, mean "
+                  f"over {', '.join(study['ranking_outputs'])}):\n")
+        for k, (g, s) in enumerate(ranking):
+            md.append(f"{k + 1}. {g}: {_f(s)}")
+        if study["reference_ranking"]:
+            md.append("\n" + _compare(ranking, study["reference_ranking"]))
+    report = "\n".join(md) + "\n"
+    with open(os.path.join(out_dir, "report.md.part"), "w") as f:
+        f.write(report)
+    os.replace(os.path.join(out_dir, "report.md.part"), os.path.join(out_dir, "report.md"))
+    return indices
+
+
+def _compare(ours, reference):
+    ref_order = [g["group"] for g in reference]
+    our_order = [g for g, _ in ours if g in ref_order]
+    lines = ["**Against the published ranking** (" + ", ".join(
+        f"{g['group']} {g['effect_pct']:g} %" for g in reference) + "):", ""]
+    if our_order == ref_order:
+        lines.append("Our ranking of these groups is the same: " + " > ".join(our_order) + ".")
+    else:
+        lines.append("Our ranking differs: ours " + " > ".join(our_order) + "; published " +
+                     " > ".join(ref_order) + ".")
+        for k, (a, b) in enumerate(zip(our_order, ref_order)):
+            if a != b:
+                lines.append(f"- place {k + 1}: ours {a}, published {b}")
+    missing = [g for g in ref_order if g not in dict(ours)]
+    if missing:
+        lines.append("Not varied here: " + ", ".join(missing) + ".")
+    return "\n".join(lines)
+
+
+def _write_indices(study, indices, out_dir, names):
+    csv_lines = ["output,parameter,first_order,first_order_low,first_order_high,total,"
+                 "total_low,total_high"]
+    md = ["# Sobol indices\n", f"{ESTIMATOR_NAMES[study['estimator']]}'s estimator on "
+          f"Saltelli's design; {study['confidence']:g} bootstrap intervals "
+          f"({study['bootstrap']} resamples).\n"]
+    for o, ind in indices.items():
+        md.append(f"## {o}\n")
+        if "error" in ind:
+            md.append(f"Not computed: {ind['error']}.\n")
+            continue
+        md.append("| parameter | first order | interval | total | interval |\n|---|---|---|---|---|")
+        for i, n in enumerate(names):
+            csv_lines.append(",".join([o, n] + [repr(ind[k][i]) for k in (
+                "first", "first_lo", "first_hi", "total", "total_lo", "total_hi")]))
+            md.append(f"| {n} | {_f(ind['first'][i])} | [{_f(ind['first_lo'][i])}, "
+                      f"{_f(ind['first_hi'][i])}] | {_f(ind['total'][i])} | "
+                      f"[{_f(ind['total_lo'][i])}, {_f(ind['total_hi'][i])}] |")
+        md.append("")
+    for name, text in (("indices.csv", "\n".join(csv_lines) + "\n"),
+                       ("indices.md", "\n".join(md) + "\n")):
+        with open(os.path.join(out_dir, name + ".part"), "w") as f:
+            f.write(text)
+        os.replace(os.path.join(out_dir, name + ".part"), os.path.join(out_dir, name))
+    _plot(indices, names, os.path.join(out_dir, "indices.png"))
+
+
+def _plot(indices, names, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    shown = [(o, ind) for o, ind in indices.items() if "error" not in ind]
+    if not shown:
+        return
+    fig, axes = plt.subplots(len(shown), 1, figsize=(max(6, 0.6 * len(names) + 2),
+                                                     2.6 * len(shown)), squeeze=False)
+    x = np.arange(len(names))
+    for ax, (o, ind) in zip(axes[:, 0], shown):
+        for offset, key, label in ((-0.2, "first", "first order"), (0.2, "total", "total")):
+            v = np.array(ind[key])
+            err = np.array([v - np.array(ind[key + "_lo"]), np.array(ind[key + "_hi"]) - v])
+            ax.bar(x + offset, v, 0.4, yerr=np.clip(err, 0, None), capsize=2, label=label)
+        ax.set_title(o, fontsize=10)
+        ax.set_xticks(x)
+        ax.set_xticklabels(names, rotation=45, ha="right", fontsize=8)
+        ax.grid(axis="y", alpha=0.3)
+    axes[0, 0].legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path + ".part.png", dpi=110)
+    plt.close(fig)
+    os.replace(path + ".part.png", path)

@@ -1,0 +1,229 @@
+"""ehtm.study: parameter studies on Dask. Every server listens on 127.0.0.1,
+is started here and stopped in a finally, by its own PID."""
+
+import csv
+import json
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+import ehtm
+from ehtm import study, study_report
+
+ROOT = os.path.normpath(os.path.join(os.path.dirname(__file__), "..", ".."))
+DATA = os.path.join(ROOT, "tests", "data")
+ENV = dict(os.environ)
+
+
+def fixture_study(tmp_path, name="two_muscle_study.json", **changes):
+    """A fixture study file with absolute base paths (so it may live in tmp_path)."""
+    with open(os.path.join(DATA, name)) as f:
+        s = json.load(f)
+    for key in ("arm", "protocol", "equilibria"):
+        if key in s["base"]:
+            s["base"][key] = os.path.join(DATA, s["base"][key])
+    s.update(changes)
+    path = tmp_path / ("study_" + name)
+    path.write_text(json.dumps(s))
+    return str(path)
+
+
+def read_rows(path):
+    with open(path, newline="") as f:
+        return list(csv.reader(f))
+
+
+def run_cli(*args, **kw):
+    return subprocess.run([sys.executable, "-m", "ehtm.study", *args], env=ENV,
+                          capture_output=True, text=True, timeout=120, **kw)
+
+
+def test_ishigami_indices_are_recovered_within_their_intervals(tmp_path):
+    r = study.run_study(os.path.join(DATA, "ishigami_study.json"), str(tmp_path / "out"),
+                        workers=2, progress=False, log=lambda line: None)
+    known_first, known_total = (0.314, 0.442, 0.0), (0.558, 0.442, 0.244)
+    samples = np.array([row[1] for row in r["rows"]])
+    outputs = np.array([row[2] for row in r["rows"]])
+    for estimator in study.ESTIMATORS:  # the study's default and the others, same runs
+        s = dict(r["study"], estimator=estimator)
+        ind = study_report.sobol_indices(s, samples, outputs, s["size"])["y"]
+        if estimator == r["study"]["estimator"]:
+            assert ind == r["indices"]["y"]
+        for i in range(3):
+            assert ind["first_lo"][i] <= known_first[i] <= ind["first_hi"][i], (estimator, i)
+            assert ind["total_lo"][i] <= known_total[i] <= ind["total_hi"][i], (estimator, i)
+        # x3 acts only through its interaction with x1, x2 only alone.
+        assert ind["first"][2] < 0.1 < ind["total"][2], estimator
+        assert abs(ind["first"][1] - ind["total"][1]) < 0.05, estimator
+    lines = (tmp_path / "out" / "indices.csv").read_text().splitlines()
+    assert lines[0].startswith("output,parameter,first_order") and len(lines) == 4
+    assert (tmp_path / "out" / "indices.png").stat().st_size > 1000
+    assert "x1" in (tmp_path / "out" / "report.md").read_text()
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def test_a_real_cluster_on_localhost_gives_the_one_worker_results(tmp_path):
+    s = fixture_study(tmp_path)
+    local = run_cli("run", s, "--out", str(tmp_path / "local"), "--workers", "1", "--no-progress")
+    assert local.returncode == 0, local.stderr
+    port = free_port()
+    address = f"tcp://127.0.0.1:{port}"
+    procs = []
+    try:
+        procs.append(subprocess.Popen(
+            [sys.executable, "-m", "distributed.cli.dask_scheduler", "--host", "127.0.0.1",
+             "--port", str(port), "--no-dashboard"], env=ENV, stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL))
+        for _ in range(2):
+            procs.append(subprocess.Popen(
+                [sys.executable, "-m", "distributed.cli.dask_worker", address, "--nworkers", "1",
+                 "--nthreads", "1", "--host", "127.0.0.1", "--no-dashboard"], env=ENV,
+                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
+        from distributed import Client
+        deadline = time.monotonic() + 60
+        while True:  # the scheduler up, then both workers listed
+            try:
+                with Client(address, timeout=5) as c:
+                    c.wait_for_workers(2, timeout=max(1, deadline - time.monotonic()))
+                break
+            except OSError:
+                assert time.monotonic() < deadline, "the scheduler did not start"
+                time.sleep(0.2)
+        remote = run_cli("run", s, "--out", str(tmp_path / "remote"), "--scheduler", address,
+                         "--no-progress")
+        assert remote.returncode == 0, remote.stderr
+        assert "(2 workers)" in remote.stderr
+    finally:
+        for p in procs:
+            p.terminate()
+        for p in procs:
+            try:
+                p.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                p.kill()
+    a, b = read_rows(tmp_path / "local" / "results.csv"), read_rows(tmp_path / "remote" /
+                                                                     "results.csv")
+    assert len(a) == 33 and a == b
+
+
+def test_a_killed_study_resumes_with_nothing_lost_or_twice(tmp_path):
+    s = fixture_study(tmp_path, size=96, chunk_size=4)
+    whole = run_cli("run", s, "--out", str(tmp_path / "whole"), "--workers", "1", "--no-progress")
+    assert whole.returncode == 0, whole.stderr
+    out = tmp_path / "killed"
+    partial = out / "results.csv.part"
+    p = subprocess.Popen([sys.executable, "-m", "ehtm.study", "run", s, "--out", str(out),
+                          "--workers", "1", "--no-progress"], env=ENV,
+                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                         start_new_session=True)
+    try:
+        deadline = time.monotonic() + 60
+        while not (partial.exists() and len(partial.read_text().splitlines()) > 9):
+            assert p.poll() is None and time.monotonic() < deadline, "no rows came"
+            time.sleep(0.01)
+        os.kill(p.pid, signal.SIGKILL)  # the client, at once
+        p.wait(timeout=10)
+    finally:
+        try:
+            os.killpg(p.pid, signal.SIGKILL)  # and its local cluster's workers
+        except ProcessLookupError:
+            pass
+    assert not (out / "results.csv").exists()  # nothing cut short under the final name
+    written = read_rows(partial)
+    assert 9 <= len(written) - 1 < 96
+    resumed = run_cli("run", s, "--out", str(out), "--workers", "2", "--resume", "--no-progress")
+    assert resumed.returncode == 0, resumed.stderr
+    assert "resuming:" in resumed.stderr
+    rows = read_rows(out / "results.csv")
+    ids = [r[0] for r in rows[1:]]
+    assert len(ids) == len(set(ids)) == 96
+    assert rows == read_rows(tmp_path / "whole" / "results.csv")
+    assert not partial.exists()
+
+
+def test_a_failed_sample_is_recorded_and_the_study_goes_on(tmp_path):
+    s = fixture_study(tmp_path, method="grid", parameters=[
+        {"name": "l_SEE0", "path": "muscles.BRAC.l_SEE0", "mode": "scale", "range": [1.0, 3.0],
+         "levels": 2, "unit": "-"}])
+    with open(s) as f:
+        spec = json.load(f)
+    for key in ("size", "quick_size", "sampler"):
+        spec.pop(key)
+    with open(s, "w") as f:
+        json.dump(spec, f)
+    r = run_cli("run", s, "--out", str(tmp_path / "out"), "--workers", "1", "--no-progress")
+    assert r.returncode == 0, r.stderr
+    rows = read_rows(tmp_path / "out" / "results.csv")
+    assert rows[1][-1] == "" and float(rows[1][2]) > 0
+    assert "slack" in rows[2][-1] and rows[2][2] == ""  # no output, the error instead
+    assert "1 failed" in r.stdout
+
+
+@pytest.mark.parametrize("change, field", [
+    ({"method": "anneal"}, "'method'"),
+    ({"outputs": ["speed"]}, "speed"),
+    ({"parameters": [{"name": "k", "path": "muscles.*.stiffness", "range": [1, 2],
+                      "unit": "-"}]}, "'path'"),
+    ({"parameters": [{"name": "k", "path": "row.kp", "range": [3, 2], "unit": "-"}]}, "'range'"),
+    ({"parameters": [{"name": "k", "path": "row.kp", "range": [1, 2]}]}, "'unit'"),
+    ({"size": 0}, "'size'"),
+    ({"seed": -1}, "'seed'"),
+    ({"chunksize": 4}, "chunksize"),
+])
+def test_a_malformed_study_is_an_input_error_before_any_worker(tmp_path, change, field):
+    s = fixture_study(tmp_path, **change)
+    lines = []
+    with pytest.raises(ehtm.InputError, match=field) as e:
+        study.run_study(s, str(tmp_path / "out"), workers=1, progress=False, log=lines.append)
+    assert s in str(e.value)
+    assert not any("running on" in line for line in lines)
+    if change.get("method") == "anneal":  # the command line says the same, exit 2
+        r = run_cli("run", s, "--out", str(tmp_path / "cli"))
+        assert r.returncode == 2 and field.strip("'") in r.stderr
+
+
+def test_a_local_study_over_tls_gives_the_same_results(tmp_path):
+    certs = tmp_path / "certs"
+    certs.mkdir()
+    ca, ca_key, key, cert = (str(certs / n) for n in ("ca.pem", "ca.key", "key.pem", "cert.pem"))
+    openssl = ["openssl"]
+    subprocess.run(openssl + ["req", "-x509", "-newkey", "rsa:2048", "-nodes", "-keyout", ca_key,
+                              "-out", ca, "-days", "2", "-subj", "/CN=ehtm test CA"],
+                   check=True, capture_output=True)
+    csr = str(certs / "req.csr")
+    subprocess.run(openssl + ["req", "-newkey", "rsa:2048", "-nodes", "-keyout", key, "-out",
+                              csr, "-subj", "/CN=127.0.0.1"], check=True, capture_output=True)
+    ext = certs / "ext.cnf"
+    ext.write_text("subjectAltName=IP:127.0.0.1\n")
+    subprocess.run(openssl + ["x509", "-req", "-in", csr, "-CA", ca, "-CAkey", ca_key,
+                              "-CAcreateserial", "-out", cert, "-days", "2", "-extfile",
+                              str(ext)], check=True, capture_output=True)
+    s = fixture_study(tmp_path, size=8)
+    plain = run_cli("run", s, "--out", str(tmp_path / "plain"), "--workers", "1", "--no-progress")
+    tls = run_cli("run", s, "--out", str(tmp_path / "tls"), "--workers", "1", "--no-progress",
+                  "--tls-ca-file", ca, "--tls-cert", cert, "--tls-key", key)
+    assert plain.returncode == 0 and tls.returncode == 0, tls.stderr
+    assert read_rows(tmp_path / "plain" / "results.csv") == read_rows(tmp_path / "tls" /
+                                                                      "results.csv")
+    half = run_cli("run", s, "--out", str(tmp_path / "half"), "--tls-ca-file", ca)
+    assert half.returncode == 2 and "go together" in half.stderr
+
+
+def test_the_readmes_study_format_is_the_declared_one():
+    with open(os.path.join(ROOT, "README.md")) as f:
+        text = f.read()
+    begin, end = "<!-- ehtm-study format: begin -->\n", "<!-- ehtm-study format: end -->"
+    assert begin in text, "the README has no study format section"
+    section = text.split(begin, 1)[1].split(end, 1)[0]
+    assert section == study.format_markdown(), "README out of date: scripts/update_formats.sh"
