@@ -92,6 +92,12 @@ json inputJson(const py::object& source, const std::string& what, std::string* c
                    py::str(source.get_type().attr("__name__")).cast<std::string>());
 }
 
+// A Kistemaker protocol from a path or a dict; `context` names it.
+KistemakerProtocol kistemakerProtocolOf(const py::object& source, std::string* context) {
+  return kistemakerProtocolFromJson(inputJson(source, "Kistemaker protocol", context),
+                                    *context);
+}
+
 // A sampled signal from Python: equal lengths, at least one sample, finite,
 // increasing times.
 Signal signal(const char* function, const char* name, const std::vector<double>& t,
@@ -296,8 +302,7 @@ PYBIND11_MODULE(_ehtm, m) {
                          const ArmModel& target, const std::string& out_dir,
                          bool reoptimise, int threads) {
     std::string context;
-    const json j = inputJson(protocol_source, "Kistemaker protocol", &context);
-    const KistemakerProtocol p = kistemakerProtocolFromJson(j, context);
+    const KistemakerProtocol p = kistemakerProtocolOf(protocol_source, &context);
     KistemakerStudyOptions o;
     o.out_dir = out_dir;
     o.reoptimise = reoptimise;
@@ -380,8 +385,7 @@ PYBIND11_MODULE(_ehtm, m) {
                    const ArmModel& target, const std::string& out_dir, bool reoptimise,
                    int threads) {
     std::string context;
-    const json j = inputJson(protocol_source, "Kistemaker protocol", &context);
-    const KistemakerProtocol p = kistemakerProtocolFromJson(j, context);
+    const KistemakerProtocol p = kistemakerProtocolOf(protocol_source, &context);
     TuningOptions o;
     o.context = context;
     o.out_dir = out_dir;

@@ -1,12 +1,12 @@
 // `ehtm kistemaker`: the whole study of the paper's section 3.2
 // (experiment/kistemaker_study.h).
 
-#include <chrono>
 #include <cstdio>
 #include <memory>
 #include <string>
 
 #include "ehtm/commands.h"
+#include "ehtm/options.h"
 #include "experiment/kistemaker_study.h"
 
 namespace ehtm::cli {
@@ -71,13 +71,7 @@ void addKistemakerCommand(CLI::App& app) {
       study.reference = readReferenceCsv(o->reference);
       study.reference_name = o->reference;
     }
-    const auto start = std::chrono::steady_clock::now();
-    if (!o->quiet) {
-      study.progress = [start](const std::string& line) {
-        const std::chrono::duration<double> t = std::chrono::steady_clock::now() - start;
-        std::fprintf(stderr, "[%6.2f s] %s\n", t.count(), line.c_str());
-      };
-    }
+    study.progress = progressPrinter(o->quiet);
     std::printf("%s", runKistemakerStudy(p, source, target, study).markdown.c_str());
   });
 }

@@ -1,5 +1,7 @@
 #include "ehtm/options.h"
 
+#include <chrono>
+#include <cstdio>
 #include <sstream>
 
 #include "common/input_error.h"
@@ -25,6 +27,15 @@ nlohmann::json optionValue(const std::string& text, bool list) {
   std::string item;
   while (std::getline(ss, item, ',')) out.push_back(scalar(item));
   return out;
+}
+
+std::function<void(const std::string&)> progressPrinter(bool quiet) {
+  if (quiet) return {};
+  const auto start = std::chrono::steady_clock::now();
+  return [start](const std::string& line) {
+    const std::chrono::duration<double> t = std::chrono::steady_clock::now() - start;
+    std::fprintf(stderr, "[%7.2f s] %s\n", t.count(), line.c_str());
+  };
 }
 
 std::vector<double> parseNumberList(const std::string& text, const std::string& option) {

@@ -85,6 +85,10 @@ CLI::Option* addFieldFlag(CLI::App* cmd, const std::string& option,
       f.doc + " (" + f.name + ")");
 }
 
+/// A progress callback printing each line to stderr with the seconds since
+/// now ("[  1.23 s] line"); empty (no progress) if quiet.
+std::function<void(const std::string&)> progressPrinter(bool quiet);
+
 /// "45,95,145" -> numbers; InputError naming `option` otherwise.
 std::vector<double> parseNumberList(const std::string& text, const std::string& option);
 

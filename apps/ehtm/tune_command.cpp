@@ -1,6 +1,5 @@
 // `ehtm tune`: controller tuning on the Kistemaker study (experiment/tuning.h).
 
-#include <chrono>
 #include <cstdio>
 #include <functional>
 #include <memory>
@@ -77,13 +76,7 @@ void addTuneCommand(CLI::App& app) {
       t.reference = readReferenceCsv(o->reference);
       t.reference_name = o->reference;
     }
-    const auto start = std::chrono::steady_clock::now();
-    if (!o->quiet) {
-      t.progress = [start](const std::string& line) {
-        const std::chrono::duration<double> s = std::chrono::steady_clock::now() - start;
-        std::fprintf(stderr, "[%7.2f s] %s\n", s.count(), line.c_str());
-      };
-    }
+    t.progress = progressPrinter(o->quiet);
     std::printf("%s", tuneKistemaker(p, source, target, t).markdown.c_str());
   });
 }
