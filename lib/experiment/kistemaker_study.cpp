@@ -291,13 +291,6 @@ double stepTime(const KistemakerProtocol& p, std::size_t k) {
   return next - p.switch_times_s[k];
 }
 
-double shortestStep(const KistemakerProtocol& p) {
-  double shortest = INFINITY;
-  for (std::size_t k = 0; k < p.switch_times_s.size(); ++k)
-    shortest = std::min(shortest, stepTime(p, k));
-  return shortest;
-}
-
 double rowShift(const StudyController& row, const KistemakerProtocol& p) {
   return std::isnan(row.lambda_shift_duration_s) ? p.lambda_shift_duration_s
                                                  : row.lambda_shift_duration_s;
@@ -610,6 +603,13 @@ KistemakerRun runKistemaker(
       // Without rows only q and u are read.
       row ? SimTK::Stage::Dynamics : SimTK::Stage::Velocity);
   return run;
+}
+
+double shortestStep(const KistemakerProtocol& p) {
+  double shortest = INFINITY;
+  for (std::size_t k = 0; k < p.switch_times_s.size(); ++k)
+    shortest = std::min(shortest, stepTime(p, k));
+  return shortest;
 }
 
 std::vector<double> referencePeakVelocities(const Signal& reference,

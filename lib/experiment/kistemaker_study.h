@@ -187,6 +187,10 @@ struct KistemakerScore {
   std::vector<double> settling_time_s;      ///< per step; < 0: never settled
 };
 
+/// The shortest time from a switch to the next switch or the end [s]: what
+/// a shift or an intermittent command's holds must fit in.
+double shortestStep(const KistemakerProtocol& p);
+
 /// The reference's peak angular velocity on each step [deg/s], by finite
 /// differences of its samples (375 deg/s for a 50 deg, 0.25 s minimum-jerk step).
 std::vector<double> referencePeakVelocities(const Signal& reference,

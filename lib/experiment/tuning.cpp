@@ -20,16 +20,6 @@ namespace ehtm {
 
 namespace {
 
-double shortestStep(const KistemakerProtocol& p) {
-  double shortest = INFINITY;
-  for (std::size_t k = 0; k < p.switch_times_s.size(); ++k) {
-    const double next =
-        k + 1 < p.switch_times_s.size() ? p.switch_times_s[k + 1] : p.end_time_s;
-    shortest = std::min(shortest, next - p.switch_times_s[k]);
-  }
-  return shortest;
-}
-
 double orDefault(double row_value, double protocol_value) {
   return std::isnan(row_value) ? protocol_value : row_value;
 }
