@@ -81,15 +81,19 @@ FIELDS = {
     "Study file: base": (
         "What one sample runs.",
         [
-            ("kind", "string", "-", "required", "kistemaker, ishigami",
+            ("kind", "string", "-", "required", "kistemaker, simulate, ishigami",
              "kistemaker: one row of a Kistemaker protocol on one arm, scored against the "
              "reconstructed reference (outputs mse_deg2, peak_velocity_step<k>_deg_s, "
              "settling_time_step<k>_s (NaN: never), final_angle_deg, peak_muscle_force_N); "
+             "simulate: an arm under a protocol of `ehtm simulate` (outputs final_angle_deg, "
+             "min_angle_deg, max_angle_deg, peak_velocity_deg_s, peak_muscle_force_N); "
              "ishigami: the analytic test function y = sin x1 + 7 sin^2 x2 + 0.1 x3^4 sin x1 "
              "(output y), whose Sobol indices are known"),
-            ("arm", "string", "-", "required (kistemaker)", "an arm model file", "the arm"),
-            ("protocol", "string", "-", "required (kistemaker)", "a Kistemaker protocol file",
-             "the movement, its integrator and its rows"),
+            ("arm", "string", "-", "required (kistemaker, simulate)", "an arm model file",
+             "the arm"),
+            ("protocol", "string", "-", "required (kistemaker, simulate)",
+             "a Kistemaker protocol file; a protocol of `ehtm simulate`",
+             "the movement, its integrator (and its rows)"),
             ("controller", "string", "-", "required (kistemaker)", "a row of the protocol",
              "the row each sample runs"),
             ("equilibria", "string", "-", "optimised once, cached in the output folder",
@@ -104,8 +108,9 @@ FIELDS = {
             ("path", "string", "-", "required",
              "muscles.<*|group|id>.<muscle field> or muscles.<...>.activation.<field>; "
              "row.<field> (kp, kd_s, lambda_shift_duration_s, kp_by_group.<group>, ...); "
-             "protocol.<field> (delay_s, ...); stimulation_scale; elbow_load_N_m; x1, x2, x3 "
-             "(ishigami)", "where the value goes"),
+             "protocol.<field>[.<field or index>...] (delay_s; simulate: e.g. "
+             "loads.0.schedule, controllers.BEF.kp); stimulation_scale, elbow_load_N_m "
+             "(kistemaker); x1, x2, x3 (ishigami)", "where the value goes"),
             ("range", "array of numbers", "see unit", "required", "[lower, upper], lower < upper",
              "the interval (of the value, or of the factor with mode scale)"),
             ("mode", "string", "-", '"value"', "value, scale",
@@ -123,9 +128,11 @@ FIELDS = {
 
 METHODS = ("grid", "sample", "sensitivity")
 SAMPLERS = ("sobol", "random")
-BASES = ("kistemaker", "ishigami")
+BASES = ("kistemaker", "simulate", "ishigami")
 ESTIMATORS = ("saltelli", "martinez", "jansen", "mauntz_kucherenko")
 KISTEMAKER_OUTPUTS = ("mse_deg2", "final_angle_deg", "peak_muscle_force_N")
+SIMULATE_OUTPUTS = ("final_angle_deg", "peak_velocity_deg_s", "peak_muscle_force_N",
+                    "min_angle_deg", "max_angle_deg")
 ISHIGAMI_OUTPUTS = ("y",)
 
 
@@ -233,6 +240,13 @@ def check_study(raw, ctx, base_dir):
         outputs_allowed = list(KISTEMAKER_OUTPUTS) + [
             f"{what}_step{k + 1}_{unit}" for k in range(steps)
             for what, unit in (("peak_velocity", "deg_s"), ("settling_time", "s"))]
+    elif kind == "simulate":
+        base["arm"] = _file(base_dir, b, "arm", bctx)
+        base["protocol"] = _file(base_dir, b, "protocol", bctx)
+        for key in ("controller", "equilibria"):
+            if key in b:
+                raise InputError(f"{bctx}: field '{key}' is for a kistemaker base")
+        outputs_allowed = list(SIMULATE_OUTPUTS)
     else:
         for key in ("arm", "protocol", "controller", "equilibria"):
             if key in b:
@@ -328,6 +342,9 @@ def _check_path(q, kind, ctx):
         if q["path"] not in ("x1", "x2", "x3") or q["mode"] != "value":
             raise bad
         return
+    if kind == "simulate" and parts[0] in ("row",) or (
+            kind == "simulate" and q["path"] in ("stimulation_scale", "elbow_load_N_m")):
+        raise bad
     if parts[0] == "muscles":
         ok = (len(parts) == 3 and parts[2] in MUSCLE_FIELDS) or (
             len(parts) == 4 and parts[2] == "activation" and parts[3] in ACTIVATION_FIELDS)
@@ -459,6 +476,19 @@ def evaluate(values, params, outputs, base):
     try:
         if base["kind"] == "ishigami":
             result = _ishigami(values)
+        elif base["kind"] == "simulate":
+            model, protocol, _ = _apply(values, params, base)
+            arm = base["arm"] if model is base["model"] else ehtm.Arm(model)
+            try:
+                run = arm.simulate(protocol)
+            except ehtm.SimulationError as e:
+                return [math.nan] * len(outputs), f"simulation failed at t = {e.time_s:.6g} s: " \
+                    f"{e.reason}"
+            forces = [m.F_MTU for m in run.muscles.values()]
+            result = {"final_angle_deg": run.angle_deg[-1], "min_angle_deg": run.angle_deg.min(),
+                      "max_angle_deg": run.angle_deg.max(),
+                      "peak_velocity_deg_s": np.abs(run.omega_deg_s).max(),
+                      "peak_muscle_force_N": max(f.max() for f in forces)}
         else:
             model, protocol, variation = _apply(values, params, base)
             arm = base["arm"] if model is base["model"] else ehtm.Arm(model)
@@ -476,7 +506,7 @@ def evaluate(values, params, outputs, base):
 
 def run_chunk(base, params, outputs, chunk):
     """A chunk on a worker: [(sample id, values)] -> rows (id, values, outputs, error)."""
-    if base["kind"] == "kistemaker" and "arm" not in base:
+    if base["kind"] in ("kistemaker", "simulate") and "arm" not in base:
         base = dict(base, arm=_worker_arm(json.dumps(base["model"], sort_keys=True)))
     rows = []
     for sample_id, values in chunk:
@@ -499,6 +529,10 @@ def prepare_base(study, out_dir, log):
         return {"kind": "ishigami"}
     model = _read_json(b["arm"])
     protocol = _read_json(b["protocol"])
+    if b["kind"] == "simulate":
+        # Checked once on the client: a bad base is an input error before any worker.
+        ehtm.Arm(model).simulate(protocol)
+        return {"kind": "simulate", "model": model, "protocol": protocol}
     if b["equilibria"]:
         eps = _read_json(b["equilibria"])
     else:

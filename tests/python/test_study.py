@@ -227,3 +227,33 @@ def test_the_readmes_study_format_is_the_declared_one():
     assert begin in text, "the README has no study format section"
     section = text.split(begin, 1)[1].split(end, 1)[0]
     assert section == study.format_markdown(), "README out of date: scripts/update_formats.sh"
+
+
+def test_a_simulate_base_varies_the_model_and_the_protocol_by_path(tmp_path):
+    spec = {"base": {"kind": "simulate", "arm": os.path.join(DATA, "two_muscle_arm.json"),
+                     "protocol": os.path.join(DATA, "two_muscle_protocol.json")},
+            "parameters": [
+                {"name": "F_max_BRAC", "path": "muscles.BRAC.F_max", "mode": "scale",
+                 "range": [0.5, 1.5], "levels": 3, "unit": "-"},
+                {"name": "kp", "path": "protocol.controllers.TRLA.kp", "range": [1, 5],
+                 "levels": 2, "unit": "-"}],
+            "outputs": ["final_angle_deg", "peak_muscle_force_N"], "method": "grid"}
+    path = tmp_path / "simulate.json"
+    path.write_text(json.dumps(spec))
+    r = study.run_study(str(path), str(tmp_path / "out"), workers=1, progress=False,
+                        log=lambda line: None)
+    rows = {tuple(row[1]): row[2] for row in r["rows"]}
+    assert len(rows) == 6 and r["failed"] == 0
+    # Each sample is the run of its own inputs, as Arm.simulate gives it.
+    with open(os.path.join(DATA, "two_muscle_arm.json")) as f:
+        model = json.load(f)
+    brac = next(m for m in model["muscles"] if m["id"] == "BRAC")
+    brac["params"]["F_max"] *= 1.5
+    with open(os.path.join(DATA, "two_muscle_protocol.json")) as f:
+        protocol = json.load(f)
+    protocol["controllers"]["TRLA"]["kp"] = 5.0
+    run = ehtm.Arm(model).simulate(protocol)
+    assert rows[(1.5, 5.0)][0] == run.angle_deg[-1]
+    # A stronger flexor pulls further and harder.
+    assert rows[(1.5, 1.0)][0] > rows[(0.5, 1.0)][0]
+    assert rows[(1.5, 1.0)][1] > rows[(0.5, 1.0)][1]
