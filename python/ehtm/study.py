@@ -676,7 +676,10 @@ def _run_on_dask(study, base, pending, partial, done, workers, scheduler, securi
     cluster = None
     t0 = time.monotonic()
     if scheduler:
-        client = Client(scheduler, security=security, timeout=30)
+        try:
+            client = Client(scheduler, security=security, timeout=30)
+        except (OSError, TimeoutError, ValueError) as e:
+            raise InputError(f"--scheduler {scheduler}: cannot connect ({e})") from None
         where = f"scheduler {scheduler}"
     else:
         n = workers or os.cpu_count() or 1

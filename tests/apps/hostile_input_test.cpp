@@ -87,6 +87,30 @@ TEST(HostileInput, DelaysBelowAMillisecondAreInputErrorsNotHangs) {
   const std::string kpath = writeJson("tiny_delay_kistemaker.json", k);
   expectExit(kistemaker(kpath) + " --out " + tempPath("k_tiny"), 2,
              {kpath, "'delay_s' = 1e-09"});
+  p = fixture("two_muscle_protocol.json");
+  p["controllers"]["TRLA"]["golgi_gain"] = 0.5;
+  p["controllers"]["TRLA"]["golgi_delay_s"] = 1e-6;
+  const std::string gpath = writeJson("tiny_golgi_delay.json", p);
+  expectExit("simulate --model " + kTwoArm + " --protocol " + gpath + " --out " +
+                 tempPath("golgi.csv"),
+             2, {gpath, "TRLA", "'golgi_delay_s' = 1e-06"});
+}
+
+// `ehtm tune`: its options are read through the tuning table, its rows and
+// bounds checked before any simulation.
+TEST(HostileInput, TuneOptionsAndBoundsAreInputErrors) {
+  json k = fixture("kistemaker_protocol.json");
+  k["tuning"] = {{"kp_bounds", {5, 10}}};  // the start, kp 3, lies outside
+  const std::string path = writeJson("tune_bad_bounds.json", k);
+  const std::string tune = "tune --quiet --protocol " + path + " --source-model " +
+                           sourcePath(test::kFemaleArm) + " --target-model " +
+                           sourcePath(test::kMaleArm) + " --out " + tempPath("tune");
+  expectExit(tune, 2, {path, "tuning.kp_bounds", "= 3"});
+  expectExit(tune + " --max-evaluations 0", 2,
+             {"--max-evaluations", "'max_evaluations' = 0"});
+  expectExit(tune + " --algorithm cmaes", 2, {"--algorithm", "sbplx"});
+  expectExit(tune + " --rows hybrid", 2, {"tuning.rows", "'hybrid'"});
+  expectExit(tune + " --delay -1", 2, {"--delay", "'delay_s' = -1"});
 }
 
 TEST(HostileInput, CommandLineErrorsExitTwoAndNameTheOption) {
