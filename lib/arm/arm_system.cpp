@@ -189,10 +189,22 @@ ArmSetup ArmSystem::openLoop(const std::vector<PiecewiseLinear>& stimulation) {
   return setup;
 }
 
-SimulationStats ArmSystem::run(const SimTK::State& initial,
-                               const IntegratorSettings& integrator, double end_time_s,
-                               double dt_out_s, const OutputCallback& out,
-                               SimTK::Stage output_stage) const {
+SimulationStats ArmSystem::runAngles(
+    const SimTK::State& initial, const IntegratorSettings& integrator, double end_time_s,
+    double dt_out_s,
+    const std::function<void(double t, double angle_rad, double speed_rad_s)>& out)
+    const {
+  // y = [q, u, z]: the elbow's one q and one u, where the state puts them.
+  const int q = forearm_.getFirstQIndex(initial);
+  const int u = initial.getNQ() + forearm_.getFirstUIndex(initial);
+  RunHooks hooks = runHooks();
+  hooks.state_output = [&](double t, const SimTK::Vector& y) { out(t, y[q], y[u]); };
+  return runSimulation(
+      system_, initial, clock_, integrator, end_time_s, dt_out_s,
+      [](const SimTK::State&) {}, hooks);
+}
+
+RunHooks ArmSystem::runHooks() const {
   const double hold = setup_.hold_until_s;
   RunHooks hooks;
   hooks.on_breakpoint = [this, hold](SimTK::State& s, double t) {
@@ -205,6 +217,14 @@ SimulationStats ArmSystem::run(const SimTK::State& initial,
   hooks.sync_scratch = [this](const SimTK::State& from, SimTK::State& to) {
     for (const MuscleForce* m : muscles_) m->copyHistory(from, to);
   };
+  return hooks;
+}
+
+SimulationStats ArmSystem::run(const SimTK::State& initial,
+                               const IntegratorSettings& integrator, double end_time_s,
+                               double dt_out_s, const OutputCallback& out,
+                               SimTK::Stage output_stage) const {
+  RunHooks hooks = runHooks();
   hooks.output_stage = output_stage;
   return runSimulation(system_, initial, clock_, integrator, end_time_s, dt_out_s, out,
                        hooks);

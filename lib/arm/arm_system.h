@@ -83,6 +83,15 @@ class ArmSystem {
                       double end_time_s, double dt_out_s, const OutputCallback& out,
                       SimTK::Stage output_stage = SimTK::Stage::Dynamics) const;
 
+  /// The same run with outputs of the elbow's angle [rad] and speed [rad/s]
+  /// only, read from the state vector (RunHooks::state_output): no output
+  /// state is realized. Bit for bit the angles and speeds of run().
+  SimulationStats runAngles(
+      const SimTK::State& initial, const IntegratorSettings& integrator,
+      double end_time_s, double dt_out_s,
+      const std::function<void(double t, double angle_rad, double speed_rad_s)>& out)
+      const;
+
   double angle(const SimTK::State& s) const { return forearm_.getOneQ(s, 0); }
   double angularSpeed(const SimTK::State& s) const { return forearm_.getOneU(s, 0); }
   int muscleCount() const { return static_cast<int>(muscles_.size()); }
@@ -104,6 +113,9 @@ class ArmSystem {
   static ArmSetup openLoop(const std::vector<PiecewiseLinear>& stimulation);
 
  private:
+  /// The hooks of every run: the elbow unlocked at hold_until_s, the
+  /// controllers' histories copied into interpolated output states.
+  RunHooks runHooks() const;
   ArmModel model_;
   ArmSetup setup_;
   SimTK::MultibodySystem system_;

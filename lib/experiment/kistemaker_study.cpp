@@ -590,18 +590,26 @@ KistemakerRun runKistemaker(
         m.params.activation, clamp01(scale * first.stimulation.at(m.id))));
   }
   KistemakerRun run;
-  run.stats = arm.run(
-      arm.initialState(p.start_angle_deg * kRadPerDeg, activation), p.integrator,
-      p.end_time_s, p.dt_out_s,
-      [&](const SimTK::State& s) {
-        run.angle_deg.t.push_back(s.getTime());
-        run.angle_deg.value.push_back(arm.angle(s) * kDegPerRad);
-        run.omega_deg_s.t.push_back(s.getTime());
-        run.omega_deg_s.value.push_back(arm.angularSpeed(s) * kDegPerRad);
-        if (row) row(arm, s);
-      },
-      // Without rows only q and u are read.
-      row ? SimTK::Stage::Dynamics : SimTK::Stage::Velocity);
+  const SimTK::State initial =
+      arm.initialState(p.start_angle_deg * kRadPerDeg, activation);
+  if (!row) {  // angle and speed only: read from the states, nothing realized for them
+    run.stats = arm.runAngles(initial, p.integrator, p.end_time_s, p.dt_out_s,
+                              [&](double t, double angle_rad, double speed_rad_s) {
+                                run.angle_deg.t.push_back(t);
+                                run.angle_deg.value.push_back(angle_rad * kDegPerRad);
+                                run.omega_deg_s.t.push_back(t);
+                                run.omega_deg_s.value.push_back(speed_rad_s * kDegPerRad);
+                              });
+    return run;
+  }
+  run.stats = arm.run(initial, p.integrator, p.end_time_s, p.dt_out_s,
+                      [&](const SimTK::State& s) {
+                        run.angle_deg.t.push_back(s.getTime());
+                        run.angle_deg.value.push_back(arm.angle(s) * kDegPerRad);
+                        run.omega_deg_s.t.push_back(s.getTime());
+                        run.omega_deg_s.value.push_back(arm.angularSpeed(s) * kDegPerRad);
+                        row(arm, s);
+                      });
   return run;
 }
 

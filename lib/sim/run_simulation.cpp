@@ -86,6 +86,14 @@ SimulationStats runSimulation(const SimTK::MultibodySystem& system,
   const long n_out = static_cast<long>(std::ceil((end_time_s - t0) / dt_out_s - 1e-9));
   long k = 1;  // next output index
   const auto outputTime = [&](long i) { return std::min(t0 + i * dt_out_s, end_time_s); };
+  // An output of a state the integrator holds (realized already).
+  const auto emit = [&](const SimTK::State& s) {
+    if (hooks.state_output) {
+      hooks.state_output(s.getTime(), s.getY());
+    } else {
+      out(s);
+    }
+  };
   try {
     SimTK::State s0 = initial;
     clock.setActiveTime(s0, t0);
@@ -93,7 +101,7 @@ SimulationStats runSimulation(const SimTK::MultibodySystem& system,
       integ->initialize(s0);
       system.realize(integ->getState(), SimTK::Stage::Dynamics);
     });
-    out(integ->getState());
+    emit(integ->getState());
 
     SimTK::State scratch = integ->getState();  // the one copy; reused for every output
     StepEnd previous, current;
@@ -120,11 +128,15 @@ SimulationStats runSimulation(const SimTK::MultibodySystem& system,
         const double t = outputTime(k);
         if (sameTime(t, current.t)) {
           if (at_break) break;  // shown after the switch below
-          out(s);
+          emit(s);
           continue;
         }
         if (t > current.t) break;
         hermite(previous, current, t, y_out);
+        if (hooks.state_output) {
+          hooks.state_output(t, y_out);
+          continue;
+        }
         scratch.setTime(t);
         scratch.updY() = y_out;
         clock.setActiveTime(scratch, clock.activeTime(s));
@@ -143,7 +155,7 @@ SimulationStats runSimulation(const SimTK::MultibodySystem& system,
           system.realize(integ->getState(), SimTK::Stage::Dynamics);
         });
         if (k <= n_out && sameTime(outputTime(k), t_break)) {
-          out(integ->getState());
+          emit(integ->getState());
           ++k;
         }
         integrate([&] { system.realize(integ->getState(), SimTK::Stage::Acceleration); });

@@ -49,6 +49,13 @@ struct RunHooks {
   /// callbacks that read forces or muscle outputs; Velocity (or lower) for
   /// those that read only q and u, which spares a realization per output.
   SimTK::Stage output_stage{SimTK::Stage::Dynamics};
+  /// If set, every output is handed over as its time and state vector y
+  /// instead (between steps the cubic Hermite interpolant of the step's ends,
+  /// the same numbers an interpolated output state holds), nothing is
+  /// realized for it, and the OutputCallback is not called: outputs of states
+  /// only (angle, speed, fibre lengths, activations) at the price of the
+  /// interpolation.
+  std::function<void(double t, const SimTK::Vector& y)> state_output;
 };
 
 SimulationStats runSimulation(const SimTK::MultibodySystem& system,

@@ -11,6 +11,7 @@
 
 #include "arm/arm_model.h"
 #include "common/input_error.h"
+#include "optimise/eps_file.h"
 
 namespace ehtm {
 namespace {
@@ -235,6 +236,40 @@ TEST(KistemakerStudy, BundledProtocolIsItsTuningStartWithTheTunedRows) {
   a.erase("controllers");
   b.erase("controllers");
   EXPECT_EQ(a, b);
+}
+
+}  // namespace
+}  // namespace ehtm
+
+namespace ehtm {
+namespace {
+
+// Without rows a run reads angle and speed from the states (nothing realized
+// for its outputs); with rows it realizes every output state. The two give
+// the same angles and speeds bit for bit, with and without a delay.
+TEST(KistemakerStudy, StateOutputsEqualRealizedOnesBitForBit) {
+  const ArmModel model = test::twoMuscleArm();
+  const EpsFile eps = readEpsFile(test::dataPath("two_muscle_eps.json"), model);
+  KistemakerProtocol p;
+  p.start_angle_deg = 60;
+  p.target_angles_deg = {90};
+  p.switch_times_s = {0.1};
+  p.end_time_s = 0.5;
+  p.lambda_shift_duration_s = 0.1;
+  for (double delay : {0.0, 0.02}) {
+    p.delay_s = delay;
+    const KistemakerRun states =
+        runKistemaker(model, eps, ControllerType::kHybridKistemaker, p, {});
+    int rows = 0;
+    const KistemakerRun realized =
+        runKistemaker(model, eps, ControllerType::kHybridKistemaker, p,
+                      [&](const ArmSystem&, const SimTK::State&) { ++rows; });
+    ASSERT_EQ(rows, 501);
+    EXPECT_EQ(states.angle_deg.t, realized.angle_deg.t);
+    EXPECT_EQ(states.angle_deg.value, realized.angle_deg.value) << delay;
+    EXPECT_EQ(states.omega_deg_s.value, realized.omega_deg_s.value) << delay;
+    EXPECT_EQ(states.stats.steps, realized.stats.steps);
+  }
 }
 
 }  // namespace
