@@ -375,6 +375,16 @@ TuningResult tuneKistemaker(const KistemakerProtocol& p, const ArmModel& source,
   const std::vector<std::size_t> rows = rowsToTune(p, ctx);
   // Every start and bound is checked, and every row fits both arms, before
   // any simulation.
+  if (p.tuning.per_group_gains) {  // the tuned gains must carry to the target by group
+    for (const std::string& g : source.groups()) {
+      if (target.groupMembers(g).empty()) {
+        throw InputError(ctx +
+                         ": field 'tuning.per_group_gains' is true, but the group " + g +
+                         " of " + source.name + " is not a group of " + target.name +
+                         " (the tuned gains could not be carried there)");
+      }
+    }
+  }
   std::vector<std::vector<TuningParameter>> parameters;
   for (std::size_t i : rows) {
     validateRow(p.controllers[i], p, &target, ctx);
