@@ -2,7 +2,6 @@
 
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <tuple>
@@ -11,6 +10,7 @@
 #include "arm/arm_system.h"
 
 #include "common/field_table.h"
+#include "common/format_cell.h"
 #include "common/input_error.h"
 #include "common/output_file.h"
 #include "common/simulation_error.h"
@@ -79,6 +79,30 @@ bool operator==(const StudyController& a, const StudyController& b) {
          a.kp_by_group == b.kp_by_group && a.kd_s_by_group == b.kd_s_by_group &&
          a.intermittent.levels == b.intermittent.levels &&
          a.intermittent.hold_s == b.intermittent.hold_s;
+}
+
+namespace {
+double groupValue(const std::map<std::string, double>& by_group, const std::string& group,
+                  double row_value, double protocol_value) {
+  const auto it = by_group.find(group);
+  if (it != by_group.end()) return it->second;
+  return std::isnan(row_value) ? protocol_value : row_value;
+}
+}  // namespace
+
+double rowKp(const StudyController& row, const KistemakerProtocol& p,
+             const std::string& group) {
+  return groupValue(row.kp_by_group, group, row.kp, p.kp);
+}
+
+double rowKd(const StudyController& row, const KistemakerProtocol& p,
+             const std::string& group) {
+  return groupValue(row.kd_s_by_group, group, row.kd_s, p.kd_s);
+}
+
+double rowShift(const StudyController& row, const KistemakerProtocol& p) {
+  return std::isnan(row.lambda_shift_duration_s) ? p.lambda_shift_duration_s
+                                                 : row.lambda_shift_duration_s;
 }
 
 std::vector<double> KistemakerProtocol::equilibriumAngles() const {
@@ -291,11 +315,6 @@ double stepTime(const KistemakerProtocol& p, std::size_t k) {
   return next - p.switch_times_s[k];
 }
 
-double rowShift(const StudyController& row, const KistemakerProtocol& p) {
-  return std::isnan(row.lambda_shift_duration_s) ? p.lambda_shift_duration_s
-                                                 : row.lambda_shift_duration_s;
-}
-
 bool validName(const std::string& name) {
   return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
@@ -505,13 +524,6 @@ PiecewiseLinear intermittentPieces(const std::vector<double>& values,
   return PiecewiseLinear(points, "intermittent command");
 }
 
-double groupValue(const std::map<std::string, double>& by_group, const std::string& group,
-                  double row_value, double protocol_value) {
-  const auto it = by_group.find(group);
-  if (it != by_group.end()) return it->second;
-  return std::isnan(row_value) ? protocol_value : row_value;
-}
-
 }  // namespace
 
 ArmSetup kistemakerSetup(const ArmModel& model, const EpsFile& eps,
@@ -547,8 +559,8 @@ ArmSetup kistemakerSetup(const ArmModel& model, const EpsFile& eps,
                          "levels whose lambda pieces stay > 0 m");
       }
     }
-    c.kp = groupValue(row.kp_by_group, m.group, row.kp, p.kp);
-    c.kd_s = groupValue(row.kd_s_by_group, m.group, row.kd_s, p.kd_s);
+    c.kp = rowKp(row, p, m.group);
+    c.kd_s = rowKd(row, p, m.group);
     c.delay_s = p.delay_s;
     setup.controllers.push_back(c);
   }
@@ -668,13 +680,6 @@ bool exists(const std::string& path) {
   return std::ifstream(path).good();
 }
 
-std::string cell(double v, const char* fmt) {
-  if (std::isnan(v)) return "";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, v);
-  return buf;
-}
-
 // Steps 1 and 2 have columns; a protocol with fewer steps leaves them empty.
 double step(const std::vector<double>& v, std::size_t k) {
   return k < v.size() ? v[k] : NAN;
@@ -728,7 +733,7 @@ EpsFile kistemakerSourceEquilibria(const KistemakerProtocol& p, const ArmModel& 
   if (!path.empty()) writeEpsFile(r.eps, path);
   progress("  " + std::to_string(r.evaluations) + " static evaluations, " +
            std::to_string(r.simulations) + " simulations, " +
-           cell(r.wall_time_s, "%.2f") + " s");
+           formatCell(r.wall_time_s, "%.2f") + " s");
   return r.eps;
 }
 
@@ -744,7 +749,7 @@ std::string speedAnswer(const KistemakerStudyResult& r) {
       "velocity there is at least the reference's (";
   for (std::size_t k = 0; k < ref.size(); ++k)
     md += (k ? ", " : "") + std::string("step ") + std::to_string(k + 1) + ": " +
-          cell(ref[k], "%.1f") + " deg/s";
+          formatCell(ref[k], "%.1f") + " deg/s";
   md += ").\n\n";
   for (const KistemakerArmResult& arm : r.arms) {
     for (std::size_t k = 0; k < ref.size(); ++k) {
@@ -753,7 +758,7 @@ std::string speedAnswer(const KistemakerStudyResult& r) {
         const double peak = step(c.score.peak_velocity_deg_s, k);
         std::string& list = peak >= ref[k] ? fast : slow;
         list += (list.empty() ? "" : ", ") + c.controller.label() + " (" +
-                cell(peak, "%.0f") + ")";
+                formatCell(peak, "%.0f") + ")";
       }
       md += "- " + arm.label + ", step " + std::to_string(k + 1) + ": " +
             (fast.empty() ? "none reaches it" : "reach it: " + fast) +
@@ -768,7 +773,8 @@ std::string tableMarkdown(const KistemakerStudyResult& r, const KistemakerProtoc
   std::string md =
       "# Kistemaker et al. (2006) fast elbow movements: scores\n\n"
       "MSE of the elbow angle over 0-" +
-      cell(p.end_time_s, "%g") + " s on a " + cell(1000 * p.score_dt_s, "%g") +
+      formatCell(p.end_time_s, "%g") + " s on a " +
+      formatCell(1000 * p.score_dt_s, "%g") +
       " ms grid, in deg^2. **Ours are measured against " +
       (o.reference ? "the reference " + o.reference_name
                    : std::string("the reconstructed minimum-jerk reference "
@@ -776,7 +782,7 @@ std::string tableMarkdown(const KistemakerStudyResult& r, const KistemakerProtoc
                                  "Kistemaker's measured trajectories")) +
       "**; the paper's values (its section 3.2) were measured against the experiment. "
       "Peak angular velocity per step; settling time into a " +
-      cell(p.settling_band_deg, "%g") +
+      formatCell(p.settling_band_deg, "%g") +
       " deg band around the step's target, held until the next switch (empty: never).\n\n"
       "| arm | controller | MSE (deg^2) | paper MSE (deg^2) | peak velocity step 1 "
       "(deg/s) | "
@@ -790,19 +796,20 @@ std::string tableMarkdown(const KistemakerStudyResult& r, const KistemakerProtoc
       const double peak1 = step(sc.peak_velocity_deg_s, 0);
       const double peak2 = step(sc.peak_velocity_deg_s, 1);
       md += "| " + arm.label + " | " + c.controller.label() + " | " +
-            cell(sc.mse_deg2, "%.2f") + " | " + cell(c.paper_mse_deg2, "%.2f") + " | " +
-            cell(peak1, "%.1f") + " | " + cell(peak2, "%.1f") + " | " +
-            cell(settling(sc, 0), "%.3f") + " | " + cell(settling(sc, 1), "%.3f") +
-            " |\n";
+            formatCell(sc.mse_deg2, "%.2f") + " | " +
+            formatCell(c.paper_mse_deg2, "%.2f") + " | " + formatCell(peak1, "%.1f") +
+            " | " + formatCell(peak2, "%.1f") + " | " +
+            formatCell(settling(sc, 0), "%.3f") + " | " +
+            formatCell(settling(sc, 1), "%.3f") + " |\n";
       if (c.controller.label() == "alpha") alpha_peak = {peak1, peak2};
       if (c.controller.label() == "hybrid_kistemaker") hybrid_peak = {peak1, peak2};
     }
     if (std::isfinite(alpha_peak[1]) && std::isfinite(hybrid_peak[1])) {
       ratios += "- " + arm.label +
                 ": hybrid (Kistemaker) / alpha peak velocity on step 2 = " +
-                cell(hybrid_peak[1] / alpha_peak[1], "%.2f") +
+                formatCell(hybrid_peak[1] / alpha_peak[1], "%.2f") +
                 " (the paper reports more than 2.5); on step 1 = " +
-                cell(hybrid_peak[0] / alpha_peak[0], "%.2f") + "\n";
+                formatCell(hybrid_peak[0] / alpha_peak[0], "%.2f") + "\n";
     }
   }
   return md + "\n" + ratios + speedAnswer(r);
@@ -817,11 +824,13 @@ std::string kistemakerTableCsv(const KistemakerStudyResult& result) {
   for (const KistemakerArmResult& arm : result.arms) {
     for (const KistemakerControllerResult& c : arm.runs) {
       const KistemakerScore& sc = c.score;
-      csv += arm.label + "," + c.controller.label() + "," + cell(sc.mse_deg2, "%.4f") +
-             "," + cell(c.paper_mse_deg2, "%.2f") + "," +
-             cell(step(sc.peak_velocity_deg_s, 0), "%.2f") + "," +
-             cell(step(sc.peak_velocity_deg_s, 1), "%.2f") + "," +
-             cell(settling(sc, 0), "%.3f") + "," + cell(settling(sc, 1), "%.3f") + "\n";
+      csv += arm.label + "," + c.controller.label() + "," +
+             formatCell(sc.mse_deg2, "%.4f") + "," +
+             formatCell(c.paper_mse_deg2, "%.2f") + "," +
+             formatCell(step(sc.peak_velocity_deg_s, 0), "%.2f") + "," +
+             formatCell(step(sc.peak_velocity_deg_s, 1), "%.2f") + "," +
+             formatCell(settling(sc, 0), "%.3f") + "," +
+             formatCell(settling(sc, 1), "%.3f") + "\n";
     }
   }
   return csv;
@@ -857,7 +866,7 @@ KistemakerEquilibria kistemakerEquilibria(const KistemakerProtocol& p,
     e.transfer_error_deg = r.angle_error_deg;
     for (std::size_t k = 0; k < r.angle_error_deg.size(); ++k) {
       std::string line = "  iteration " + std::to_string(k + 1) + " angle errors (deg):";
-      for (double err : r.angle_error_deg[k]) line += " " + cell(err, "%.3f");
+      for (double err : r.angle_error_deg[k]) line += " " + formatCell(err, "%.3f");
       progress(line);
     }
   }

@@ -124,6 +124,14 @@ struct KistemakerProtocol {
   std::vector<double> equilibriumAngles() const;
 };
 
+/// A row's settings as its runs use them: its gains for a muscle group (its
+/// per-group value, else its own, else the protocol's) and its shift.
+double rowKp(const StudyController& row, const KistemakerProtocol& p,
+             const std::string& group);
+double rowKd(const StudyController& row, const KistemakerProtocol& p,
+             const std::string& group);
+double rowShift(const StudyController& row, const KistemakerProtocol& p);
+
 /// The protocol's table (its fields, for command-line options bound to them).
 const FieldTable<KistemakerProtocol>& kistemakerProtocolTable();
 /// The protocol format (its field tables as Markdown).

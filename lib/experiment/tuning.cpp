@@ -4,7 +4,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <exception>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -12,32 +11,14 @@
 #include <random>
 #include <thread>
 
+#include "common/format_cell.h"
 #include "common/input_error.h"
 #include "common/output_file.h"
 #include "common/simulation_error.h"
 
 namespace ehtm {
 
-namespace {
-
-double orDefault(double row_value, double protocol_value) {
-  return std::isnan(row_value) ? protocol_value : row_value;
-}
-
-double groupValue(const std::map<std::string, double>& by_group, const std::string& group,
-                  double fallback) {
-  const auto it = by_group.find(group);
-  return it == by_group.end() ? fallback : it->second;
-}
-
-std::string fmt(double v, const char* f) {
-  if (!std::isfinite(v)) return "";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 std::vector<TuningParameter> tuningParameters(const StudyController& row,
                                               const KistemakerProtocol& p,
@@ -59,17 +40,15 @@ std::vector<TuningParameter> tuningParameters(const StudyController& row,
     out.push_back(
         {kind, std::move(group), piece, std::move(name), start, bounds[0], upper});
   };
-  const double kp = orDefault(row.kp, p.kp);
-  const double kd = orDefault(row.kd_s, p.kd_s);
   if (row.type != ControllerType::kAlpha) {
     if (s.per_group_gains) {
       for (const std::string& g : model.groups()) {
-        add(K::kKp, g, -1, "kp_by_group." + g, groupValue(row.kp_by_group, g, kp),
-            s.kp_bounds, "kp_bounds");
+        add(K::kKp, g, -1, "kp_by_group." + g, rowKp(row, p, g), s.kp_bounds,
+            "kp_bounds");
       }
       for (const std::string& g : model.groups()) {
-        add(K::kKd, g, -1, "kd_s_by_group." + g, groupValue(row.kd_s_by_group, g, kd),
-            s.kd_s_bounds, "kd_s_bounds");
+        add(K::kKd, g, -1, "kd_s_by_group." + g, rowKd(row, p, g), s.kd_s_bounds,
+            "kd_s_bounds");
       }
     } else {
       if (!row.kp_by_group.empty() || !row.kd_s_by_group.empty()) {
@@ -77,12 +56,12 @@ std::vector<TuningParameter> tuningParameters(const StudyController& row,
                          ": has gains per group; tune it with "
                          "'tuning.per_group_gains' true");
       }
-      add(K::kKp, "", -1, "kp", kp, s.kp_bounds, "kp_bounds");
-      add(K::kKd, "", -1, "kd_s", kd, s.kd_s_bounds, "kd_s_bounds");
+      // No per-group values (checked above): the row's own gains, or the protocol's.
+      add(K::kKp, "", -1, "kp", rowKp(row, p, ""), s.kp_bounds, "kp_bounds");
+      add(K::kKd, "", -1, "kd_s", rowKd(row, p, ""), s.kd_s_bounds, "kd_s_bounds");
     }
     if (row.command == CommandForm::kShift) {
-      add(K::kShift, "", -1, "lambda_shift_duration_s",
-          orDefault(row.lambda_shift_duration_s, p.lambda_shift_duration_s),
+      add(K::kShift, "", -1, "lambda_shift_duration_s", rowShift(row, p),
           s.shift_bounds_s, "shift_bounds_s", shortestStep(p));
     }
   }
@@ -267,7 +246,7 @@ std::vector<std::size_t> rowsToTune(const KistemakerProtocol& p, const std::stri
 
 std::string scoreCells(const KistemakerScore& before, const KistemakerScore& after) {
   const auto pair = [](double b, double a, const char* f) {
-    return fmt(b, f) + " -> " + fmt(a, f);
+    return formatCell(b, f) + " -> " + formatCell(a, f);
   };
   std::string md = " | " + pair(before.mse_deg2, after.mse_deg2, "%.2f");
   for (std::size_t k = 0; k < 2; ++k) {
@@ -280,7 +259,7 @@ std::string scoreCells(const KistemakerScore& before, const KistemakerScore& aft
   for (std::size_t k = 0; k < 2; ++k) {
     const auto settle = [&](const KistemakerScore& s) {
       const double t = k < s.settling_time_s.size() ? s.settling_time_s[k] : NAN;
-      return t < 0 ? std::string("never") : fmt(t, "%.3f");
+      return t < 0 ? std::string("never") : formatCell(t, "%.3f");
     };
     md += " | " + settle(before) + " -> " + settle(after);
   }
@@ -304,9 +283,9 @@ std::string tuningMarkdown(const TuningResult& r, const KistemakerProtocol& p,
       std::to_string(s.starts) + " start(s) per row (seed " + std::to_string(s.seed) +
       "), gains " +
       (s.per_group_gains ? "per muscle group" : "one pair for all muscles") +
-      "; neural delay " + fmt(p.delay_s, "%g") + " s. " + std::to_string(r.evaluations) +
-      " simulations in " + fmt(r.wall_time_s, "%.1f") + " s wall on " +
-      std::to_string(threads) +
+      "; neural delay " + formatCell(p.delay_s, "%g") + " s. " +
+      std::to_string(r.evaluations) + " simulations in " +
+      formatCell(r.wall_time_s, "%.1f") + " s wall on " + std::to_string(threads) +
       " thread(s).\n\n"
       "| row | arm | MSE (deg^2) | peak velocity step 1 (deg/s) | peak velocity step 2 "
       "(deg/s) | settling step 1 (s) | settling step 2 (s) |\n"
@@ -317,19 +296,19 @@ std::string tuningMarkdown(const TuningResult& r, const KistemakerProtocol& p,
     md += "| " + row.before.label() + " | " + p.target_arm.label + " (transferred)" +
           scoreCells(row.target_before, row.target_after);
   }
-  md += "\nBefore -> after. Settling: into a " + fmt(p.settling_band_deg, "%g") +
+  md += "\nBefore -> after. Settling: into a " + formatCell(p.settling_band_deg, "%g") +
         " deg band around the target, held until the next switch.\n";
   for (const TunedRow& row : r.rows) {
     md += "\n## " + row.before.label() + "\n\n" + std::to_string(row.evaluations) +
-          " simulations, " + fmt(row.wall_time_s, "%.1f") + " s; best from start " +
-          std::to_string(row.best_start + 1) +
+          " simulations, " + formatCell(row.wall_time_s, "%.1f") +
+          " s; best from start " + std::to_string(row.best_start + 1) +
           ".\n\n"
           "| parameter | start | found | bounds |\n|---|---|---|---|\n";
     for (std::size_t i = 0; i < row.parameters.size(); ++i) {
       const TuningParameter& q = row.parameters[i];
-      md += "| " + q.name + " | " + fmt(q.start, "%.4g") + " | " +
-            fmt(row.found[i], "%.4g") + " | [" + fmt(q.lower, "%.4g") + ", " +
-            fmt(q.upper, "%.4g") + "] |\n";
+      md += "| " + q.name + " | " + formatCell(q.start, "%.4g") + " | " +
+            formatCell(row.found[i], "%.4g") + " | [" + formatCell(q.lower, "%.4g") +
+            ", " + formatCell(q.upper, "%.4g") + "] |\n";
     }
   }
   return md;
@@ -347,12 +326,12 @@ std::string tuningCsv(const TuningResult& r, const KistemakerProtocol& p) {
     };
     const auto settle = [&](std::size_t k) {
       const double t = at(s.settling_time_s, k);
-      return t < 0 ? std::string() : fmt(t, "%.4f");
+      return t < 0 ? std::string() : formatCell(t, "%.4f");
     };
-    csv += row + "," + arm + "," + stage + "," + fmt(s.mse_deg2, "%.4f") + "," +
-           fmt(at(s.peak_velocity_deg_s, 0), "%.2f") + "," +
-           fmt(at(s.peak_velocity_deg_s, 1), "%.2f") + "," + settle(0) + "," + settle(1) +
-           "\n";
+    csv += row + "," + arm + "," + stage + "," + formatCell(s.mse_deg2, "%.4f") + "," +
+           formatCell(at(s.peak_velocity_deg_s, 0), "%.2f") + "," +
+           formatCell(at(s.peak_velocity_deg_s, 1), "%.2f") + "," + settle(0) + "," +
+           settle(1) + "\n";
   };
   for (const TunedRow& row : r.rows) {
     const std::string name = row.before.label();
@@ -445,7 +424,7 @@ TuningResult tuneKistemaker(const KistemakerProtocol& p, const ArmModel& source,
             [&](int evaluations, double best) {
               progress("  " + name + ": " + std::to_string(evaluations) + "/" +
                        std::to_string(p.tuning.max_evaluations) +
-                       " simulations, best MSE " + fmt(best, "%.3f") + " deg^2");
+                       " simulations, best MSE " + formatCell(best, "%.3f") + " deg^2");
             });
       } catch (...) {
         errors[t] = std::current_exception();
