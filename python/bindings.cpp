@@ -388,9 +388,9 @@ PYBIND11_MODULE(_ehtm, m) {
     const KistemakerProtocol p = kistemakerProtocolOf(protocol_source, &context);
     TuningOptions o;
     o.context = context;
-    o.out_dir = out_dir;
-    o.reoptimise = reoptimise;
-    o.threads = threads;
+    o.study.out_dir = out_dir;
+    o.study.reoptimise = reoptimise;
+    o.study.threads = threads;
     TuningResult r;
     {
       py::gil_scoped_release release;

@@ -56,9 +56,10 @@ void addTuneCommand(CLI::App& app) {
   }
   o->overrides.push_back(
       addFieldOverride(cmd, "--delay", kistemakerProtocolTable(), "delay_s"));
-  cmd->add_flag("--reoptimise", o->tuning.reoptimise,
+  cmd->add_flag("--reoptimise", o->tuning.study.reoptimise,
                 "optimise the equilibria again even if the cache exists");
-  cmd->add_option("--threads", o->tuning.threads, "rows and starts tuned in parallel")
+  cmd->add_option("--threads", o->tuning.study.threads,
+                  "rows and starts tuned in parallel")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   cmd->add_flag("--quiet", o->quiet, "no progress display");
@@ -71,12 +72,12 @@ void addTuneCommand(CLI::App& app) {
     const ArmModel target = readArmModel(o->target_model);
     TuningOptions t = o->tuning;
     t.context = context;
-    t.out_dir = o->out;
+    t.study.out_dir = o->out;
     if (!o->reference.empty()) {
-      t.reference = readReferenceCsv(o->reference);
-      t.reference_name = o->reference;
+      t.study.reference = readReferenceCsv(o->reference);
+      t.study.reference_name = o->reference;
     }
-    t.progress = progressPrinter(o->quiet);
+    t.study.progress = progressPrinter(o->quiet);
     std::printf("%s", tuneKistemaker(p, source, target, t).markdown.c_str());
   });
 }

@@ -186,7 +186,7 @@ namespace {
 
 // The protocol's reference on the score grid, and what to call it.
 Signal tuningReference(const KistemakerProtocol& p, const TuningOptions& o) {
-  return o.reference ? *o.reference : referenceSignal(p);
+  return o.study.reference ? *o.study.reference : referenceSignal(p);
 }
 
 }  // namespace
@@ -273,8 +273,8 @@ std::string tuningMarkdown(const TuningResult& r, const KistemakerProtocol& p,
       "# Controller tuning: Kistemaker et al. (2006) fast elbow movements\n\n"
       "Tuned on " +
       p.source_arm.label + " against " +
-      (o.reference ? "the reference " + o.reference_name
-                   : std::string("the reconstructed minimum-jerk reference")) +
+      (o.study.reference ? "the reference " + o.study.reference_name
+                         : std::string("the reconstructed minimum-jerk reference")) +
       "; the tuned rows are carried to " + p.target_arm.label +
       " unchanged (gains by muscle group, intermittent levels scaled by its own "
       "equilibria), with no optimiser run there. NLopt " +
@@ -350,7 +350,8 @@ TuningResult tuneKistemaker(const KistemakerProtocol& p, const ArmModel& source,
   const auto start_time = std::chrono::steady_clock::now();
   const std::string& ctx = o.context;
   validate(p.tuning, ctx + ": tuning");
-  if (!(o.threads >= 1)) throw outOfRange("tuning", "threads", o.threads, "[1, inf)");
+  if (!(o.study.threads >= 1))
+    throw outOfRange("tuning", "threads", o.study.threads, "[1, inf)");
   const std::vector<std::size_t> rows = rowsToTune(p, ctx);
   // Every start and bound is checked, and every row fits both arms, before
   // any simulation.
@@ -371,17 +372,12 @@ TuningResult tuneKistemaker(const KistemakerProtocol& p, const ArmModel& source,
   }
   std::mutex progress_mutex;
   const auto progress = [&](const std::string& line) {
-    if (!o.progress) return;
+    if (!o.study.progress) return;
     const std::lock_guard<std::mutex> lock(progress_mutex);
-    o.progress(line);
+    o.study.progress(line);
   };
 
-  KistemakerStudyOptions study;
-  study.out_dir = o.out_dir;
-  study.reoptimise = o.reoptimise;
-  study.threads = o.threads;
-  study.progress = o.progress;
-  const KistemakerEquilibria eq = kistemakerEquilibria(p, source, target, study);
+  const KistemakerEquilibria eq = kistemakerEquilibria(p, source, target, o.study);
   TuningResult result;
   result.reference = tuningReference(p, o);
 
@@ -434,7 +430,7 @@ TuningResult tuneKistemaker(const KistemakerProtocol& p, const ArmModel& source,
     }
   };
   const int threads =
-      std::max(1, std::min<int>(o.threads, static_cast<int>(tasks.size())));
+      std::max(1, std::min<int>(o.study.threads, static_cast<int>(tasks.size())));
   std::vector<std::thread> pool;
   for (int i = 0; i < threads; ++i) pool.emplace_back(work);
   for (std::thread& t : pool) t.join();
@@ -469,10 +465,10 @@ TuningResult tuneKistemaker(const KistemakerProtocol& p, const ArmModel& source,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time)
           .count();
   result.markdown = tuningMarkdown(result, p, o, threads);
-  if (!o.out_dir.empty()) {
-    writeTextFile(o.out_dir + "/tuning.md", result.markdown);
-    writeTextFile(o.out_dir + "/tuning.csv", tuningCsv(result, p));
-    writeTextFile(o.out_dir + "/tuned_protocol.json",
+  if (!o.study.out_dir.empty()) {
+    writeTextFile(o.study.out_dir + "/tuning.md", result.markdown);
+    writeTextFile(o.study.out_dir + "/tuning.csv", tuningCsv(result, p));
+    writeTextFile(o.study.out_dir + "/tuned_protocol.json",
                   kistemakerProtocolToJson(result.tuned).dump(1) + "\n");
   }
   return result;

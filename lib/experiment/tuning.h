@@ -25,7 +25,6 @@
 // the number of threads.
 
 #include <functional>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -85,15 +84,13 @@ MinimiseResult minimiseBounded(const std::function<double(const std::vector<doub
 
 struct TuningOptions {
   std::string context{"protocol"};  ///< what error messages call the protocol
-  /// Output folder: the study's equilibrium cache, tuning.md, tuning.csv and
-  /// tuned_protocol.json (the protocol with the tuned rows). Empty: nothing
-  /// is written or cached.
-  std::string out_dir;
-  std::optional<Signal> reference;  ///< a measured reference (else reconstructed)
-  std::string reference_name;
-  bool reoptimise{false};
-  int threads{2};
-  std::function<void(const std::string&)> progress;
+  /// The study's options, as the tuning uses them: out_dir holds the
+  /// equilibrium cache and, here, tuning.md, tuning.csv and
+  /// tuned_protocol.json (the protocol with the tuned rows); empty: nothing
+  /// is written or cached. A measured reference (else the reconstructed
+  /// one), reoptimise, threads (rows and starts in parallel, and the
+  /// equilibria's optimisation) and progress.
+  KistemakerStudyOptions study;
 };
 
 struct TunedRow {

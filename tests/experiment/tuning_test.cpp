@@ -82,9 +82,9 @@ TEST(Tuning, RecoversTheParametersThatMadeTheReference) {
   study.protocol.tuning.max_evaluations = 300;
   study.protocol.tuning.xtol_rel = 1e-6;
   TuningOptions o;
-  o.out_dir = study.dir;
-  o.reference = study.angleOf(truth);
-  o.reference_name = "the movement with kp 5";
+  o.study.out_dir = study.dir;
+  o.study.reference = study.angleOf(truth);
+  o.study.reference_name = "the movement with kp 5";
   const TuningResult r = tuneKistemaker(study.protocol, study.model, study.model, o);
   ASSERT_EQ(r.rows.size(), 1u);
   const TunedRow& row = r.rows[0];
@@ -111,10 +111,10 @@ TEST(Tuning, TheResultDoesNotDependOnTheThreads) {
   study.protocol.tuning.max_evaluations = 20;
   study.protocol.tuning.starts = 2;
   TuningOptions o;
-  o.out_dir = study.dir;
-  o.threads = 1;
+  o.study.out_dir = study.dir;
+  o.study.threads = 1;
   const TuningResult one = tuneKistemaker(study.protocol, study.model, study.model, o);
-  o.threads = 2;
+  o.study.threads = 2;
   const TuningResult two = tuneKistemaker(study.protocol, study.model, study.model, o);
   ASSERT_EQ(one.rows.size(), 2u);
   for (std::size_t i = 0; i < one.rows.size(); ++i) {
@@ -151,7 +151,7 @@ TEST(Tuning, BadSettingsNameTheField) {
   study.protocol.controllers = {ControllerType::kAlpha, ControllerType::kLambda};
   const auto errorOf = [&](const KistemakerProtocol& p) {
     TuningOptions o;
-    o.out_dir = study.dir;
+    o.study.out_dir = study.dir;
     return test::inputErrorOf([&] { tuneKistemaker(p, study.model, study.model, o); });
   };
   KistemakerProtocol p = study.protocol;
