@@ -333,6 +333,17 @@ PYBIND11_MODULE(_ehtm, m) {
     return py::make_tuple(records, series, r.markdown);
   });
 
+  // The names of a Kistemaker protocol's rows, in its order (the protocol read
+  // and checked whole).
+  m.def("kistemaker_row_labels", [](const py::object& protocol_source) {
+    std::string context;
+    std::vector<std::string> labels;
+    for (const StudyController& row :
+         kistemakerProtocolOf(protocol_source, &context).controllers)
+      labels.push_back(row.label());
+    return labels;
+  });
+
   // One sample of a parameter study (ehtm.study): a Kistemaker row on an arm,
   // its scores as a dict; a failed run is reported, not raised.
   m.def("kistemaker_sample", [](const py::object& protocol_source, const ArmModel& arm,

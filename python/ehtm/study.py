@@ -230,9 +230,7 @@ def check_study(raw, ctx, base_dir):
         base["controller"] = _string(b, "controller", bctx)
         base["equilibria"] = _file(base_dir, b, "equilibria", bctx, required=False)
         protocol = _read_json(base["protocol"])
-        rows = [r if isinstance(r, str) else r.get("name") or _row_label(r)
-                for r in protocol.get("controllers", ["alpha", "lambda", "hybrid_kistemaker",
-                                                      "hybrid_standard"])]
+        rows = ehtm._ehtm.kistemaker_row_labels(base["protocol"])
         if base["controller"] not in rows:
             raise InputError(f"{bctx}: field 'controller' = \"{base['controller']}\" is not a "
                              f"row of {base['protocol']} ({', '.join(rows)})")
@@ -321,11 +319,6 @@ def check_study(raw, ctx, base_dir):
     s["ranking_outputs"] = ro
     s["file"] = ctx
     return s
-
-
-def _row_label(row):
-    prefix = "intermittent_" if row.get("command") == "intermittent" else ""
-    return prefix + row.get("type", "")
 
 
 MUSCLE_FIELDS = ("dW_des", "dW_asc", "nu_CEdes", "nu_CEasc", "A_rel0", "B_rel0", "S_ecc",
@@ -446,13 +439,10 @@ def _apply(values, params, base):
         elif parts[0] == "protocol":
             _set(protocol, parts[1:], v)
         elif parts[0] == "row":
-            rows = protocol["controllers"]
-            for i, r in enumerate(rows):
-                label = r if isinstance(r, str) else r.get("name") or _row_label(r)
-                if label == base["controller"]:
-                    if isinstance(r, str):
-                        rows[i] = r = {"type": r}
-                    _set(r, parts[1:], v)
+            rows, i = protocol["controllers"], base["row_index"]
+            if isinstance(rows[i], str):  # the paper's row of a type, as an object
+                rows[i] = {"type": rows[i]}
+            _set(rows[i], parts[1:], v)
         else:
             variation[q["path"]] = v
     return model, protocol, variation
@@ -551,8 +541,10 @@ def prepare_base(study, out_dir, log):
     # Checked once on the client: a bad base is an input error before any worker.
     ehtm._ehtm.kistemaker_sample(protocol, ehtm.Arm(model)._model, eps, b["controller"], 1.0,
                                  0.0, False)
+    labels = ehtm._ehtm.kistemaker_row_labels(protocol)
+    protocol.setdefault("controllers", labels)  # the default rows, written out for row.* paths
     return {"kind": "kistemaker", "model": model, "protocol": protocol, "equilibria": eps,
-            "controller": b["controller"]}
+            "controller": b["controller"], "row_index": labels.index(b["controller"])}
 
 
 # Files ---------------------------------------------------------------------------
