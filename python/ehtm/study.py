@@ -34,6 +34,7 @@ import numpy as np
 
 import ehtm
 from ehtm import InputError
+from ehtm.study_report import write_atomic, write_report
 
 # The format, declared once: (name, type, unit, default, allowed, description).
 # "required" as the default makes a field required.
@@ -537,7 +538,7 @@ def prepare_base(study, out_dir, log):
             if not eps.pop("all_verified"):
                 raise ehtm.SimulationError("an equilibrium of the base arm did not hold", 0.0)
             eps.pop("evaluations", None)
-            _write_atomic(cache, json.dumps(eps, indent=1))
+            write_atomic(cache, json.dumps(eps, indent=1))
     # Checked once on the client: a bad base is an input error before any worker.
     ehtm._ehtm.kistemaker_sample(protocol, ehtm.Arm(model)._model, eps, b["controller"], 1.0,
                                  0.0, False)
@@ -548,14 +549,6 @@ def prepare_base(study, out_dir, log):
 
 
 # Files ---------------------------------------------------------------------------
-
-def _write_atomic(path, text):
-    with open(path + ".part", "w") as f:
-        f.write(text)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(path + ".part", path)
-
 
 def _header(study):
     return ["sample_id"] + [q["name"] for q in study["parameters"]] + study["outputs"] + ["error"]
@@ -649,7 +642,7 @@ def run_study(path, out_dir, workers=None, scheduler=None, quick=False, resume=F
     w.writerow(_header(study))
     for r in rows:
         w.writerow(_format_row(r))
-    _write_atomic(final, lines.getvalue())
+    write_atomic(final, lines.getvalue())
     if os.path.exists(partial):
         os.remove(partial)
     timings["wall_s"] = time.monotonic() - started
@@ -657,8 +650,7 @@ def run_study(path, out_dir, workers=None, scheduler=None, quick=False, resume=F
     log(f"{len(rows)} samples in {final} ({failed} failed)")
     result = {"study": study, "rows": rows, "samples": samples, "timings": timings,
               "failed": failed}
-    from ehtm import study_report
-    result["indices"] = study_report.write_report(study, result, out_dir, quick)
+    result["indices"] = write_report(study, result, out_dir, quick)
     return result
 
 

@@ -12,6 +12,16 @@ ESTIMATOR_NAMES = {"saltelli": "Saltelli", "martinez": "Martinez", "jansen": "Ja
                    "mauntz_kucherenko": "Mauntz-Kucherenko"}
 
 
+def write_atomic(path, text):
+    """Writes `path` under `<path>.part`, synced, then renames it: an
+    interrupted write never leaves a cut-short file under the final name."""
+    with open(path + ".part", "w") as f:
+        f.write(text)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(path + ".part", path)
+
+
 def sobol_indices(study, samples, outputs_matrix, size):
     """First-order and total indices with their intervals, per output:
     {output: {"first": [...], "first_lo": [...], ...}} or {output: {"error": text}}."""
@@ -118,9 +128,7 @@ def write_report(study, result, out_dir, quick):
         if study["reference_ranking"]:
             md.append("\n" + _compare(ranking, study["reference_ranking"]))
     report = "\n".join(md) + "\n"
-    with open(os.path.join(out_dir, "report.md.part"), "w") as f:
-        f.write(report)
-    os.replace(os.path.join(out_dir, "report.md.part"), os.path.join(out_dir, "report.md"))
+    write_atomic(os.path.join(out_dir, "report.md"), report)
     return indices
 
 
@@ -164,9 +172,7 @@ def _write_indices(study, indices, out_dir, names):
         md.append("")
     for name, text in (("indices.csv", "\n".join(csv_lines) + "\n"),
                        ("indices.md", "\n".join(md) + "\n")):
-        with open(os.path.join(out_dir, name + ".part"), "w") as f:
-            f.write(text)
-        os.replace(os.path.join(out_dir, name + ".part"), os.path.join(out_dir, name))
+        write_atomic(os.path.join(out_dir, name), text)
     _plot(indices, names, os.path.join(out_dir, "indices.png"))
 
 
