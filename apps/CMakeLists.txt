@@ -24,3 +24,15 @@ if(pagmo_FOUND)
   add_executable(ehtm_bench_tuning ehtm_bench/tuning_peers.cpp)
   target_link_libraries(ehtm_bench_tuning PRIVATE ehtm_experiment Pagmo::pagmo ehtm_warnings)
 endif()
+
+# ehtm-arm beside MuJoCo on the same elbow (scripts/bench.sh installs
+# libmujoco-dev); only a benchmark, so only where MuJoCo is found. Found by
+# header and library: Debian 12's mujocoConfig.cmake names include paths of
+# packages it does not depend on (libqhull_r), and fails without them.
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+find_library(MUJOCO_LIBRARY mujoco)
+if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
+  add_executable(ehtm_bench_mujoco ehtm_bench/mujoco_peer.cpp)
+  target_include_directories(ehtm_bench_mujoco SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
+  target_link_libraries(ehtm_bench_mujoco PRIVATE ehtm_experiment CLI11::CLI11 ${MUJOCO_LIBRARY} ehtm_warnings)
+endif()

@@ -29,6 +29,11 @@ add_library(ehtm_control control/controller.cpp control/delay_line.cpp)
 target_include_directories(ehtm_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ehtm_control PUBLIC ehtm_common PRIVATE ehtm_warnings)
 
+# lib/ode: integration methods as pure maths (Eigen, no Simbody).
+add_library(ehtm_ode ode/rosenbrock_w.cpp)
+target_include_directories(ehtm_ode PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ehtm_ode PUBLIC Eigen3::Eigen PRIVATE ehtm_warnings)
+
 # lib/sim: the thin Simbody layer (forces with state, schedules, running).
 add_library(ehtm_sim
   sim/muscle_force.cpp
@@ -38,7 +43,7 @@ add_library(ehtm_sim
   sim/single_muscle.cpp
 )
 target_include_directories(ehtm_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ehtm_sim PUBLIC ehtm_muscle ehtm_control ehtm_common ehtm_simbody PRIVATE ehtm_warnings)
+target_link_libraries(ehtm_sim PUBLIC ehtm_muscle ehtm_control ehtm_common ehtm_simbody PRIVATE ehtm_ode ehtm_warnings)
 
 
 # lib/arm: the elbow model (file format, no Simbody) and its Simbody system.

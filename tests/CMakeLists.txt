@@ -25,6 +25,8 @@ ehtm_test(muscle_tests
     muscle/muscle_file_test.cpp
   LIBS ehtm_muscle)
 
+ehtm_test(ode_tests SOURCES ode/rosenbrock_w_test.cpp LIBS ehtm_ode)
+
 ehtm_test(sim_tests SOURCES sim/single_muscle_test.cpp sim/run_simulation_test.cpp LIBS ehtm_sim)
 
 ehtm_test(cli_tests SOURCES apps/ehtm_cli_test.cpp apps/hostile_input_test.cpp LIBS ehtm_common)

@@ -1,5 +1,6 @@
 #include "arm/arm_system.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -217,6 +218,44 @@ RunHooks ArmSystem::runHooks() const {
   hooks.sync_scratch = [this](const SimTK::State& from, SimTK::State& to) {
     for (const MuscleForce* m : muscles_) m->copyHistory(from, to);
   };
+  // The Rosenbrock-W method's matrix in 2 + (states per muscle) evaluations:
+  // the elbow's q and u alone (whole columns), then the k-th state of every
+  // muscle at once, each read from its own muscle's rows only. The muscles'
+  // pull on the forearm (the u row's muscle columns, which a group's shared
+  // u row mixes up) comes from each muscle's tension instead: its change
+  // times the forearm's acceleration per newton (moment arm over inertia; 0
+  // while the elbow is locked). Left out, the steps were 2.3 times as many.
+  const SimTK::State& s = system_.getDefaultState();
+  const int q = forearm_.getFirstQIndex(s), u = s.getNQ() + forearm_.getFirstUIndex(s);
+  hooks.jacobian_groups.push_back({{q}, {{}}});
+  hooks.jacobian_groups.push_back({{u}, {{}}});
+  std::vector<std::vector<int>> own;
+  std::size_t most = 0;
+  for (const MuscleForce* m : muscles_) {
+    own.push_back(m->stateIndices(s));
+    most = std::max(most, own.back().size());
+  }
+  for (std::size_t i = 0; i < muscles_.size(); ++i) {
+    if (own[i].empty()) continue;
+    const MuscleForce* m = muscles_[i];
+    hooks.jacobian_tensions.push_back(
+        {own[i], u, [m](const SimTK::State& st) { return m->outputs(st).forces.F_MTU; },
+         [this, i](const SimTK::State& st) {
+           if (forearm_.isLocked(st)) return 0.0;
+           SimTK::Vector tau(1, momentArm(st, static_cast<int>(i))), udot;
+           matter_.multiplyByMInv(st, tau, udot);
+           return udot[0];
+         }});
+  }
+  for (std::size_t k = 0; k < most; ++k) {
+    JacobianGroup g;
+    for (const std::vector<int>& mine : own) {
+      if (k >= mine.size()) continue;
+      g.columns.push_back(mine[k]);
+      g.rows.push_back(mine);
+    }
+    hooks.jacobian_groups.push_back(g);
+  }
   return hooks;
 }
 

@@ -1,6 +1,7 @@
 #include "sim/integrator_settings.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "common/input_error.h"
 
@@ -13,7 +14,8 @@ const EnumNames<IntegratorKind>& integratorNames() {
       {"rk_feldberg", IntegratorKind::kRungeKuttaFeldberg},
       {"cpodes", IntegratorKind::kCPodes},
       {"semi_explicit_euler2", IntegratorKind::kSemiExplicitEuler2},
-      {"explicit_euler", IntegratorKind::kExplicitEuler}};
+      {"explicit_euler", IntegratorKind::kExplicitEuler},
+      {"rosenbrock_w", IntegratorKind::kRosenbrockW}};
   return names;
 }
 
@@ -25,10 +27,12 @@ const FieldTable<IntegratorSettings>& integratorTable() {
   using S = IntegratorSettings;
   static const FieldTable<S> table = [] {
     FieldTable<S> t("Integrator",
-                    "The `integrator` block of a protocol (Simbody's integrators).");
+                    "The `integrator` block of a protocol (Simbody's integrators and the "
+                    "project's Rosenbrock-W method).");
     t.choice("name", &S::kind, integratorNames(),
              "rk_merson: 4th order; rk3; rk_feldberg: 4(5); cpodes: BDF/Newton; "
-             "semi_explicit_euler2; explicit_euler: fixed step, needs fixed_step_s")
+             "semi_explicit_euler2; explicit_euler: fixed step, needs fixed_step_s; "
+             "rosenbrock_w: 3rd order linearly implicit (ROS34PW2), for stiff muscles")
         .number("accuracy", &S::accuracy, "-", Range::from(0, 1, true, true),
                 "relative accuracy of the error control")
         .number("max_step_s", &S::max_step_s, "s", Range::nonNegative(),
@@ -70,6 +74,8 @@ std::unique_ptr<SimTK::Integrator> makeIntegrator(const SimTK::System& system,
     case IntegratorKind::kExplicitEuler:
       integ = std::make_unique<SimTK::ExplicitEulerIntegrator>(system);
       break;
+    case IntegratorKind::kRosenbrockW:  // not one of Simbody's: the run loop's own
+      throw std::logic_error("makeIntegrator: rosenbrock_w is run by runSimulation");
   }
   integ->setAccuracy(settings.accuracy);
   if (settings.max_step_s > 0.0) integ->setMaximumStepSize(settings.max_step_s);

@@ -1,5 +1,6 @@
 #pragma once
-// Which Simbody integrator a simulation uses, and how tightly.
+// Which integrator a simulation uses (one of Simbody's, or the project's
+// Rosenbrock-W method), and how tightly.
 
 #include <Simbody.h>
 
@@ -18,6 +19,9 @@ enum class IntegratorKind {
   kCPodes,              ///< "cpodes": BDF/Newton, for stiff problems
   kSemiExplicitEuler2,  ///< "semi_explicit_euler2": 1st/2nd order, error controlled
   kExplicitEuler,       ///< "explicit_euler": fixed step (fixed_step_s required)
+  /// "rosenbrock_w": ROS34PW2, 3rd order, linearly implicit, error controlled
+  /// (ode/rosenbrock_w.h); the project's own, driven by the run loop.
+  kRosenbrockW,
 };
 
 struct IntegratorSettings {

@@ -78,6 +78,16 @@ void MuscleForce::setActivationState(SimTK::State& s, double value) const {
   if (has_activation_state_) forces_.updZ(s)[z_ + activation_offset_] = value;
 }
 
+std::vector<int> MuscleForce::stateIndices(const SimTK::State& s) const {
+  std::vector<int> y;
+  const int n = activation_offset_ + (has_activation_state_ ? 1 : 0);
+  if (n == 0) return y;
+  const int first =
+      s.getNQ() + s.getNU() + s.getZStart(forces_.getMySubsystemIndex()) + z_;
+  for (int k = 0; k < n; ++k) y.push_back(first + k);
+  return y;
+}
+
 const MuscleHistory& MuscleForce::history(const SimTK::State& s) const {
   if (!has_history_) return empty_history_;
   return valueOf<MuscleHistory>(forces_.getDiscreteVariable(s, history_index_));

@@ -27,6 +27,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "control/controller.h"
 #include "muscle/contraction_dynamics.h"
@@ -73,6 +74,10 @@ class MuscleForce : public SimTK::Force::Custom::Implementation {
   double fibreLength(const SimTK::State& s) const;
   void setFibreLength(SimTK::State& s, double l_CE) const;  ///< EHTM only
   MuscleType type() const { return type_; }
+  /// This muscle's own states (fibre, activation) as indices into the
+  /// system's y (for the Rosenbrock-W method's matrix: they change only this
+  /// muscle's derivatives and the forearm's).
+  std::vector<int> stateIndices(const SimTK::State& s) const;
   double activationState(const SimTK::State& s) const;
   void setActivationState(SimTK::State& s, double value) const;
 

@@ -12,6 +12,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "sim/integrator_settings.h"
 #include "sim/schedule_clock.h"
@@ -38,6 +39,29 @@ using OutputCallback = std::function<void(const SimTK::State&)>;
 /// would copy a whole State per output), written into one scratch State. At a
 /// breakpoint that is also an output time the row shows the state after the
 /// switch.
+/// Columns of y that one finite difference perturbs together when the
+/// Rosenbrock-W method estimates its matrix (IntegratorKind::kRosenbrockW):
+/// rows[j] lists the rows that column j's change is read from (empty: all
+/// rows). A row that no column of the group claims is left out (0), which
+/// the W-method allows (its order holds for any matrix; sim/rosenbrock_w.h).
+struct JacobianGroup {
+  std::vector<int> columns;
+  std::vector<std::vector<int>> rows;
+};
+
+/// Rows that columns reach only through one element's tension (a muscle's
+/// states pulling on the forearm), for the same matrix: the entry of each
+/// column in `row` is gain * d tension / d y_column, the tension read from the
+/// realized perturbed state, the gain (d ydot[row] / d tension) from the base
+/// state. This recovers what a group's shared rows lose, at no extra
+/// evaluation.
+struct JacobianTension {
+  std::vector<int> columns;
+  int row{};
+  std::function<double(const SimTK::State&)> tension;  ///< needs Stage::Dynamics
+  std::function<double(const SimTK::State&)> gain;     ///< needs Stage::Dynamics
+};
+
 struct RunHooks {
   /// May change the state at each breakpoint (after the clock moved); returns
   /// the lowest stage it changed.
@@ -56,6 +80,10 @@ struct RunHooks {
   /// only (angle, speed, fibre lengths, activations) at the price of the
   /// interpolation.
   std::function<void(double t, const SimTK::Vector& y)> state_output;
+  /// How the Rosenbrock-W method's matrix is estimated; empty: each column
+  /// of y alone, all rows (n evaluations). Ignored by Simbody's integrators.
+  std::vector<JacobianGroup> jacobian_groups;
+  std::vector<JacobianTension> jacobian_tensions;
 };
 
 SimulationStats runSimulation(const SimTK::MultibodySystem& system,

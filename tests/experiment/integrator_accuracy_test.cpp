@@ -5,6 +5,7 @@
 
 #include "arm_fixtures.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -44,6 +45,35 @@ TEST(IntegratorAccuracy, DefaultSettingsStayWithinTheDocumentedErrorOfATightRun)
     }
     EXPECT_LT(worst, 0.01) << controllerTypeName(type);
     EXPECT_LT(normal.stats.realizations, reference.stats.realizations);
+  }
+}
+
+double largestAngleDifference(const KistemakerRun& a, const KistemakerRun& b) {
+  EXPECT_EQ(a.angle_deg.t.size(), b.angle_deg.t.size());
+  double worst = 0;
+  for (std::size_t i = 0; i < a.angle_deg.t.size() && i < b.angle_deg.t.size(); ++i)
+    worst = std::max(worst, std::fabs(a.angle_deg.value[i] - b.angle_deg.value[i]));
+  return worst;
+}
+
+// The Rosenbrock-W method (rosenbrock_w) at the default accuracy against the
+// rk_merson 1e-9 reference on the hybrid protocol, without and with a 25 ms
+// delay (its trial stages read only the accepted history), through both
+// switches and the unlocking of the elbow.
+TEST(IntegratorAccuracy, RosenbrockWStaysWithinTheDocumentedErrorOfATightRun) {
+  const Fixture f;
+  for (double delay : {0.0, 0.025}) {
+    KistemakerProtocol tight = f.protocol, rosenbrock = f.protocol;
+    tight.delay_s = rosenbrock.delay_s = delay;
+    tight.integrator.accuracy = 1e-9;
+    rosenbrock.integrator.kind = IntegratorKind::kRosenbrockW;
+    const KistemakerRun reference =
+        runKistemaker(f.model, f.eps, ControllerType::kHybridKistemaker, tight, {});
+    const KistemakerRun run =
+        runKistemaker(f.model, f.eps, ControllerType::kHybridKistemaker, rosenbrock, {});
+    ASSERT_FALSE(run.stats.failed) << run.stats.failure;
+    EXPECT_LT(largestAngleDifference(run, reference), 0.01) << "delay " << delay;
+    EXPECT_LT(run.stats.realizations, reference.stats.realizations);
   }
 }
 

@@ -96,48 +96,69 @@ TEST(ScheduleClock, BreakpointsAreSortedOnceAndTheSmallestStepLimitWins) {
   EXPECT_THROW(clock.addBreakpoints({0.7}), std::logic_error);
 }
 
+// Simbody's default integrator and the project's Rosenbrock-W method.
+IntegratorSettings withKind(IntegratorKind kind) {
+  IntegratorSettings s;
+  s.kind = kind;
+  return s;
+}
+const IntegratorKind kKinds[] = {IntegratorKind::kRungeKuttaMerson,
+                                 IntegratorKind::kRosenbrockW};
+
 TEST(RunSimulation, StepsEndAtBreakpointsSoAStepInTheTorqueIsIntegratedExactly) {
-  // tau = 1 N m until 0.3 s, then -2 N m: u is piecewise linear, q piecewise
-  // quadratic. An error-controlled step across the switch would smear it.
-  PinUnderTorque pin(PiecewiseLinear::parse("0:1,0.3:1,0.3:-2", "torque"));
-  std::vector<double> t, q, u;
-  const SimulationStats stats = pin.run(0.5, 0.01, [&](const SimTK::State& s) {
-    t.push_back(s.getTime());
-    q.push_back(pin.body.getOneQ(s, 0));
-    u.push_back(pin.body.getOneU(s, 0));
-  });
-  ASSERT_FALSE(stats.failed) << stats.failure;
-  ASSERT_EQ(t.size(), 51u);
-  const double I = PinUnderTorque::kInertia;
-  for (std::size_t k = 0; k < t.size(); ++k) {
-    const double tk = t[k];
-    const double u_exact = tk <= 0.3 ? tk / I : (0.3 - 2 * (tk - 0.3)) / I;
-    const double q_exact =
-        tk <= 0.3 ? tk * tk / (2 * I)
-                  : (0.09 / 2 + 0.3 * (tk - 0.3) - (tk - 0.3) * (tk - 0.3)) / I;
-    EXPECT_NEAR(u[k], u_exact, 1e-10) << "t " << tk;
-    // Outputs between steps are cubic Hermite interpolants: exact for a quadratic.
-    EXPECT_NEAR(q[k], q_exact, 1e-10) << "t " << tk;
+  for (IntegratorKind kind : kKinds) {
+    SCOPED_TRACE(integratorName(kind));
+    // tau = 1 N m until 0.3 s, then -2 N m: u is piecewise linear, q piecewise
+    // quadratic. An error-controlled step across the switch would smear it.
+    PinUnderTorque pin(PiecewiseLinear::parse("0:1,0.3:1,0.3:-2", "torque"));
+    std::vector<double> t, q, u;
+    const SimulationStats stats = pin.run(
+        0.5, 0.01,
+        [&](const SimTK::State& s) {
+          t.push_back(s.getTime());
+          q.push_back(pin.body.getOneQ(s, 0));
+          u.push_back(pin.body.getOneU(s, 0));
+        },
+        withKind(kind));
+    ASSERT_FALSE(stats.failed) << stats.failure;
+    ASSERT_EQ(t.size(), 51u);
+    const double I = PinUnderTorque::kInertia;
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      const double tk = t[k];
+      const double u_exact = tk <= 0.3 ? tk / I : (0.3 - 2 * (tk - 0.3)) / I;
+      const double q_exact =
+          tk <= 0.3 ? tk * tk / (2 * I)
+                    : (0.09 / 2 + 0.3 * (tk - 0.3) - (tk - 0.3) * (tk - 0.3)) / I;
+      EXPECT_NEAR(u[k], u_exact, 1e-10) << "t " << tk;
+      // Outputs between steps are cubic Hermite interpolants: exact for a quadratic.
+      EXPECT_NEAR(q[k], q_exact, 1e-10) << "t " << tk;
+    }
+    EXPECT_NEAR(t[30], 0.3, 1e-15);  // the row at the switch shows the state after it
   }
-  EXPECT_NEAR(t[30], 0.3, 1e-15);  // the row at the switch shows the state after it
 }
 
 TEST(RunSimulation, AFailureEndsTheRunWithWhenAndWhyAndKeepsTheRows) {
-  PinUnderTorque pin(PiecewiseLinear::constant(1.0), 0.2);
-  std::vector<double> t;
-  const SimulationStats stats = pin.run(0.5, 0.01, [&](const SimTK::State& s) {
-    t.push_back(s.getTime());
-    EXPECT_TRUE(std::isfinite(pin.body.getOneQ(s, 0)));  // no NaN reaches an output
-  });
-  EXPECT_TRUE(stats.failed);
-  EXPECT_NE(stats.failure.find("simulation failed at t = "), std::string::npos)
-      << stats.failure;
-  EXPECT_NE(stats.failure.find("no longer finite"), std::string::npos) << stats.failure;
-  // The rows up to the last finite step stand; none comes from beyond it.
-  ASSERT_FALSE(t.empty());
-  EXPECT_LE(t.back(), 0.2);
-  EXPECT_LT(t.back(), stats.simulated_time_s);
-  EXPECT_LT(stats.simulated_time_s, 0.5);
+  for (IntegratorKind kind : kKinds) {
+    SCOPED_TRACE(integratorName(kind));
+    PinUnderTorque pin(PiecewiseLinear::constant(1.0), 0.2);
+    std::vector<double> t;
+    const SimulationStats stats = pin.run(
+        0.5, 0.01,
+        [&](const SimTK::State& s) {
+          t.push_back(s.getTime());
+          EXPECT_TRUE(std::isfinite(pin.body.getOneQ(s, 0)));  // no NaN reaches an output
+        },
+        withKind(kind));
+    EXPECT_TRUE(stats.failed);
+    EXPECT_NE(stats.failure.find("simulation failed at t = "), std::string::npos)
+        << stats.failure;
+    EXPECT_NE(stats.failure.find("no longer finite"), std::string::npos) << stats.failure;
+    // The rows up to the last finite step stand; none comes from beyond it.
+    ASSERT_FALSE(t.empty());
+    EXPECT_LE(t.back(), 0.2);
+    EXPECT_LT(t.back(), stats.simulated_time_s);
+    EXPECT_LT(stats.simulated_time_s, 0.5);
+  }
 }
 
 TEST(RunSimulation, AnExceptionOfTheOutputCallbackPropagatesAndIsNoFailedSimulation) {

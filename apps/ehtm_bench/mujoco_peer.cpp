@@ -1,0 +1,310 @@
+// ehtm_bench_mujoco: ehtm-arm beside MuJoCo on the same elbow, timed in one
+// run. A benchmark, not a test, and not a dependency of the product: it is
+// built only where libmujoco-dev is installed (scripts/bench.sh installs it).
+//
+// The MuJoCo model is generated from our arm model file: the forearm's mass,
+// centre of mass and inertia, gravity, the elbow's axis and range, each
+// muscle's path through the same points (a spatial tendon), the triceps over
+// the same cylinder (MuJoCo's cylinder wrap, its side picked by a side site
+// on our wrap's sense), and one MuJoCo muscle per muscle with the paper's
+// F_max (Table 5). Both arms are driven by the same open-loop stimulations:
+// those of our alpha run from the study's equilibria (MuJoCo's ctrl).
+//
+// What differs, so that the ratio is read fairly: MuJoCo's muscle has a rigid
+// tendon (no SEE, no serial damper: no fibre state), first-order activation
+// (time constants 10/40 ms; ours: Hatze's, Table 1), its own force-length and
+// force-velocity curves scaled to the tendon's length range, and a joint
+// limit as a soft constraint instead of our linear stop. It integrates with a
+// fixed 1 ms step and no error control; ours adapts its step to an accuracy
+// of 1e-5 and runs the richer muscle with its controller inside.
+//
+// Usage: ehtm_bench_mujoco [--eps FILE]   (run from the repository root)
+
+#include <mujoco/mujoco.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "arm/arm_system.h"
+#include "common/units.h"
+#include "experiment/kistemaker_study.h"
+
+namespace {
+
+using namespace ehtm;  // no Eigen in this file
+
+std::string vec(const Vec3d& v) {
+  std::ostringstream o;
+  o.precision(17);
+  o << v[0] << ' ' << v[1] << ' ' << v[2];
+  return o.str();
+}
+
+Vec3d sub(const Vec3d& a, const Vec3d& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+double dot(const Vec3d& a, const Vec3d& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+Vec3d cross(const Vec3d& a, const Vec3d& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+          a[0] * b[1] - a[1] * b[0]};
+}
+Vec3d scaled(const Vec3d& a, double s) {
+  return {a[0] * s, a[1] * s, a[2] * s};
+}
+Vec3d add(const Vec3d& a, const Vec3d& b) {
+  return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
+}
+
+// p rotated by angle about the axis through `centre` (Rodrigues).
+Vec3d rotated(const Vec3d& p, const Vec3d& centre, const Vec3d& axis, double angle) {
+  const Vec3d r = sub(p, centre);
+  const Vec3d out =
+      add(add(scaled(r, std::cos(angle)), scaled(cross(axis, r), std::sin(angle))),
+          scaled(axis, dot(axis, r) * (1 - std::cos(angle))));
+  return add(out, centre);
+}
+
+// A point beside the cylinder on the side our wrap takes at mid-range: the
+// middle of the arc from the segment's upper-arm end to its forearm end, in
+// the wrap's sense about the axis (the shorter arc for kShorter).
+Vec3d sideSite(const ArmModel& model, const ArmMuscle& m, std::size_t crossing) {
+  const CylinderSpec& c = *m.wrap_cylinder;
+  const double mid = 0.5 * (model.elbow.range_min_rad + model.elbow.range_max_rad);
+  const Vec3d p = m.path[crossing].p_m;
+  const Vec3d q =
+      rotated(m.path[crossing + 1].p_m, model.elbow.location_m, model.elbow.axis, mid);
+  Vec3d e1 = sub(p, c.center_m);
+  e1 = sub(e1, scaled(c.axis, dot(e1, c.axis)));
+  e1 = scaled(e1, 1.0 / std::sqrt(dot(e1, e1)));
+  const Vec3d e2 = cross(c.axis, e1);
+  const Vec3d dq = sub(q, c.center_m);
+  double arc = std::atan2(dot(dq, e2), dot(dq, e1));  // from p, counter-clockwise
+  if (c.sense == WrapSense::kPositive && arc < 0) arc += 2 * M_PI;
+  if (c.sense == WrapSense::kNegative && arc > 0) arc -= 2 * M_PI;
+  const double a = 0.5 * arc;
+  return add(c.center_m, scaled(add(scaled(e1, std::cos(a)), scaled(e2, std::sin(a))),
+                                2 * c.radius_m));
+}
+
+// The MJCF of the arm (see the file's comment).
+std::string mjcf(const ArmModel& model, const char* integrator) {
+  const ElbowJoint& e = model.elbow;
+  const ForearmSegment& f = model.forearm;
+  std::ostringstream x;
+  x.precision(17);
+  x << "<mujoco model=\"" << model.name << "\">\n<compiler angle=\"radian\"/>\n"
+    << "<option timestep=\"0.001\" integrator=\"" << integrator << "\" gravity=\""
+    << vec(model.gravity_m_s2) << "\"/>\n<worldbody>\n";
+  std::ostringstream forearm_sites, tendons, actuators;
+  forearm_sites.precision(17);
+  for (const ArmMuscle& m : model.muscles) {
+    tendons << "<spatial name=\"" << m.id << "\">\n";
+    for (std::size_t i = 0; i < m.path.size(); ++i) {
+      const std::string site = m.id + "_" + std::to_string(i);
+      std::ostringstream& where =
+          m.path[i].body == ArmBody::kUpperArm ? x : forearm_sites;
+      where << "<site name=\"" << site << "\" pos=\"" << vec(m.path[i].p_m) << "\"/>\n";
+      tendons << "<site site=\"" << site << "\"/>\n";
+      const bool crossing = i + 1 < m.path.size() && m.path[i].body != m.path[i + 1].body;
+      if (crossing && m.wrap_cylinder) {
+        const CylinderSpec& c = *m.wrap_cylinder;
+        x << "<geom name=\"" << m.id << "_cylinder\" type=\"cylinder\" pos=\""
+          << vec(c.center_m) << "\" zaxis=\"" << vec(c.axis) << "\" size=\"" << c.radius_m
+          << " 0.05\" contype=\"0\" conaffinity=\"0\"/>\n<site name=\"" << m.id
+          << "_side\" pos=\"" << vec(sideSite(model, m, i)) << "\"/>\n";
+        tendons << "<geom geom=\"" << m.id << "_cylinder\" sidesite=\"" << m.id
+                << "_side\"/>\n";
+      }
+    }
+    tendons << "</spatial>\n";
+    // The length range is set from the tendon's kinematics after loading.
+    actuators << "<muscle name=\"" << m.id << "\" tendon=\"" << m.id << "\" force=\""
+              << m.params.F_max << "\" lengthrange=\"0.1 0.2\" ctrllimited=\"true\" "
+              << "ctrlrange=\"0 1\"/>\n";
+  }
+  const auto& I = f.inertia_about_com_kg_m2;
+  x << "<body name=\"forearm\">\n<joint name=\"elbow\" type=\"hinge\" pos=\""
+    << vec(e.location_m) << "\" axis=\"" << vec(e.axis) << "\" limited=\"true\" range=\""
+    << e.range_min_rad << ' ' << e.range_max_rad << "\" damping=\""
+    << e.damping_N_m_s_per_rad << "\"/>\n<inertial pos=\"" << vec(f.com_m) << "\" mass=\""
+    << f.mass_kg << "\" fullinertia=\"" << I[0][0] << ' ' << I[1][1] << ' ' << I[2][2]
+    << ' ' << I[0][1] << ' ' << I[0][2] << ' ' << I[1][2] << "\"/>\n"
+    << forearm_sites.str() << "</body>\n</worldbody>\n<tendon>\n"
+    << tendons.str() << "</tendon>\n<actuator>\n"
+    << actuators.str() << "</actuator>\n</mujoco>\n";
+  return x.str();
+}
+
+struct MujocoArm {
+  mjModel* m{nullptr};
+  mjData* d{nullptr};
+  ~MujocoArm() {
+    if (d) mj_deleteData(d);
+    if (m) mj_deleteModel(m);
+  }
+};
+
+// Loads the generated model from memory and sets each muscle's length range
+// to its tendon's over the joint range.
+void load(const ArmModel& model, const char* integrator, MujocoArm* arm) {
+  const std::string xml = mjcf(model, integrator);
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  const char* name = "arm.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0)
+    throw std::runtime_error("MuJoCo: cannot make the model file in memory");
+  const int index = mj_findFileVFS(vfs.get(), name);
+  std::copy(xml.begin(), xml.end(), static_cast<char*>(vfs->filedata[index]));
+  char error[1000] = "";
+  arm->m = mj_loadXML(name, vfs.get(), error, sizeof error);
+  mj_deleteVFS(vfs.get());
+  if (!arm->m) throw std::runtime_error(std::string("MuJoCo: ") + error);
+  arm->d = mj_makeData(arm->m);
+  std::vector<double> lo(model.muscles.size(), 1e9), hi(model.muscles.size(), -1e9);
+  for (int k = 0; k <= 150; ++k) {
+    arm->d->qpos[0] = model.elbow.range_min_rad +
+                      (model.elbow.range_max_rad - model.elbow.range_min_rad) * k / 150.0;
+    mj_fwdPosition(arm->m, arm->d);
+    for (std::size_t i = 0; i < model.muscles.size(); ++i) {
+      lo[i] = std::min(lo[i], arm->d->ten_length[i]);
+      hi[i] = std::max(hi[i], arm->d->ten_length[i]);
+    }
+  }
+  for (std::size_t i = 0; i < model.muscles.size(); ++i) {
+    arm->m->actuator_lengthrange[2 * i] = lo[i];
+    arm->m->actuator_lengthrange[2 * i + 1] = hi[i];
+  }
+}
+
+struct MujocoRun {
+  double wall_s{};
+  double end_angle_deg{};
+  long steps{};
+};
+
+// The protocol's open-loop stimulations for `end_time_s` at MuJoCo's fixed step.
+MujocoRun runMujoco(const ArmModel& model, const ArmSetup& alpha, double start_angle_rad,
+                    double end_time_s, const char* integrator) {
+  MujocoArm arm;
+  load(model, integrator, &arm);
+  std::vector<double> best;
+  MujocoRun run;
+  for (int rep = 0; rep < 7; ++rep) {
+    mj_resetData(arm.m, arm.d);
+    arm.d->qpos[0] = start_angle_rad;
+    for (int i = 0; i < arm.m->nu; ++i)
+      arm.d->act[i] = alpha.controllers[i].stim_open.value(-1);
+    const auto t0 = std::chrono::steady_clock::now();
+    long steps = 0;
+    while (arm.d->time < end_time_s - 1e-9) {
+      for (int i = 0; i < arm.m->nu; ++i)
+        arm.d->ctrl[i] = alpha.controllers[i].stim_open.value(arm.d->time);
+      mj_step(arm.m, arm.d);
+      ++steps;
+    }
+    best.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    run.steps = steps;
+    run.end_angle_deg = arm.d->qpos[0] / kRadPerDeg;
+  }
+  std::sort(best.begin(), best.end());
+  run.wall_s = best[best.size() / 2];
+  return run;
+}
+
+KistemakerRun medianRun(const ArmModel& model, const EpsFile& eps, ControllerType type,
+                        const KistemakerProtocol& p, double* wall) {
+  std::vector<double> w;
+  KistemakerRun run;
+  for (int r = 0; r < 7; ++r) {
+    run = runKistemaker(model, eps, type, p, {});
+    w.push_back(run.stats.wall_time_s);
+  }
+  std::sort(w.begin(), w.end());
+  *wall = w[w.size() / 2];
+  return run;
+}
+
+int runPeers(const std::string& eps_path) {
+  const ArmModel female = readArmModel("models/viva_female_arm.json");
+  const KistemakerProtocol protocol =
+      readKistemakerProtocol("experiments/kistemaker2006/protocol.json");
+  const EpsFile eps = eps_path.empty() ? kistemakerSourceEquilibria(
+                                             protocol, female, KistemakerStudyOptions{})
+                                       : readEpsFile(eps_path, female);
+  const ArmSetup alpha = kistemakerSetup(female, eps, ControllerType::kAlpha, protocol);
+  const double start = protocol.start_angle_deg * kRadPerDeg;
+  const MujocoRun euler = runMujoco(female, alpha, start, protocol.end_time_s, "Euler");
+  const MujocoRun rk4 = runMujoco(female, alpha, start, protocol.end_time_s, "RK4");
+
+  std::printf(
+      "\nehtm-arm beside MuJoCo %s on the same elbow (female arm, %g s Kistemaker "
+      "protocol; MuJoCo: the alpha run's stimulations, fixed 1 ms step; median of 7)\n\n"
+      "| ehtm-arm case | integrator | ehtm-arm | steps | realizations | MuJoCo Euler | "
+      "MuJoCo RK4 | ratio to Euler | ratio to RK4 "
+      "|\n|---|---|---|---|---|---|---|---|---|\n",
+      mj_versionString(), protocol.end_time_s);
+  struct Case {
+    const char* label;
+    ControllerType type;
+    double delay_s;
+  };
+  for (IntegratorKind kind :
+       {IntegratorKind::kRungeKuttaMerson, IntegratorKind::kRosenbrockW}) {
+    for (const Case& c :
+         {Case{"alpha", ControllerType::kAlpha, 0.0},
+          Case{"hybrid (Kistemaker)", ControllerType::kHybridKistemaker, 0.0},
+          Case{"hybrid (Kistemaker), 25 ms delay", ControllerType::kHybridKistemaker,
+               0.025}}) {
+      KistemakerProtocol p = protocol;
+      p.delay_s = c.delay_s;
+      p.integrator.kind = kind;
+      double wall = 0;
+      const KistemakerRun run = medianRun(female, eps, c.type, p, &wall);
+      std::printf(
+          "| %s | %s %g | %.2f ms | %ld | %ld | %.2f ms | %.2f ms | %.2f | %.2f |\n",
+          c.label, integratorName(kind), p.integrator.accuracy, 1e3 * wall,
+          run.stats.steps, run.stats.realizations, 1e3 * euler.wall_s, 1e3 * rk4.wall_s,
+          wall / euler.wall_s, wall / rk4.wall_s);
+    }
+  }
+  double wall = 0;
+  const KistemakerRun ours =
+      medianRun(female, eps, ControllerType::kAlpha, protocol, &wall);
+  std::printf(
+      "\nEnd angle of the alpha run at %g s: ehtm-arm %.2f deg; MuJoCo Euler %.2f deg, "
+      "RK4 "
+      "%.2f deg (%ld steps each; different muscles, so not equal)\n",
+      protocol.end_time_s, ours.angle_deg.value.back(), euler.end_angle_deg,
+      rk4.end_angle_deg, euler.steps);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "ehtm_bench_mujoco: ehtm-arm and MuJoCo on the same elbow, timed side by side. "
+      "Run from the repository root."};
+  std::string eps_path;
+  app.add_option(
+      "--eps", eps_path,
+      "the female arm's equilibria (eps.json) instead of optimising them first");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    return runPeers(eps_path);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ehtm_bench_mujoco: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,109 @@
+#pragma once
+// A linearly implicit Rosenbrock-W method with error control, for y' = f(t, y):
+// ROS34PW2 of Rang and Angermann (2005), "New Rosenbrock W-methods of order 3
+// for partial differential algebraic equations of index 1", BIT 45, 761-787.
+// Pure maths (Eigen, no Simbody): the run loop drives it over Simbody's
+// realizations (sim/rosenbrock_stepper.h).
+//
+// With W = I - h gamma A, one step solves four linear systems with the same W,
+//   W k_i = h f(t + alpha_i h, y + sum_{j<i} alpha_ij k_j) + h A sum_{j<i} gamma_ij k_j,
+//   y_new = y + sum_i b_i k_i,  error = sum_i (b_i - bhat_i) k_i,
+// four evaluations of f (the first is f at the step's start, which the caller
+// has from the last step's end) and one LU factorisation.
+//
+// Why this method fits the muscle model:
+// - Order 3 (embedded order 2), stiffly accurate and L-stable: the fibre and
+//   activation modes (eigenvalues to about -3,000 1/s on the arm) are damped
+//   at any step, so the step follows the motion, not the stiffness.
+// - A W-method: its order holds for ANY matrix A, not only the exact Jacobian
+//   df/dy. So A may be lagged over steps and approximate: the arm's comes
+//   from a few grouped finite differences that leave out the muscles' direct
+//   pull on the forearm (sim/rosenbrock_stepper.h), and df/dt is left out
+//   (a non-autonomous problem is the autonomous one with t a state whose
+//   column of A is taken as 0, which a W-method allows).
+// - One step uses f only inside [t, t + h]: a delayed feedback reads only
+//   its accepted history (the delay line's contract, step <= delay).
+//
+// Error control: err = max_i |error_i| / (accuracy max(1, |y_i|)), relative
+// for components above 1 and absolute below (the convention of Simbody's
+// integrators, so that the same `accuracy` means about the same). A step is
+// accepted if err <= 1; the next is h 0.9 err^(-1/3), within [0.2 h, 4 h].
+
+#include <Eigen/Dense>
+
+#include <stdexcept>
+#include <string>
+
+namespace ehtm {
+
+/// The right-hand side of y' = f(t, y) and an approximation of df/dy.
+class OdeRightHandSide {
+ public:
+  virtual ~OdeRightHandSide() = default;
+  /// f(t, y) into ydot. False if f cannot be evaluated there (a trial stage
+  /// out of the model's domain): the step is retried smaller.
+  virtual bool derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) = 0;
+  /// An approximation A of df/dy at (t, y), where f(t, y) = f0.
+  virtual void jacobian(double t, const Eigen::VectorXd& y, const Eigen::VectorXd& f0,
+                        Eigen::MatrixXd& A) = 0;
+};
+
+struct RosenbrockWOptions {
+  double accuracy{1e-5};     ///< see the error control above [-]
+  double max_step_s{0.0};    ///< largest step [s]; 0: no limit
+  double fixed_step_s{0.0};  ///< > 0: steps of this size, no error control [s]
+  double initial_step_s{1e-3};
+  /// Accepted steps a matrix A is used for before it is evaluated again; it
+  /// is also evaluated again after a rejected step and at every restart.
+  int jacobian_reuse_steps{5};
+};
+
+struct RosenbrockWCounts {
+  long steps{};        ///< accepted steps
+  long rejections{};   ///< rejected step attempts
+  long evaluations{};  ///< calls of derivative() (stages; not the callers' step ends)
+  long jacobians{};    ///< calls of jacobian()
+};
+
+/// Thrown when no step can be taken: the step fell below 1e-12 s (times
+/// max(1, |t|)), either to meet the accuracy or because f could not be
+/// evaluated (or was not finite) at any larger step.
+class StepFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class RosenbrockW {
+ public:
+  RosenbrockW(int n, const RosenbrockWOptions& options);
+
+  /// Forget the matrix A (at a restart, where f changed).
+  void restart() { jacobian_age_ = -1; }
+
+  /// One accepted step from (t, y), where f(t, y) = f, ending at or before
+  /// t_end (exactly at t_end if it reaches it). Writes y_new and returns the
+  /// new time. The caller evaluates f at the new point for the next call.
+  double step(OdeRightHandSide& rhs, double t, const Eigen::VectorXd& y,
+              const Eigen::VectorXd& f, double t_end, Eigen::VectorXd& y_new);
+
+  const RosenbrockWCounts& counts() const { return counts_; }
+  /// The step the next call tries first [s].
+  double proposedStep() const { return h_; }
+
+ private:
+  /// One attempt with step h; false if a stage could not be evaluated.
+  bool attempt(OdeRightHandSide& rhs, double t, const Eigen::VectorXd& y,
+               const Eigen::VectorXd& f, double h, Eigen::VectorXd& y_new, double* err);
+
+  RosenbrockWOptions options_;
+  double h_;
+  bool unevaluable_{false};  ///< the last attempt could not evaluate f
+  int jacobian_age_{-1};     ///< accepted steps since A was evaluated; -1: none
+  double factored_h_{0.0};
+  Eigen::MatrixXd A_, W_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  Eigen::VectorXd k_[4], stage_y_, stage_f_, rhs_vec_;
+  RosenbrockWCounts counts_;
+};
+
+}  // namespace ehtm
