@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -134,6 +135,65 @@ TEST(RunSimulation, StepsEndAtBreakpointsSoAStepInTheTorqueIsIntegratedExactly) 
       EXPECT_NEAR(q[k], q_exact, 1e-10) << "t " << tk;
     }
     EXPECT_NEAR(t[30], 0.3, 1e-15);  // the row at the switch shows the state after it
+  }
+}
+
+// A pin on a linear spring, q'' = -(k/I) q: q = q0 cos(w t), not a
+// polynomial, so outputs between steps carry the interpolant's error.
+struct PinOnSpring {
+  static constexpr double kStiffness = 4.0;  // N m / rad
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter{system};
+  SimTK::GeneralForceSubsystem forces{system};
+  ScheduleClock clock{forces};
+  SimTK::MobilizedBody::Pin body{
+      matter.Ground(), SimTK::Transform(),
+      SimTK::Body::Rigid(SimTK::MassProperties(
+          1.0, SimTK::Vec3(0), SimTK::Inertia(1, 1, PinUnderTorque::kInertia))),
+      SimTK::Transform()};
+  SimTK::State state;
+  PinOnSpring() {
+    SimTK::Force::MobilityLinearSpring(forces, body, SimTK::MobilizerQIndex(0),
+                                       kStiffness, 0.0);
+    state = system.realizeTopology();
+    body.setOneQ(state, 0, 1.0);
+  }
+  double exact(double t) const {
+    return std::cos(std::sqrt(kStiffness / PinUnderTorque::kInertia) * t);
+  }
+};
+
+// Outputs read from the state vector (RunHooks::state_output) are the
+// realized outputs' values bit for bit, at the steps' ends and between them;
+// between steps they follow the exact solution to the cubic Hermite
+// interpolant's order: with fixed steps halved, the largest error of the
+// outputs between steps falls by about 2^4.
+TEST(RunSimulation, StateOutputsEqualRealizedOnesAndConvergeAtTheInterpolantsOrder) {
+  double previous = 0;
+  for (double h : {0.02, 0.01, 0.005}) {
+    PinOnSpring pin;
+    IntegratorSettings fixed;
+    fixed.fixed_step_s = h;
+    std::vector<double> realized, from_y;
+    const SimulationStats a = runSimulation(
+        pin.system, pin.state, pin.clock, fixed, 1.0, 0.001,
+        [&](const SimTK::State& s) { realized.push_back(pin.body.getOneQ(s, 0)); });
+    RunHooks hooks;
+    hooks.state_output = [&](double, const SimTK::Vector& y) { from_y.push_back(y[0]); };
+    runSimulation(
+        pin.system, pin.state, pin.clock, fixed, 1.0, 0.001, [](const SimTK::State&) {},
+        hooks);
+    ASSERT_FALSE(a.failed) << a.failure;
+    ASSERT_EQ(realized.size(), 1001u);
+    ASSERT_EQ(from_y, realized);
+    double worst = 0;
+    for (std::size_t k = 0; k < realized.size(); ++k)
+      worst = std::max(worst, std::fabs(realized[k] - pin.exact(0.001 * k)));
+    if (previous > 0) {
+      EXPECT_GT(previous / worst, 10.0) << "h " << h;
+      EXPECT_LT(previous / worst, 24.0) << "h " << h;
+    }
+    previous = worst;
   }
 }
 
