@@ -62,10 +62,16 @@ struct PinUnderTorque {
       SimTK::Transform()};
   SimTK::State state;
 
+  /// With a spring (stiffness > 0 [N m/rad], about q = 0) q'' = -(k/I) q
+  /// adds to the torque: q = q0 cos(w t) is no polynomial.
   explicit PinUnderTorque(const PiecewiseLinear& torque,
-                          double nan_after_s = SimTK::Infinity) {
+                          double nan_after_s = SimTK::Infinity,
+                          double spring_N_m_per_rad = 0.0) {
     clock.addBreakpoints(torque.breakpoints());
     SimTK::Force::Custom(forces, new ScheduledTorque(body, torque, clock, nan_after_s));
+    if (spring_N_m_per_rad > 0)
+      SimTK::Force::MobilityLinearSpring(forces, body, SimTK::MobilizerQIndex(0),
+                                         spring_N_m_per_rad, 0.0);
     state = system.realizeTopology();
     system.realize(state, SimTK::Stage::Position);
   }
@@ -138,32 +144,8 @@ TEST(RunSimulation, StepsEndAtBreakpointsSoAStepInTheTorqueIsIntegratedExactly) 
   }
 }
 
-// A pin on a linear spring, q'' = -(k/I) q: q = q0 cos(w t), not a
-// polynomial, so outputs between steps carry the interpolant's error.
-struct PinOnSpring {
-  static constexpr double kStiffness = 4.0;  // N m / rad
-  SimTK::MultibodySystem system;
-  SimTK::SimbodyMatterSubsystem matter{system};
-  SimTK::GeneralForceSubsystem forces{system};
-  ScheduleClock clock{forces};
-  SimTK::MobilizedBody::Pin body{
-      matter.Ground(), SimTK::Transform(),
-      SimTK::Body::Rigid(SimTK::MassProperties(
-          1.0, SimTK::Vec3(0), SimTK::Inertia(1, 1, PinUnderTorque::kInertia))),
-      SimTK::Transform()};
-  SimTK::State state;
-  PinOnSpring() {
-    SimTK::Force::MobilityLinearSpring(forces, body, SimTK::MobilizerQIndex(0),
-                                       kStiffness, 0.0);
-    state = system.realizeTopology();
-    body.setOneQ(state, 0, 1.0);
-  }
-  double exact(double t) const {
-    return std::cos(std::sqrt(kStiffness / PinUnderTorque::kInertia) * t);
-  }
-};
-
-// Outputs read from the state vector (RunHooks::state_output) are the
+// On a pin with a spring (q = cos(w t)), outputs read from the state vector
+// (RunHooks::state_output) are the
 // realized outputs' values bit for bit, at the steps' ends and between them;
 // between steps they follow the exact solution to the cubic Hermite
 // interpolant's order: with fixed steps halved, the largest error of the
@@ -171,7 +153,12 @@ struct PinOnSpring {
 TEST(RunSimulation, StateOutputsEqualRealizedOnesAndConvergeAtTheInterpolantsOrder) {
   double previous = 0;
   for (double h : {0.02, 0.01, 0.005}) {
-    PinOnSpring pin;
+    const double k = 4.0;  // N m / rad
+    PinUnderTorque pin(PiecewiseLinear::constant(0.0), SimTK::Infinity, k);
+    pin.body.setOneQ(pin.state, 0, 1.0);
+    const auto exact = [&](double t) {
+      return std::cos(std::sqrt(k / PinUnderTorque::kInertia) * t);
+    };
     IntegratorSettings fixed;
     fixed.fixed_step_s = h;
     std::vector<double> realized, from_y;
@@ -187,8 +174,8 @@ TEST(RunSimulation, StateOutputsEqualRealizedOnesAndConvergeAtTheInterpolantsOrd
     ASSERT_EQ(realized.size(), 1001u);
     ASSERT_EQ(from_y, realized);
     double worst = 0;
-    for (std::size_t k = 0; k < realized.size(); ++k)
-      worst = std::max(worst, std::fabs(realized[k] - pin.exact(0.001 * k)));
+    for (std::size_t i = 0; i < realized.size(); ++i)
+      worst = std::max(worst, std::fabs(realized[i] - exact(0.001 * i)));
     if (previous > 0) {
       EXPECT_GT(previous / worst, 10.0) << "h " << h;
       EXPECT_LT(previous / worst, 24.0) << "h " << h;
