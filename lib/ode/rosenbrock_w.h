@@ -14,11 +14,12 @@
 // Why this method fits the muscle model:
 // - Order 3 (embedded order 2), stiffly accurate and L-stable: the fibre and
 //   activation modes (eigenvalues to about -3,000 1/s on the arm) are damped
-//   at any step, so the step follows the motion, not the stiffness.
+//   at any step, so the step follows the motion, not the stiffness. (On the
+//   arm protocols the motion sets the steps anyway: README, Speed.)
 // - A W-method: its order holds for ANY matrix A, not only the exact Jacobian
 //   df/dy. So A may be lagged over steps and approximate: the arm's comes
-//   from a few grouped finite differences that leave out the muscles' direct
-//   pull on the forearm (sim/rosenbrock_stepper.h), and df/dt is left out
+//   from four grouped finite differences (JacobianGroup and JacobianTension
+//   in sim/run_simulation.h), and df/dt is left out
 //   (a non-autonomous problem is the autonomous one with t a state whose
 //   column of A is taken as 0, which a W-method allows).
 // - One step uses f only inside [t, t + h]: a delayed feedback reads only

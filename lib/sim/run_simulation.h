@@ -43,7 +43,7 @@ using OutputCallback = std::function<void(const SimTK::State&)>;
 /// Rosenbrock-W method estimates its matrix (IntegratorKind::kRosenbrockW):
 /// rows[j] lists the rows that column j's change is read from (empty: all
 /// rows). A row that no column of the group claims is left out (0), which
-/// the W-method allows (its order holds for any matrix; sim/rosenbrock_w.h).
+/// the W-method allows (its order holds for any matrix; ode/rosenbrock_w.h).
 struct JacobianGroup {
   std::vector<int> columns;
   std::vector<std::vector<int>> rows;
