@@ -94,7 +94,6 @@ class SimbodyStepper final : public Stepper {
   }
   void initialize(const SimTK::State& s) override {
     integ_->initialize(s);
-    system_.realize(integ_->getState(), SimTK::Stage::Dynamics);
     system_.realize(integ_->getState(), SimTK::Stage::Acceleration);
   }
   bool step(double t_break) override {
@@ -113,7 +112,6 @@ class SimbodyStepper final : public Stepper {
   SimTK::State& stateAtBreakpoint() override { return integ_->updAdvancedState(); }
   void restart(SimTK::Stage changed) override {
     integ_->reinitialize(changed, false);
-    system_.realize(integ_->getState(), SimTK::Stage::Dynamics);
     system_.realize(integ_->getState(), SimTK::Stage::Acceleration);
   }
   double time() const override { return integ_->getTime(); }
@@ -256,8 +254,10 @@ class RosenbrockStepper final : public Stepper, private OdeRightHandSide {
       for (std::size_t i = 0; i < tensions_.size(); ++i) {
         const JacobianTension& e = tensions_[i];
         for (int c : g.columns) {
-          if (std::find(e.columns.begin(), e.columns.end(), c) == e.columns.end()) continue;
-          A(e.row, c) = gain_[i] * (e.tension(state_) - base_tension_[i]) / (yp[c] - y[c]);
+          if (std::find(e.columns.begin(), e.columns.end(), c) == e.columns.end())
+            continue;
+          A(e.row, c) =
+              gain_[i] * (e.tension(state_) - base_tension_[i]) / (yp[c] - y[c]);
         }
       }
     }
@@ -281,7 +281,8 @@ std::unique_ptr<Stepper> makeStepper(const SimTK::System& system,
                                      const IntegratorSettings& settings,
                                      const RunHooks& hooks) {
   if (settings.kind == IntegratorKind::kRosenbrockW)
-    return std::make_unique<RosenbrockStepper>(system, settings, hooks.jacobian_groups, hooks.jacobian_tensions);
+    return std::make_unique<RosenbrockStepper>(system, settings, hooks.jacobian_groups,
+                                               hooks.jacobian_tensions);
   return std::make_unique<SimbodyStepper>(system, settings);
 }
 
