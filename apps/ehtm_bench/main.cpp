@@ -21,6 +21,7 @@
 
 #include "arm/arm_protocol.h"
 #include "arm/arm_system.h"
+#include "bench_support.h"
 #include "common/units.h"
 #include "experiment/kistemaker_study.h"
 #include "muscle/contraction_dynamics.h"
@@ -30,11 +31,7 @@
 namespace {
 
 using namespace ehtm;  // no Eigen in this file
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
+using bench::median;
 
 // The median over `reps` runs of the wall time per call of body(i),
 // i = 0 .. n-1 [s].
@@ -167,16 +164,11 @@ EpsFile replicatedEps(const EpsFile& eps, const ArmModel& model, int copies) {
   return out;
 }
 
-KistemakerRun timedKistemaker(const ArmModel& model, const EpsFile& eps,
-                              KistemakerProtocol p, double* wall, int reps = 5) {
-  std::vector<double> w;
-  KistemakerRun run;
-  for (int r = 0; r < reps; ++r) {
-    run = runKistemaker(model, eps, ControllerType::kHybridKistemaker, p, {});
-    w.push_back(run.stats.wall_time_s);
-  }
-  *wall = median(w);
-  return run;
+// The hybrid (Kistemaker) row, the case of every table below but the muscle's.
+KistemakerRun timedHybrid(const ArmModel& model, const EpsFile& eps,
+                          const KistemakerProtocol& p, double* wall, int reps = 5) {
+  return bench::timedKistemaker(model, eps, ControllerType::kHybridKistemaker, p, wall,
+                                reps);
 }
 
 bool wanted(const std::vector<std::string>& only, const char* section) {
@@ -199,9 +191,7 @@ int runBench(const std::vector<std::string>& only, const std::string& eps_path) 
   KistemakerProtocol p =
       readKistemakerProtocol("experiments/kistemaker2006/protocol.json");
   // The study's own first stage (optimised and verified), or a given file.
-  const EpsFile eps =
-      eps_path.empty() ? kistemakerSourceEquilibria(p, female, KistemakerStudyOptions{})
-                       : readEpsFile(eps_path, female);
+  const EpsFile eps = bench::benchEquilibria(p, female, eps_path);
 
   if (wanted(only, "muscle")) {
     header("Arm");
@@ -218,7 +208,7 @@ int runBench(const std::vector<std::string>& only, const std::string& eps_path) 
         p.dt_out_s = dt_out;
         p.delay_s = delay;
         double wall = 0;
-        const KistemakerRun run = timedKistemaker(female, eps, p, &wall);
+        const KistemakerRun run = timedHybrid(female, eps, p, &wall);
         row("delay " + std::to_string(static_cast<int>(1000 * delay)) +
                 " ms, output every " + std::to_string(static_cast<int>(1000 * dt_out)) +
                 " ms",
@@ -240,12 +230,12 @@ int runBench(const std::vector<std::string>& only, const std::string& eps_path) 
         q.lambda_m = {{"BRAC", q.lambda_m.at("BRAC")}};
       }
       double wall = 0;
-      const KistemakerRun run = timedKistemaker(one, e, p, &wall);
+      const KistemakerRun run = timedHybrid(one, e, p, &wall);
       row("1 muscle (brachialis alone)", wall, 3.0, run.stats);
     }
     for (int copies : {1, 4, 10}) {
       double wall = 0;
-      const KistemakerRun run = timedKistemaker(
+      const KistemakerRun run = timedHybrid(
           replicated(female, copies), replicatedEps(eps, female, copies), p, &wall, 3);
       row(std::to_string(9 * copies) + " muscles", wall, 3.0, run.stats);
     }
@@ -263,26 +253,25 @@ int runBench(const std::vector<std::string>& only, const std::string& eps_path) 
     KistemakerProtocol tight = p;
     tight.integrator.accuracy = 1e-9;
     double wall = 0;
-    const KistemakerRun reference = timedKistemaker(female, eps, tight, &wall, 1);
+    const KistemakerRun reference = timedHybrid(female, eps, tight, &wall, 1);
     struct Case {
       IntegratorKind kind;
       double accuracy, fixed_step;
     };
-    for (const Case& c :
-         std::vector<Case>{{IntegratorKind::kRungeKuttaMerson, 1e-3, 0},
-                           {IntegratorKind::kRungeKuttaMerson, 1e-4, 0},
-                           {IntegratorKind::kRungeKuttaMerson, 1e-5, 0},
-                           {IntegratorKind::kRungeKuttaMerson, 1e-6, 0},
-                           {IntegratorKind::kRungeKutta3, 1e-4, 0},
-                           {IntegratorKind::kRungeKutta3, 1e-5, 0},
-                           {IntegratorKind::kRungeKuttaFeldberg, 1e-5, 0},
-                           {IntegratorKind::kCPodes, 1e-4, 0},
-                           {IntegratorKind::kCPodes, 1e-5, 0},
-                           {IntegratorKind::kSemiExplicitEuler2, 1e-4, 0},
-                           {IntegratorKind::kExplicitEuler, 1e-3, 1e-4},
-                           {IntegratorKind::kRosenbrockW, 1e-4, 0},
-                           {IntegratorKind::kRosenbrockW, 1e-5, 0},
-                           {IntegratorKind::kRosenbrockW, 1e-6, 0}}) {
+    for (const Case& c : std::vector<Case>{{IntegratorKind::kRungeKuttaMerson, 1e-3, 0},
+                                           {IntegratorKind::kRungeKuttaMerson, 1e-4, 0},
+                                           {IntegratorKind::kRungeKuttaMerson, 1e-5, 0},
+                                           {IntegratorKind::kRungeKuttaMerson, 1e-6, 0},
+                                           {IntegratorKind::kRungeKutta3, 1e-4, 0},
+                                           {IntegratorKind::kRungeKutta3, 1e-5, 0},
+                                           {IntegratorKind::kRungeKuttaFeldberg, 1e-5, 0},
+                                           {IntegratorKind::kCPodes, 1e-4, 0},
+                                           {IntegratorKind::kCPodes, 1e-5, 0},
+                                           {IntegratorKind::kSemiExplicitEuler2, 1e-4, 0},
+                                           {IntegratorKind::kExplicitEuler, 1e-3, 1e-4},
+                                           {IntegratorKind::kRosenbrockW, 1e-4, 0},
+                                           {IntegratorKind::kRosenbrockW, 1e-5, 0},
+                                           {IntegratorKind::kRosenbrockW, 1e-6, 0}}) {
       KistemakerProtocol q = p;
       q.integrator.kind = c.kind;
       q.integrator.accuracy = c.accuracy;
@@ -290,7 +279,7 @@ int runBench(const std::vector<std::string>& only, const std::string& eps_path) 
       double w = 0;
       KistemakerRun run;
       try {
-        run = timedKistemaker(female, eps, q, &w, 3);
+        run = timedHybrid(female, eps, q, &w, 3);
       } catch (const std::exception& e) {
         std::printf("| %s | %g | failed: %s | | | | |\n", integratorName(c.kind),
                     c.accuracy, e.what());

@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "arm/arm_system.h"
+#include "bench_support.h"
 #include "common/units.h"
 #include "experiment/kistemaker_study.h"
 
@@ -217,21 +218,7 @@ MujocoRun runMujoco(const ArmModel& model, const ArmSetup& alpha, double start_a
     run.steps = steps;
     run.end_angle_deg = arm.d->qpos[0] / kRadPerDeg;
   }
-  std::sort(best.begin(), best.end());
-  run.wall_s = best[best.size() / 2];
-  return run;
-}
-
-KistemakerRun medianRun(const ArmModel& model, const EpsFile& eps, ControllerType type,
-                        const KistemakerProtocol& p, double* wall) {
-  std::vector<double> w;
-  KistemakerRun run;
-  for (int r = 0; r < 7; ++r) {
-    run = runKistemaker(model, eps, type, p, {});
-    w.push_back(run.stats.wall_time_s);
-  }
-  std::sort(w.begin(), w.end());
-  *wall = w[w.size() / 2];
+  run.wall_s = bench::median(best);
   return run;
 }
 
@@ -239,9 +226,7 @@ int runPeers(const std::string& eps_path) {
   const ArmModel female = readArmModel("models/viva_female_arm.json");
   const KistemakerProtocol protocol =
       readKistemakerProtocol("experiments/kistemaker2006/protocol.json");
-  const EpsFile eps = eps_path.empty() ? kistemakerSourceEquilibria(
-                                             protocol, female, KistemakerStudyOptions{})
-                                       : readEpsFile(eps_path, female);
+  const EpsFile eps = bench::benchEquilibria(protocol, female, eps_path);
   const ArmSetup alpha = kistemakerSetup(female, eps, ControllerType::kAlpha, protocol);
   const double start = protocol.start_angle_deg * kRadPerDeg;
   const MujocoRun euler = runMujoco(female, alpha, start, protocol.end_time_s, "Euler");
@@ -270,7 +255,7 @@ int runPeers(const std::string& eps_path) {
       p.delay_s = c.delay_s;
       p.integrator.kind = kind;
       double wall = 0;
-      const KistemakerRun run = medianRun(female, eps, c.type, p, &wall);
+      const KistemakerRun run = bench::timedKistemaker(female, eps, c.type, p, &wall, 7);
       std::printf(
           "| %s | %s %g | %.2f ms | %ld | %ld | %.2f ms | %.2f ms | %.2f | %.2f |\n",
           c.label, integratorName(kind), p.integrator.accuracy, 1e3 * wall,
@@ -280,7 +265,7 @@ int runPeers(const std::string& eps_path) {
   }
   double wall = 0;
   const KistemakerRun ours =
-      medianRun(female, eps, ControllerType::kAlpha, protocol, &wall);
+      bench::timedKistemaker(female, eps, ControllerType::kAlpha, protocol, &wall, 7);
   std::printf(
       "\nEnd angle of the alpha run at %g s: ehtm-arm %.2f deg; MuJoCo Euler %.2f deg, "
       "RK4 "

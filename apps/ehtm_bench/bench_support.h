@@ -1,0 +1,41 @@
+#pragma once
+// What the benchmark programs share (ehtm_bench, ehtm_bench_mujoco): medians
+// of repeated runs, a timed Kistemaker run, and the female arm's equilibria.
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "experiment/kistemaker_study.h"
+
+namespace ehtm::bench {
+
+inline double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+/// The protocol's run of one controller type, `reps` times; `*wall` is the
+/// median wall time of the simulations [s]; returns the last run.
+inline KistemakerRun timedKistemaker(const ArmModel& model, const EpsFile& eps,
+                                     ControllerType type, const KistemakerProtocol& p,
+                                     double* wall, int reps) {
+  std::vector<double> w;
+  KistemakerRun run;
+  for (int r = 0; r < reps; ++r) {
+    run = runKistemaker(model, eps, type, p, {});
+    w.push_back(run.stats.wall_time_s);
+  }
+  *wall = median(w);
+  return run;
+}
+
+/// The study's own first stage (optimised and verified) or, if a path is
+/// given, that equilibrium file.
+inline EpsFile benchEquilibria(const KistemakerProtocol& p, const ArmModel& model,
+                               const std::string& eps_path) {
+  return eps_path.empty() ? kistemakerSourceEquilibria(p, model, KistemakerStudyOptions{})
+                          : readEpsFile(eps_path, model);
+}
+
+}  // namespace ehtm::bench
