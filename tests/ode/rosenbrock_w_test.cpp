@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 namespace ehtm {
 namespace {
@@ -65,9 +66,12 @@ class Prothero : public OdeRightHandSide {
   double lambda_, factor_;
 };
 
-// Integrates from t = 0 to t_end; returns y(t_end).
-Eigen::VectorXd integrate(OdeRightHandSide& rhs, const RosenbrockWOptions& o,
-                          Eigen::VectorXd y, double t_end, RosenbrockWCounts* counts) {
+// Integrates from t = 0 to t_end, handing each step's end to `on_step`;
+// returns y(t_end).
+Eigen::VectorXd integrate(
+    OdeRightHandSide& rhs, const RosenbrockWOptions& o, Eigen::VectorXd y, double t_end,
+    RosenbrockWCounts* counts,
+    const std::function<void(double t, const Eigen::VectorXd& y)>& on_step = {}) {
   RosenbrockW method(static_cast<int>(y.size()), o);
   Eigen::VectorXd f(y.size()), y_new(y.size());
   double t = 0;
@@ -75,6 +79,7 @@ Eigen::VectorXd integrate(OdeRightHandSide& rhs, const RosenbrockWOptions& o,
     rhs.derivative(t, y, f);
     t = method.step(rhs, t, y, f, t_end, y_new);
     y = y_new;
+    if (on_step) on_step(t, y);
   }
   EXPECT_EQ(t, t_end);  // the last step ends exactly there
   if (counts) *counts = method.counts();
@@ -134,26 +139,23 @@ TEST(RosenbrockW, TheErrorFollowsTheAccuracyAtTheMethodsOrder) {
   for (double accuracy : {1e-4, 1.25e-5, 1.5625e-6}) {
     RosenbrockWOptions o;
     o.accuracy = accuracy;
-    RosenbrockW method(1, o);
-    Eigen::VectorXd y(1), f(1), y_new(1);
-    y[0] = 2.0;
-    double t = 0, worst = 0;
-    while (t < 3.0) {
-      rhs.derivative(t, y, f);
-      t = method.step(rhs, t, y, f, 3.0, y_new);
-      y = y_new;
+    Eigen::VectorXd y0(1);
+    y0[0] = 2.0;
+    double worst = 0;
+    RosenbrockWCounts counts;
+    integrate(rhs, o, y0, 3.0, &counts, [&](double t, const Eigen::VectorXd& y) {
       worst = std::max(worst, std::fabs(y[0] - rhs.exact(t, 2.0)));
-    }
+    });
     EXPECT_LT(worst, 10 * accuracy);
     if (previous > 0) {
       EXPECT_GT(previous / worst, 3.0) << "accuracy " << accuracy;
       EXPECT_LT(previous / worst, 20.0) << "accuracy " << accuracy;
-      const double step_ratio = double(method.counts().steps) / previous_steps;
+      const double step_ratio = double(counts.steps) / previous_steps;
       EXPECT_GT(step_ratio, 1.5) << "accuracy " << accuracy;
       EXPECT_LT(step_ratio, 2.7) << "accuracy " << accuracy;
     }
     previous = worst;
-    previous_steps = method.counts().steps;
+    previous_steps = counts.steps;
   }
 }
 
