@@ -36,7 +36,66 @@ import ehtm
 from ehtm import InputError
 from ehtm.study_report import write_atomic, write_report
 
-# The format, declared once: (name, type, unit, default, allowed, description).
+METHODS = ("grid", "sample", "sensitivity")
+SAMPLERS = ("sobol", "random")
+BASES = ("kistemaker", "simulate", "ishigami")
+ESTIMATORS = ("saltelli", "martinez", "jansen", "mauntz_kucherenko")
+MODES = ("value", "scale")
+DISTRIBUTIONS = ("uniform", "loguniform")
+
+
+def _bound_text(x):
+    """A range bound as the docs write it: 10^5, 2^32 - 1, 1000, 0.5."""
+    if x >= 1e5 and math.log10(x) == int(math.log10(x)):
+        return f"10^{int(math.log10(x))}"
+    if x == 2 ** 32 - 1:
+        return "2^32 - 1"
+    return str(int(x)) if x == int(x) else str(x)
+
+
+class Num:
+    """A number field's check: its default (None: required), its range, and
+    whether it is whole; the docs' default and allowed columns come from it."""
+
+    def __init__(self, default, lo, hi, integer=False, open_lo=False, open_hi=False,
+                 default_text=None):
+        self.default, self.lo, self.hi, self.integer = default, lo, hi, integer
+        self.open_lo, self.open_hi = open_lo, open_hi
+        self._default_text = default_text
+
+    def default_text(self):
+        if self._default_text is not None:
+            return self._default_text
+        return "required" if self.default is None else json.dumps(self.default)
+
+    def allowed_text(self):
+        return (f"{'(' if self.open_lo else '['}{_bound_text(self.lo)}, "
+                f"{_bound_text(self.hi)}{')' if self.open_hi else ']'}")
+
+    def read(self, obj, key, ctx):
+        return _number(obj, key, ctx, self.default, self.lo, self.hi, self.integer,
+                       self.open_lo, self.open_hi)
+
+
+class Choice:
+    """A string field's check: its default (None: required) and its choices."""
+
+    def __init__(self, default, choices):
+        self.default, self.choices = default, choices
+
+    def default_text(self):
+        return "required" if self.default is None else json.dumps(self.default)
+
+    def allowed_text(self):
+        return ", ".join(self.choices)
+
+    def read(self, obj, key, ctx):
+        return _string(obj, key, ctx, self.default, self.choices)
+
+
+# The format, declared once: (name, type, unit, default, allowed, description),
+# or (name, type, unit, check, description) for a field whose default and
+# allowed values come from its check (Num, Choice), read by _read_field.
 # "required" as the default makes a field required.
 FIELDS = {
     "Study file": (
@@ -49,26 +108,28 @@ FIELDS = {
              "names unique", "the inputs to vary"),
             ("outputs", "array of strings", "-", "required",
              "the base's outputs (see Study file: base)", "what each sample reports"),
-            ("method", "string", "-", "required", "grid, sample, sensitivity",
+            ("method", "string", "-", Choice(None, METHODS),
              "grid: every combination of the parameters' levels; sample: `size` points; "
              "sensitivity: Saltelli's design of `size` base points (size (d + 2) runs) and "
              "first-order and total Sobol indices"),
-            ("sampler", "string", "-", '"sobol"', "sobol, random",
+            ("sampler", "string", "-", Choice("sobol", SAMPLERS),
              "method sample: scrambled Sobol low-discrepancy points (scipy.stats.qmc) or "
              "uniform random ones"),
-            ("size", "integer", "-", "required for sample and sensitivity", "[1, 10^7]",
+            ("size", "integer", "-",
+             Num(None, 1, 1e7, integer=True, default_text="required for sample and sensitivity"),
              "points (sample) or Saltelli base points (sensitivity)"),
             ("quick_size", "integer", "-", "size / 8, at least 4", "[1, size]",
              "the size of `--quick`"),
-            ("seed", "integer", "-", "1", "[0, 2^32)", "of the sampler and the bootstrap"),
-            ("bootstrap", "integer", "-", "200", "[10, 10^5]",
+            ("seed", "integer", "-", Num(1, 0, 2 ** 32 - 1, integer=True),
+             "of the sampler and the bootstrap"),
+            ("bootstrap", "integer", "-", Num(200, 10, 1e5, integer=True),
              "bootstrap resamples of the confidence intervals"),
-            ("confidence", "number", "-", "0.95", "(0, 1)", "level of the intervals"),
-            ("estimator", "string", "-", '"mauntz_kucherenko"',
-             "saltelli, martinez, jansen, mauntz_kucherenko",
+            ("confidence", "number", "-", Num(0.95, 0, 1, open_lo=True, open_hi=True),
+             "level of the intervals"),
+            ("estimator", "string", "-", Choice("mauntz_kucherenko", ESTIMATORS),
              "the OpenTURNS estimator of the indices from Saltelli's design (on the bundled "
              "study, Mauntz-Kucherenko's intervals are 3 to 4 times narrower than Saltelli's)"),
-            ("chunk_size", "integer", "-", "8", "[1, 10^6]",
+            ("chunk_size", "integer", "-", Num(8, 1, 1e6, integer=True),
              "samples per Dask task (task overhead is a few ms; a chunk should take at "
              "least 0.1 s)"),
             ("reference_ranking", "array of objects", "-", "[]",
@@ -82,7 +143,7 @@ FIELDS = {
     "Study file: base": (
         "What one sample runs.",
         [
-            ("kind", "string", "-", "required", "kistemaker, simulate, ishigami",
+            ("kind", "string", "-", Choice(None, BASES),
              "kistemaker: one row of a Kistemaker protocol on one arm, scored against the "
              "reconstructed reference (outputs mse_deg2, peak_velocity_step<k>_deg_s, "
              "settling_time_step<k>_s (NaN: never), final_angle_deg, peak_muscle_force_N); "
@@ -114,23 +175,20 @@ FIELDS = {
              "(kistemaker); x1, x2, x3 (ishigami)", "where the value goes"),
             ("range", "array of numbers", "see unit", "required", "[lower, upper], lower < upper",
              "the interval (of the value, or of the factor with mode scale)"),
-            ("mode", "string", "-", '"value"', "value, scale",
+            ("mode", "string", "-", Choice("value", MODES),
              "value: the input is set to the number; scale: the base value is multiplied "
              "by it (per muscle)"),
-            ("distribution", "string", "-", '"uniform"', "uniform, loguniform",
+            ("distribution", "string", "-", Choice("uniform", DISTRIBUTIONS),
              "how the range is sampled"),
             ("unit", "string", "-", "required", "free text", "the unit of the range"),
-            ("levels", "integer", "-", "3", "[2, 1000]", "method grid: evenly spaced values"),
+            ("levels", "integer", "-", Num(3, 2, 1000, integer=True),
+             "method grid: evenly spaced values"),
             ("group", "string", "-", "the name", "free text",
              "the parameter's group in the report's ranking"),
         ],
     ),
 }
 
-METHODS = ("grid", "sample", "sensitivity")
-SAMPLERS = ("sobol", "random")
-BASES = ("kistemaker", "simulate", "ishigami")
-ESTIMATORS = ("saltelli", "martinez", "jansen", "mauntz_kucherenko")
 KISTEMAKER_OUTPUTS = ("mse_deg2", "final_angle_deg", "peak_muscle_force_N")
 SIMULATE_OUTPUTS = ("final_angle_deg", "peak_velocity_deg_s", "peak_muscle_force_N",
                     "min_angle_deg", "max_angle_deg")
@@ -143,7 +201,12 @@ def format_markdown():
     for title, (intro, fields) in FIELDS.items():
         out.append(f"### {title}\n\n{intro}\n\n| field | type | unit | default | allowed | "
                    "description |\n|---|---|---|---|---|---|")
-        for name, kind, unit, default, allowed, doc in fields:
+        for field in fields:
+            if len(field) == 5:
+                name, kind, unit, check, doc = field
+                default, allowed = check.default_text(), check.allowed_text()
+            else:
+                name, kind, unit, default, allowed, doc = field
             out.append(f"| `{name}` | {kind} | {unit} | {default} | {allowed} | {doc} |")
         out.append("")
     return "\n".join(out)
@@ -153,6 +216,12 @@ def format_markdown():
 
 def _known(section):
     return [f[0] for f in FIELDS[section][1]]
+
+
+def _read_field(obj, section, key, ctx):
+    """The field checked and read as FIELDS declares it (its Num or Choice)."""
+    check = next(f[3] for f in FIELDS[section][1] if f[0] == key)
+    return check.read(obj, key, ctx)
 
 
 def _check_fields(obj, section, ctx):
@@ -223,7 +292,7 @@ def check_study(raw, ctx, base_dir):
         raise InputError(f"{ctx}: required field 'base' is missing")
     bctx = ctx + ": base"
     _check_fields(b, "Study file: base", bctx)
-    kind = _string(b, "kind", bctx, choices=BASES)
+    kind = _read_field(b, "Study file: base", "kind", bctx)
     base = {"kind": kind}
     if kind == "kistemaker":
         base["arm"] = _file(base_dir, b, "arm", bctx)
@@ -261,11 +330,10 @@ def check_study(raw, ctx, base_dir):
         pctx = f"{ctx}: parameters[{i}]"
         _check_fields(p, "Study file: parameter", pctx)
         q = {"name": _string(p, "name", pctx), "path": _string(p, "path", pctx),
-             "mode": _string(p, "mode", pctx, "value", ("value", "scale")),
-             "distribution": _string(p, "distribution", pctx, "uniform",
-                                     ("uniform", "loguniform")),
+             "mode": _read_field(p, "Study file: parameter", "mode", pctx),
+             "distribution": _read_field(p, "Study file: parameter", "distribution", pctx),
              "unit": _string(p, "unit", pctx),
-             "levels": _number(p, "levels", pctx, 3, 2, 1000, integer=True)}
+             "levels": _read_field(p, "Study file: parameter", "levels", pctx)}
         q["group"] = _string(p, "group", pctx, q["name"])
         r = p.get("range")
         if not (isinstance(r, list) and len(r) == 2 and all(
@@ -290,21 +358,18 @@ def check_study(raw, ctx, base_dir):
             raise InputError(f"{ctx}: field 'outputs' names \"{o}\", not an output of a {kind} "
                              f"base ({', '.join(outputs_allowed)})")
     s["outputs"] = list(outs)
-    s["method"] = _string(raw, "method", ctx, choices=METHODS)
-    s["sampler"] = _string(raw, "sampler", ctx, "sobol", SAMPLERS)
+    s["method"] = _read_field(raw, "Study file", "method", ctx)
+    s["sampler"] = _read_field(raw, "Study file", "sampler", ctx)
     if s["method"] == "grid":
         if "size" in raw:
             raise InputError(f"{ctx}: field 'size' is not used by method grid (levels are)")
         s["size"] = int(np.prod([q["levels"] for q in s["parameters"]]))
     else:
-        s["size"] = _number(raw, "size", ctx, None, 1, 1e7, integer=True)
+        s["size"] = _read_field(raw, "Study file", "size", ctx)
     s["quick_size"] = _number(raw, "quick_size", ctx, max(4, s["size"] // 8) if
                               s["method"] != "grid" else s["size"], 1, s["size"], integer=True)
-    s["seed"] = _number(raw, "seed", ctx, 1, 0, 2 ** 32 - 1, integer=True)
-    s["bootstrap"] = _number(raw, "bootstrap", ctx, 200, 10, 1e5, integer=True)
-    s["confidence"] = _number(raw, "confidence", ctx, 0.95, 0, 1, open_lo=True, open_hi=True)
-    s["estimator"] = _string(raw, "estimator", ctx, "mauntz_kucherenko", ESTIMATORS)
-    s["chunk_size"] = _number(raw, "chunk_size", ctx, 8, 1, 1e6, integer=True)
+    for key in ("seed", "bootstrap", "confidence", "estimator", "chunk_size"):
+        s[key] = _read_field(raw, "Study file", key, ctx)
     s["sources"] = _string(raw, "sources", ctx, "")
     ranking = raw.get("reference_ranking", [])
     if not isinstance(ranking, list) or not all(

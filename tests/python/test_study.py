@@ -193,6 +193,35 @@ def test_a_malformed_study_is_an_input_error_before_any_worker(tmp_path, change,
         assert r.returncode == 2 and field.strip("'") in r.stderr
 
 
+def _declared_checks(section):
+    return [(f[0], f[3]) for f in study.FIELDS[section][1] if len(f) == 5]
+
+
+def _outside(check):
+    """A value the check refuses: past its upper bound, or no choice."""
+    if isinstance(check, study.Choice):
+        return "nonsense"
+    return check.hi if check.open_hi else check.hi + 1
+
+
+@pytest.mark.parametrize("key, check", _declared_checks("Study file"))
+def test_each_declared_field_is_checked_as_its_format_row_says(tmp_path, key, check):
+    # The format's one declaration (FIELDS) is what the reader checks: a value
+    # outside the documented range or choices is an InputError naming the field.
+    with pytest.raises(ehtm.InputError, match=f"'{key}'"):
+        study.read_study(fixture_study(tmp_path, **{key: _outside(check)}))
+
+
+@pytest.mark.parametrize("key, check", _declared_checks("Study file: parameter"))
+def test_each_declared_parameter_field_is_checked_as_its_format_row_says(tmp_path, key,
+                                                                          check):
+    with open(os.path.join(DATA, "two_muscle_study.json")) as f:
+        params = json.load(f)["parameters"]
+    params[0][key] = _outside(check)
+    with pytest.raises(ehtm.InputError, match=f"parameters\\[0\\].*'{key}'"):
+        study.read_study(fixture_study(tmp_path, parameters=params))
+
+
 def test_a_local_study_over_tls_gives_the_same_results(tmp_path):
     certs = tmp_path / "certs"
     certs.mkdir()
