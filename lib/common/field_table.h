@@ -255,6 +255,14 @@ class FieldTable {
       }
       get(mut(t)) = std::move(out);
     };
+    // A struct built in code: each value in range (how many there must be is
+    // the owner's rule: a command may leave the array empty).
+    f.check = [=](const T& t, const std::string& ctx) {
+      for (double d : get(mut(t))) {
+        if (!each.contains(d))
+          throw outOfRange(ctx, field, d, each.text() + unitText(unit));
+      }
+    };
     f.write = [=](const T& t, nlohmann::json& j) { j[field] = get(mut(t)); };
     return add(std::move(f));
   }

@@ -348,14 +348,10 @@ void validateRow(const StudyController& row, const KistemakerProtocol& p,
                        ": fields 'intermittent.levels' and 'intermittent.hold_s' "
                        "must have the same, non-zero length");
     }
+    // Each value's range, as the format declares it (and reading checks it).
+    intermittentTable().validate(c, rctx + ": intermittent");
     double total = 0;
-    for (std::size_t j = 0; j < c.hold_s.size(); ++j) {
-      if (!(c.hold_s[j] > 0) || !std::isfinite(c.hold_s[j]))
-        throw outOfRange(rctx, "intermittent.hold_s", c.hold_s[j], "(0, inf) s");
-      if (!(c.levels[j] >= -5 && c.levels[j] <= 5))
-        throw outOfRange(rctx, "intermittent.levels", c.levels[j], "[-5, 5]");
-      total += c.hold_s[j];
-    }
+    for (double hold : c.hold_s) total += hold;
     if (!(total < shortestStep(p))) {
       throw outOfRange(rctx, "intermittent.hold_s", total,
                        "a sum in (0, " + formatNumber(shortestStep(p)) +

@@ -175,6 +175,27 @@ TEST(KistemakerStudy, RowGainsOverrideTheProtocolsByGroup) {
                InputError);
 }
 
+// A row built in code (the tuner's, Python's) is checked against the same
+// declared ranges as a row read from a file.
+TEST(KistemakerStudy, RowsBuiltInCodeAreCheckedAgainstTheDeclaredRanges) {
+  const KistemakerProtocol p;
+  const std::vector<std::pair<StudyController, std::string>> cases{
+      {intermittentRow(ControllerType::kAlpha, {9.0}, {0.1}), "'levels' = 9"},
+      {intermittentRow(ControllerType::kAlpha, {1.0}, {-0.1}), "'hold_s' = -0.1"},
+      {intermittentRow(ControllerType::kAlpha, {1.0}, {INFINITY}), "'hold_s' = inf"}};
+  for (const auto& [row, expected] : cases) {
+    try {
+      validateRow(row, p, nullptr, "code");
+      ADD_FAILURE() << expected;
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("intermittent: field " + expected), std::string::npos) << what;
+    }
+  }
+  EXPECT_NO_THROW(validateRow(intermittentRow(ControllerType::kAlpha, {1.0}, {0.1}), p,
+                              nullptr, "code"));
+}
+
 // Bad rows are input errors naming the file and the field.
 TEST(KistemakerStudy, BadControllerRowsNameTheField) {
   const std::string head = R"({"start_angle_deg": 45, "target_angles_deg": [95, 145],
