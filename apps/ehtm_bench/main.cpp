@@ -5,11 +5,11 @@
 // Cases: one EHTM contraction-dynamics evaluation; a single-muscle
 // isometric contraction; the 3 s Kistemaker protocol with the hybrid
 // controller on the female arm (without and with a 25 ms delay); the same
-// with 1, 9, 36 and 90 muscles; each Simbody integrator at a few accuracies
-// with its largest angle error against a tight reference; the optimisation
-// of the three equilibria on 1 and 2 threads. `--only SECTION...` runs some
-// of them (muscle, kistemaker, count, integrators, optimise); `--eps FILE`
-// takes the female arm's equilibria from a file instead of optimising them.
+// with 1, 9, 36 and 90 muscles; each integrator (Simbody's and rosenbrock_w) at a few
+// accuracies with its largest angle error against a tight reference; the optimisation of
+// the three equilibria on 1 and 2 threads. `--only SECTION...` runs some of them (muscle,
+// kistemaker, count, integrators, optimise); `--eps FILE` takes the female arm's
+// equilibria from a file instead of optimising them.
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
