@@ -24,13 +24,14 @@ target_include_directories(ehtm_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ehtm_common PUBLIC nlohmann_json::nlohmann_json PRIVATE ehtm_warnings)
 target_link_libraries(ehtm_muscle PUBLIC ehtm_common)
 
-# lib/control: the controllers inside the muscle, pure functions (no Simbody).
-add_library(ehtm_control control/controller.cpp control/delay_line.cpp)
+# lib/control: the controllers inside the muscle, and a muscle with its
+# controller, pure functions (no Simbody).
+add_library(ehtm_control control/controlled_muscle.cpp control/controller.cpp control/delay_line.cpp)
 target_include_directories(ehtm_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ehtm_control PUBLIC ehtm_common PRIVATE ehtm_warnings)
+target_link_libraries(ehtm_control PUBLIC ehtm_muscle ehtm_common PRIVATE ehtm_warnings)
 
 # lib/ode: integration methods as pure maths (Eigen, no Simbody).
-add_library(ehtm_ode ode/rosenbrock_w.cpp)
+add_library(ehtm_ode ode/dormand_prince.cpp ode/ode_method.cpp ode/rosenbrock_w.cpp)
 target_include_directories(ehtm_ode PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ehtm_ode PUBLIC Eigen3::Eigen PRIVATE ehtm_warnings)
 

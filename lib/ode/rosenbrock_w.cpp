@@ -25,11 +25,7 @@ constexpr double kB[kStages] = {2.4212380706095346e-01, -1.2232505839045147e+00,
 constexpr double kBHat[kStages] = {3.7810903145819369e-01, -9.6042292212423178e-02,
                                    5.0000000000000000e-01, 2.1793326075422950e-01};
 
-// The step factor after an error estimate err (local error ~ h^3).
-double stepFactor(double err, double largest) {
-  if (!(err > 0)) return largest;
-  return std::clamp(0.9 * std::pow(err, -1.0 / 3.0), 0.2, largest);
-}
+constexpr int kErrorOrder = 2;  // the embedded solution's order (local error ~ h^3)
 
 }  // namespace
 
@@ -40,7 +36,8 @@ RosenbrockW::RosenbrockW(int n, const RosenbrockWOptions& options)
       W_(n, n),
       stage_y_(n),
       stage_f_(n),
-      rhs_vec_(n) {
+      rhs_vec_(n),
+      error_(n) {
   for (Eigen::VectorXd& k : k_) k.resize(n);
 }
 
@@ -70,42 +67,24 @@ bool RosenbrockW::attempt(OdeRightHandSide& rhs, double t, const Eigen::VectorXd
     }
   }
   y_new = y;
-  double e = 0;
-  for (int i = 0; i < kStages; ++i) y_new += kB[i] * k_[i];
-  for (int c = 0; c < y.size(); ++c) {
-    double ec = 0;
-    for (int i = 0; i < kStages; ++i) ec += (kB[i] - kBHat[i]) * k_[i][c];
-    const double scale =
-        options_.accuracy * std::max({1.0, std::fabs(y[c]), std::fabs(y_new[c])});
-    e = std::max(e, std::fabs(ec) / scale);
+  error_.setZero();
+  for (int i = 0; i < kStages; ++i) {
+    y_new += kB[i] * k_[i];
+    error_ += (kB[i] - kBHat[i]) * k_[i];
   }
-  if (!y_new.allFinite() || !std::isfinite(e)) return false;
-  *err = e;
-  return true;
+  *err = errorNorm(options_.accuracy, y, y_new, error_);
+  return std::isfinite(*err);
 }
 
 double RosenbrockW::step(OdeRightHandSide& rhs, double t, const Eigen::VectorXd& y,
                          const Eigen::VectorXd& f, double t_end, Eigen::VectorXd& y_new) {
   const bool fixed = options_.fixed_step_s > 0;
   for (;;) {
-    double h = fixed ? options_.fixed_step_s : h_;
-    if (options_.max_step_s > 0) h = std::min(h, options_.max_step_s);
-    const double remaining = t_end - t;
-    bool last = false;
-    // End exactly at t_end; split a remainder of up to two steps evenly
-    // rather than leave a sliver.
-    if (h >= remaining * (1 - 1e-12) || (!fixed && 1.1 * h >= remaining)) {
-      h = remaining;
-      last = true;
-    } else if (!fixed && 2 * h > remaining) {
-      h = remaining / 2;
-    }
-    if (!(h > 1e-12 * std::max(1.0, std::fabs(t)))) {
-      throw StepFailure(unevaluable_
-                            ? "the derivatives are no longer finite just after this time "
-                              "(the step fell below 1e-12 s)"
-                            : "the step fell below 1e-12 s to meet the accuracy");
-    }
+    const auto [h, last] =
+        planStep(options_, h_, t, t_end,
+                 unevaluable_ ? "the derivatives are no longer finite just after this "
+                                "time (the step fell below 1e-12 s)"
+                              : "the step fell below 1e-12 s to meet the accuracy");
     if (jacobian_age_ < 0 || jacobian_age_ >= options_.jacobian_reuse_steps) {
       rhs.jacobian(t, y, f, A_);
       ++counts_.jacobians;
@@ -129,11 +108,12 @@ double RosenbrockW::step(OdeRightHandSide& rhs, double t, const Eigen::VectorXd&
       ++counts_.steps;
       ++jacobian_age_;
       if (!fixed)
-        h_ = std::max(h * stepFactor(err, 4.0), last ? std::min(h_, 4 * h) : 0.0);
+        h_ = std::max(h * stepFactor(err, kErrorOrder, 4.0),
+                      last ? std::min(h_, 4 * h) : 0.0);
       return last ? t_end : t + h;
     }
     ++counts_.rejections;
-    h_ = h * (ok ? stepFactor(err, 0.9) : 0.25);
+    h_ = h * (ok ? stepFactor(err, kErrorOrder, 0.9) : 0.25);
     // A rejection with an old matrix: evaluate it again first.
     if (jacobian_age_ > 0) jacobian_age_ = options_.jacobian_reuse_steps;
   }

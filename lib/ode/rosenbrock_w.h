@@ -25,69 +25,35 @@
 // - One step uses f only inside [t, t + h]: a delayed feedback reads only
 //   its accepted history (the delay line's contract, step <= delay).
 //
-// Error control: err = max_i |error_i| / (accuracy max(1, |y_i|)), relative
-// for components above 1 and absolute below (the convention of Simbody's
-// integrators, so that the same `accuracy` means about the same). A step is
-// accepted if err <= 1; the next is h 0.9 err^(-1/3), within [0.2 h, 4 h].
+// Error control as ode/ode_method.h says, with an error estimate of order 2:
+// the next step is h 0.9 err^(-1/3), within [0.2 h, 4 h].
 
 #include <Eigen/Dense>
 
-#include <stdexcept>
-#include <string>
+#include "ode/ode_method.h"
 
 namespace ehtm {
 
-/// The right-hand side of y' = f(t, y) and an approximation of df/dy.
-class OdeRightHandSide {
- public:
-  virtual ~OdeRightHandSide() = default;
-  /// f(t, y) into ydot. False if f cannot be evaluated there (a trial stage
-  /// out of the model's domain): the step is retried smaller.
-  virtual bool derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) = 0;
-  /// An approximation A of df/dy at (t, y), where f(t, y) = f0.
-  virtual void jacobian(double t, const Eigen::VectorXd& y, const Eigen::VectorXd& f0,
-                        Eigen::MatrixXd& A) = 0;
-};
-
-struct RosenbrockWOptions {
-  double accuracy{1e-5};     ///< see the error control above [-]
-  double max_step_s{0.0};    ///< largest step [s]; 0: no limit
-  double fixed_step_s{0.0};  ///< > 0: steps of this size, no error control [s]
-  double initial_step_s{1e-3};
+struct RosenbrockWOptions : OdeOptions {
   /// Accepted steps a matrix A is used for before it is evaluated again; it
   /// is also evaluated again after a rejected step and at every restart.
   int jacobian_reuse_steps{5};
 };
 
-struct RosenbrockWCounts {
-  long steps{};        ///< accepted steps
-  long rejections{};   ///< rejected step attempts
-  long evaluations{};  ///< calls of derivative() (stages; not the callers' step ends)
-  long jacobians{};    ///< calls of jacobian()
-};
-
-/// Thrown when no step can be taken: the step fell below 1e-12 s (times
-/// max(1, |t|)), either to meet the accuracy or because f could not be
-/// evaluated (or was not finite) at any larger step.
-class StepFailure : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-class RosenbrockW {
+class RosenbrockW final : public OdeMethod {
  public:
   RosenbrockW(int n, const RosenbrockWOptions& options);
 
   /// Forget the matrix A (at a restart, where f changed).
-  void restart() { jacobian_age_ = -1; }
+  void restart() override { jacobian_age_ = -1; }
 
   /// One accepted step from (t, y), where f(t, y) = f, ending at or before
   /// t_end (exactly at t_end if it reaches it). Writes y_new and returns the
   /// new time. The caller evaluates f at the new point for the next call.
   double step(OdeRightHandSide& rhs, double t, const Eigen::VectorXd& y,
-              const Eigen::VectorXd& f, double t_end, Eigen::VectorXd& y_new);
+              const Eigen::VectorXd& f, double t_end, Eigen::VectorXd& y_new) override;
 
-  const RosenbrockWCounts& counts() const { return counts_; }
+  const OdeCounts& counts() const override { return counts_; }
   /// The step the next call tries first [s].
   double proposedStep() const { return h_; }
 
@@ -103,8 +69,8 @@ class RosenbrockW {
   double factored_h_{0.0};
   Eigen::MatrixXd A_, W_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
-  Eigen::VectorXd k_[4], stage_y_, stage_f_, rhs_vec_;
-  RosenbrockWCounts counts_;
+  Eigen::VectorXd k_[4], stage_y_, stage_f_, rhs_vec_, error_;
+  OdeCounts counts_;
 };
 
 }  // namespace ehtm

@@ -24,7 +24,7 @@ MuscleForce::MuscleForce(const SimTK::GeneralForceSubsystem& forces, std::string
       controller_(std::move(controller)),
       clock_(clock),
       type_(type),
-      has_activation_state_(activationStateCount(muscle_.params().activation.model) > 0),
+      has_activation_state_(hasActivationState(muscle_)),
       activation_offset_(type == MuscleType::kEhtm ? 1 : 0),
       has_history_(needsHistory(controller_)) {}
 
@@ -93,6 +93,13 @@ const MuscleHistory& MuscleForce::history(const SimTK::State& s) const {
   return valueOf<MuscleHistory>(forces_.getDiscreteVariable(s, history_index_));
 }
 
+MuscleHistory& MuscleForce::updHistory(SimTK::State& s) const {
+  if (!has_history_) throw std::logic_error("muscle " + name_ + " keeps no history");
+  return SimTK::Value<MuscleHistory>::updDowncast(
+             forces_.updDiscreteVariable(s, history_index_))
+      .upd();
+}
+
 void MuscleForce::copyHistory(const SimTK::State& from, SimTK::State& to) const {
   if (!has_history_) return;
   SimTK::Value<MuscleHistory>::updDowncast(
@@ -129,44 +136,13 @@ void MuscleForce::equilibrateFibre(SimTK::State& s) const {
   }
 }
 
-FibreSample MuscleForce::sampleOf(double t, const MuscleOutputs& o) const {
-  // The Golgi organ senses the force in the tendon: the SEE's of the EHTM (its
-  // slope exact: the SEE's stiffness times its lengthening speed), the whole
-  // MTU's of the three-element muscle (its tendon is rigid; no slope).
-  if (type_ == MuscleType::kHill3)
-    return {t, o.l_CE, o.forces.v_CE, o.forces.F_MTU, std::nan("")};
-  const double l_SEE = o.l_MTU - o.l_CE;
-  return {t, o.l_CE, o.forces.v_CE, o.forces.F_SEE,
-          serialElasticStiffness(muscle_, l_SEE) * (o.v_MTU - o.forces.v_CE)};
-}
-
 MuscleOutputs MuscleForce::evaluate(const SimTK::State& s) const {
-  const MuscleParameters& p = muscle_.params();
   MuscleOutputs o;
   o.path = path_->geometry(s);
-  o.l_MTU = o.path.length;
-  o.v_MTU = path_->speed(s, o.path);
-  o.l_CE =
-      type_ == MuscleType::kEhtm ? forces_.getZ(s)[z_] * p.l_CEopt : o.l_MTU - p.l_SEE0;
-  o.activation_state = activationState(s);
-  o.q = activity(p.activation, o.activation_state, o.l_CE / p.l_CEopt);
-  if (type_ == MuscleType::kEhtm) {
-    o.forces = contractionDynamics(muscle_, {o.l_CE, o.l_MTU, o.v_MTU, o.q});
-  } else {
-    // Rigid tendon: no serial elastic or damping element (F_SEE = F_SDE = 0);
-    // the MTU pulls with CE + PEE + the parallel damper.
-    const Hill3Result h = hill3Forces(muscle_, o.l_CE, o.v_MTU, o.q);
-    o.forces.v_CE = o.v_MTU;
-    o.forces.F_isom = h.F_isom;
-    o.forces.F_CE = h.F_CE;
-    o.forces.F_PEE = h.F_PEE;
-    o.forces.F_SEE = 0.0;
-    o.forces.F_SDE = 0.0;
-    o.forces.F_MTU = h.F_MTU;
-    o.F_parallel_damping = h.F_damp;
-  }
-  o.stim = computeStimulation(controller_, s.getTime(), clock_.activeTime(s), history(s),
-                              sampleOf(s.getTime(), o), p.l_CEopt, p.F_max);
+  static_cast<MuscleEvaluation&>(o) = evaluateMuscle(
+      muscle_, type_, controller_, s.getTime(), clock_.activeTime(s), history(s),
+      o.path.length, path_->speed(s, o.path),
+      type_ == MuscleType::kEhtm ? forces_.getZ(s)[z_] : 0.0, activationState(s));
   return o;
 }
 
@@ -177,11 +153,8 @@ void MuscleForce::calcForce(const SimTK::State& s,
   o = evaluate(s);
   if (type_ == MuscleType::kEhtm || has_activation_state_) {
     SimTK::Vector& zdot = forces_.updZDot(s);
-    if (type_ == MuscleType::kEhtm) zdot[z_] = o.forces.v_CE / muscle_.params().l_CEopt;
-    if (has_activation_state_) {
-      zdot[z_ + activation_offset_] = activationStateDerivative(
-          muscle_.params().activation, o.activation_state, o.stim.total);
-    }
+    if (type_ == MuscleType::kEhtm) zdot[z_] = o.fibre_state_rate;
+    if (has_activation_state_) zdot[z_ + activation_offset_] = o.activation_state_rate;
   }
   o.path.applyTension(o.forces.F_MTU, body_forces);
 }
@@ -192,7 +165,7 @@ void MuscleForce::realizeAcceleration(const SimTK::State& s) const {
   MuscleHistory& update =
       updValueOf<MuscleHistory>(forces_.updDiscreteVarUpdateValue(s, history_index_));
   update = history(s);  // reuses the update's capacity: no allocation once warm
-  recordSample(controller_, sampleOf(s.getTime(), o), &update);
+  recordSample(controller_, fibreSample(muscle_, type_, s.getTime(), o), &update);
   forces_.markDiscreteVarUpdateValueRealized(s, history_index_);
 }
 

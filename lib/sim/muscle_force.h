@@ -16,12 +16,13 @@
 // Once per realization, in calcForce (Stage::Dynamics, after the matter
 // subsystem's Velocity stage), the element
 //   1. asks its path for l_MTU and v_MTU,
-//   2. evaluates the activity q and the contraction dynamics (lib/muscle),
-//   3. asks its controller for STIM (lib/control), from the schedules, its
-//      history and its current l_CE, v_CE,
-//   4. stores everything in a Dynamics-stage cache entry (outputs()),
-//   5. writes dz0/dt = v_CE / l_CEopt and dz1/dt from the activation dynamics,
-//   6. applies F_MTU along the path.
+//   2. evaluates the muscle and its controller (evaluateMuscle,
+//      control/controlled_muscle.h: the activity q, the contraction
+//      dynamics, STIM from the schedules, its history and its current l_CE,
+//      v_CE, and the states' derivatives),
+//   3. stores everything in a Dynamics-stage cache entry (outputs()),
+//   4. writes dz0/dt = v_CE / l_CEopt and dz1/dt,
+//   5. applies F_MTU along the path.
 
 #include <Simbody.h>
 
@@ -29,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "control/controlled_muscle.h"
 #include "control/controller.h"
 #include "muscle/contraction_dynamics.h"
 #include "muscle/muscle_model.h"
@@ -37,18 +39,10 @@
 
 namespace ehtm {
 
-struct MuscleOutputs {
-  StimulationParts stim{};    ///< each source and the total STIM [-]
-  double activation_state{};  ///< q (Zajac) or gamma (Hatze); q for constant
-  double q{};                 ///< activity [-]
-  double l_CE{};              ///< [m]
-  double l_MTU{};             ///< [m]
-  double v_MTU{};             ///< [m/s]
-  /// v_CE and the element forces; the three-element muscle has no SEE or SDE
-  /// (both 0) and reports its parallel damper below.
-  ContractionResult forces{};
-  double F_parallel_damping{};  ///< three-element muscle only [N]
-  PathGeometry path{};          ///< the path's geometry, for applying F_MTU
+/// A muscle's evaluation (control/controlled_muscle.h) with the path's
+/// geometry, for applying F_MTU.
+struct MuscleOutputs : MuscleEvaluation {
+  PathGeometry path{};
 };
 
 class MuscleForce : public SimTK::Force::Custom::Implementation {
@@ -92,6 +86,12 @@ class MuscleForce : public SimTK::Force::Custom::Implementation {
   void copyHistory(const SimTK::State& from, SimTK::State& to) const;
   /// The history in a state (empty if the controller keeps none).
   const MuscleHistory& history(const SimTK::State& s) const;
+  /// The history to record an accepted step's sample in (a run that steps
+  /// without realizing: arm/arm_dynamics.h); invalidates the Dynamics stage.
+  /// Needs a controller that keeps a history (needsHistory).
+  MuscleHistory& updHistory(SimTK::State& s) const;
+  /// Whether the controller keeps a history (needsHistory).
+  bool keepsHistory() const { return has_history_; }
 
   // Force::Custom::Implementation
   void realizeTopology(SimTK::State& s) const override;
@@ -107,8 +107,6 @@ class MuscleForce : public SimTK::Force::Custom::Implementation {
               ControllerParameters controller, const ScheduleClock& clock,
               MuscleType type);
   MuscleOutputs evaluate(const SimTK::State& s) const;
-  /// The delay line's sample of the outputs (l_CE, v_CE, tendon force).
-  FibreSample sampleOf(double t, const MuscleOutputs& o) const;
 
   const SimTK::GeneralForceSubsystem& forces_;
   std::string name_;

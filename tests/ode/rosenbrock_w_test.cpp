@@ -70,7 +70,7 @@ class Prothero : public OdeRightHandSide {
 // returns y(t_end).
 Eigen::VectorXd integrate(
     OdeRightHandSide& rhs, const RosenbrockWOptions& o, Eigen::VectorXd y, double t_end,
-    RosenbrockWCounts* counts,
+    OdeCounts* counts,
     const std::function<void(double t, const Eigen::VectorXd& y)>& on_step = {}) {
   RosenbrockW method(static_cast<int>(y.size()), o);
   Eigen::VectorXd f(y.size()), y_new(y.size());
@@ -95,7 +95,7 @@ TEST(RosenbrockW, SolvesAStiffLinearSystemWithStepsThatFollowTheSlowMode) {
   const Eigen::Vector3d y0(1.0, -2.0, 0.5);
   RosenbrockWOptions o;
   o.accuracy = 1e-6;
-  RosenbrockWCounts counts;
+  OdeCounts counts;
   const Eigen::VectorXd y = integrate(rhs, o, y0, 2.0, &counts);
   EXPECT_LT(error(y, rhs.exact(2.0, y0)), 1e-5);
   // An explicit method is stable only for h < about 3/1e4 s: over 6,000
@@ -142,7 +142,7 @@ TEST(RosenbrockW, TheErrorFollowsTheAccuracyAtTheMethodsOrder) {
     Eigen::VectorXd y0(1);
     y0[0] = 2.0;
     double worst = 0;
-    RosenbrockWCounts counts;
+    OdeCounts counts;
     integrate(rhs, o, y0, 3.0, &counts, [&](double t, const Eigen::VectorXd& y) {
       worst = std::max(worst, std::fabs(y[0] - rhs.exact(t, 2.0)));
     });
