@@ -25,7 +25,7 @@ ehtm_test(muscle_tests
     muscle/muscle_file_test.cpp
   LIBS ehtm_muscle)
 
-ehtm_test(ode_tests SOURCES ode/rosenbrock_w_test.cpp LIBS ehtm_ode)
+ehtm_test(ode_tests SOURCES ode/dormand_prince_test.cpp ode/rosenbrock_w_test.cpp LIBS ehtm_ode)
 
 ehtm_test(sim_tests SOURCES sim/single_muscle_test.cpp sim/run_simulation_test.cpp LIBS ehtm_sim)
 
@@ -34,7 +34,8 @@ target_compile_definitions(cli_tests PRIVATE EHTM_BINARY="$<TARGET_FILE:ehtm>")
 add_dependencies(cli_tests ehtm)
 
 ehtm_test(arm_tests
-  SOURCES arm/arm_controllers_test.cpp arm/arm_model_test.cpp arm/arm_system_test.cpp
+  SOURCES arm/arm_controllers_test.cpp arm/arm_dynamics_test.cpp arm/arm_model_test.cpp
+          arm/arm_system_test.cpp
           arm/calibration_test.cpp
           arm/cylinder_wrap_test.cpp
   LIBS ehtm_arm)

@@ -271,7 +271,10 @@ int runBench(const std::vector<std::string>& only, const std::string& eps_path) 
                                            {IntegratorKind::kExplicitEuler, 1e-3, 1e-4},
                                            {IntegratorKind::kRosenbrockW, 1e-4, 0},
                                            {IntegratorKind::kRosenbrockW, 1e-5, 0},
-                                           {IntegratorKind::kRosenbrockW, 1e-6, 0}}) {
+                                           {IntegratorKind::kRosenbrockW, 1e-6, 0},
+                                           {IntegratorKind::kDormandPrince, 1e-4, 0},
+                                           {IntegratorKind::kDormandPrince, 1e-5, 0},
+                                           {IntegratorKind::kDormandPrince, 1e-6, 0}}) {
       KistemakerProtocol q = p;
       q.integrator.kind = c.kind;
       q.integrator.accuracy = c.accuracy;

@@ -245,7 +245,8 @@ int runPeers(const std::string& eps_path) {
     double delay_s;
   };
   for (IntegratorKind kind :
-       {IntegratorKind::kRungeKuttaMerson, IntegratorKind::kRosenbrockW}) {
+       {IntegratorKind::kRungeKuttaMerson, IntegratorKind::kRosenbrockW,
+        IntegratorKind::kDormandPrince}) {
     for (const Case& c :
          {Case{"alpha", ControllerType::kAlpha, 0.0},
           Case{"hybrid (Kistemaker)", ControllerType::kHybridKistemaker, 0.0},

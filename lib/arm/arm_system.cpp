@@ -141,6 +141,27 @@ ArmSystem::ArmSystem(const ArmModel& model, const ArmSetup& setup)
     if (setup.support.enabled) clock_.addBreakpoints({setup.support.release_s});
   }
   system_.realizeTopology();
+  const SimTK::State& s = system_.getDefaultState();
+  ArmStateLayout layout;
+  layout.size = s.getNY();
+  layout.q = forearm_.getFirstQIndex(s);
+  layout.u = s.getNQ() + forearm_.getFirstUIndex(s);
+  for (const MuscleForce* m : muscles_) {
+    const std::vector<int> own = m->stateIndices(s);
+    std::size_t k = 0;
+    layout.fibre.push_back(m->type() == MuscleType::kEhtm ? own.at(k++) : -1);
+    layout.activation.push_back(k < own.size() ? own[k] : -1);
+  }
+  dynamics_ = std::make_unique<const ArmDynamics>(model, setup, layout);
+}
+
+ArmStepContext ArmSystem::stepContext(const SimTK::State& s) const {
+  ArmStepContext c;
+  c.t_active_s = clock_.activeTime(s);
+  c.locked = forearm_.isLocked(s);
+  for (const MuscleForce* m : muscles_)
+    c.histories.push_back(m->keepsHistory() ? &m->history(s) : nullptr);
+  return c;
 }
 
 SimTK::State ArmSystem::initialState(double angle_rad,
@@ -199,7 +220,10 @@ SimulationStats ArmSystem::runAngles(
   const int q = forearm_.getFirstQIndex(initial);
   const int u = initial.getNQ() + forearm_.getFirstUIndex(initial);
   RunHooks hooks = runHooks();
-  hooks.state_output = [&](double t, const SimTK::Vector& y) { out(t, y[q], y[u]); };
+  hooks.state_output_indices = {q, u};
+  hooks.state_output = [&](double t, const std::vector<double>& y) {
+    out(t, y[0], y[1]);
+  };
   return runSimulation(
       system_, initial, clock_, integrator, end_time_s, dt_out_s,
       [](const SimTK::State&) {}, hooks);
@@ -256,6 +280,52 @@ RunHooks ArmSystem::runHooks() const {
     }
     hooks.jacobian_groups.push_back(g);
   }
+  // The direct right-hand side (arm/arm_dynamics.h). It keeps its last
+  // evaluation: for dormand_prince that is the accepted point's (its last
+  // stage), whose samples accept() records without evaluating again.
+  struct Direct {
+    ArmStepContext context;
+    double t{};
+    std::vector<double> y, ydot;
+    std::vector<MuscleEvaluation> muscles, recorded;
+    bool valid{false};
+  };
+  auto d = std::make_shared<Direct>();
+  const int n = dynamics_->layout().size;
+  d->y.resize(n);
+  d->ydot.resize(n);
+  d->muscles.resize(muscles_.size());
+  d->recorded.resize(muscles_.size());
+  hooks.direct.prepare = [this, d](const SimTK::State& st) {
+    d->context = stepContext(st);
+    d->valid = false;
+  };
+  hooks.direct.derivative = [this, d, n](double t, const double* y, double* ydot) {
+    d->valid = false;
+    dynamics_->derivatives(d->context, t, y, ydot, &d->muscles);
+    d->t = t;
+    std::copy(y, y + n, d->y.begin());
+    d->valid = true;
+    return true;
+  };
+  hooks.direct.accept = [this, d, n](SimTK::State& st, double t, const double* y) {
+    // The last evaluation if it was at this point (the step's end: the
+    // method's last stage); else one here.
+    long evaluations = 0;
+    const std::vector<MuscleEvaluation>* at = &d->muscles;
+    if (!d->valid || d->t != t || !std::equal(y, y + n, d->y.begin())) {
+      dynamics_->derivatives(d->context, t, y, d->ydot.data(), &d->recorded);
+      at = &d->recorded;
+      evaluations = 1;
+    }
+    for (std::size_t i = 0; i < muscles_.size(); ++i) {
+      if (!muscles_[i]->keepsHistory()) continue;
+      recordSample(dynamics_->controller(static_cast<int>(i)),
+                   dynamics_->sample(static_cast<int>(i), t, (*at)[i]),
+                   &muscles_[i]->updHistory(st));
+    }
+    return evaluations;
+  };
   return hooks;
 }
 

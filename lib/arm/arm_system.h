@@ -14,7 +14,9 @@
 #include <string>
 #include <vector>
 
+#include "arm/arm_dynamics.h"
 #include "arm/arm_model.h"
+#include "arm/arm_setup.h"
 #include "common/piecewise_linear.h"
 #include "control/controller.h"
 #include "sim/muscle_force.h"
@@ -22,46 +24,6 @@
 #include "sim/schedule_clock.h"
 
 namespace ehtm {
-
-/// An external load with its own time schedule.
-struct ExternalLoad {
-  enum class Kind { kElbowTorque, kForearmForce };
-  Kind kind{Kind::kElbowTorque};
-  PiecewiseLinear schedule =
-      PiecewiseLinear::constant(0.0);  ///< N m (torque) or N (force)
-  Vec3d point_m{};           ///< force: point of application in the forearm frame [m]
-  Vec3d direction{0, 0, 1};  ///< force: direction in the upper-arm frame (unit)
-};
-
-/// A stiff rotational spring-damper that holds the elbow at an angle (the
-/// "locked" elbow of an isometric test, with a finite stiffness so that the
-/// forearm's dynamics stay in the loop).
-struct JointLock {
-  bool enabled{false};
-  double angle_rad{M_PI / 2};
-  double stiffness_N_m_per_rad{2000.0};
-  double damping_N_m_s_per_rad{0.5};
-};
-
-/// A support under the forearm: a unilateral stiff spring-damper that stops
-/// extension below `angle_rad` until it is removed at `release_s`.
-struct ForearmSupport {
-  bool enabled{false};
-  double angle_rad{M_PI / 2};
-  double release_s{0.5};
-  double stiffness_N_m_per_rad{500.0};
-  double damping_N_m_s_per_rad{2.0};
-};
-
-/// What drives the arm in one simulation.
-struct ArmSetup {
-  std::vector<ControllerParameters> controllers;  ///< per muscle, in the model's order
-  std::vector<ExternalLoad> loads;
-  bool gravity{true};
-  double hold_until_s{0.0};  ///< the elbow is locked until then (settling)
-  JointLock joint_lock{};
-  ForearmSupport support{};
-};
 
 class ArmSystem {
  public:
@@ -109,12 +71,17 @@ class ArmSystem {
   const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
   const SimTK::MobilizedBody::Pin& forearm() const { return forearm_; }
   const ArmModel& model() const { return model_; }
+  /// The arm's direct right-hand side, on this system's state vector.
+  const ArmDynamics& dynamics() const { return *dynamics_; }
+  /// What the direct right-hand side holds fixed over a step, from a state.
+  ArmStepContext stepContext(const SimTK::State& s) const;
   /// The setup with only open-loop (alpha) controllers at these schedules.
   static ArmSetup openLoop(const std::vector<PiecewiseLinear>& stimulation);
 
  private:
   /// The hooks of every run: the elbow unlocked at hold_until_s, the
-  /// controllers' histories copied into interpolated output states.
+  /// controllers' histories copied into interpolated output states, the
+  /// Rosenbrock-W method's matrix groups and the direct right-hand side.
   RunHooks runHooks() const;
   ArmModel model_;
   ArmSetup setup_;
@@ -125,6 +92,8 @@ class ArmSystem {
   SimTK::MobilizedBody::Pin forearm_;
   std::vector<const MuscleForce*> muscles_;
   const SimTK::Force::Custom::Implementation* restraints_{nullptr};  // owned by forces_
+  /// The same equations without Simbody's stages, for dormand_prince.
+  std::unique_ptr<const ArmDynamics> dynamics_;
 };
 
 }  // namespace ehtm

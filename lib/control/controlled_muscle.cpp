@@ -55,8 +55,13 @@ MuscleEvaluation evaluateMuscle(const MuscleModel& muscle, MuscleType type,
     o.forces.F_MTU = h.F_MTU;
     o.F_parallel_damping = h.F_damp;
   }
-  o.stim = computeStimulation(controller, t, t_active, history,
-                              fibreSample(muscle, type, t, o), p.l_CEopt, p.F_max);
+  // The present sample the controller reads: l_CE, v_CE and the tendon
+  // force; not the force's slope (only the delay line interpolates with it),
+  // which would cost a pow per evaluation.
+  const FibreSample now{t, o.l_CE, o.forces.v_CE,
+                        type == MuscleType::kHill3 ? o.forces.F_MTU : o.forces.F_SEE,
+                        std::nan("")};
+  o.stim = computeStimulation(controller, t, t_active, history, now, p.l_CEopt, p.F_max);
   if (hasFibreState(type)) o.fibre_state_rate = o.forces.v_CE / p.l_CEopt;
   if (hasActivationState(muscle)) {
     o.activation_state_rate =

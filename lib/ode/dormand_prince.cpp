@@ -23,7 +23,18 @@ constexpr double kA[kStages][kStages] = {
 constexpr double kE[kStages] = {71.0 / 57600,      0,          -71.0 / 16695, 71.0 / 1920,
                                 -17253.0 / 339200, 22.0 / 525, -1.0 / 40};
 
+// Lund's PI stabilisation (Hairer, Norsett and Wanner I, section II.4, and
+// their code dopri5): beta = 0.04.
+constexpr double kBeta = 0.04;
+
 }  // namespace
+
+double DormandPrince::piFactor(double err, double largest) const {
+  if (!(err > 0)) return largest;
+  const double factor = 0.9 * std::pow(err, -(1.0 / (kErrorOrder + 1) - 0.75 * kBeta)) *
+                        std::pow(previous_err_, kBeta);
+  return std::clamp(factor, 0.2, largest);
+}
 
 DormandPrince::DormandPrince(int n, const OdeOptions& options)
     : options_(options),
@@ -77,8 +88,9 @@ double DormandPrince::step(OdeRightHandSide& rhs, double t, const Eigen::VectorX
       ++counts_.steps;
       if (!fixed) {
         // A last step shortened to reach t_end keeps the proposal it had.
-        const double next = h * stepFactor(err, kErrorOrder, rejected ? 1.0 : 5.0);
+        const double next = h * piFactor(err, rejected ? 1.0 : 5.0);
         h_ = last ? std::max(next, std::min(h_, 5 * h)) : next;
+        previous_err_ = std::max(err, 1e-4);
       }
       return last ? t_end : t + h;
     }

@@ -20,9 +20,13 @@
 // inside [t, t + h], so a delayed feedback reads only its accepted history
 // (the delay line's contract, step <= delay).
 //
-// Error control as ode/ode_method.h says (error estimate of order 4): the
-// next step is h 0.9 err^(-1/5), within [0.2 h, 5 h] (not above h after a
-// rejection).
+// Error control as ode/ode_method.h says (error estimate of order 4), with
+// Lund's PI stabilisation of the step (as in Hairer's dopri5, beta = 0.04):
+// after an accepted step the next is h 0.9 err^(-0.17) err_prev^0.04, within
+// [0.2 h, 5 h] (not above h after a rejection); after a rejection h 0.9
+// err^(-1/5), at least 0.2 h. The PI term damps the accept-reject cycles
+// of steps at the edge of the method's stability region (the fibres' stiff
+// modes), which a pure err^(-1/5) rule keeps repeating.
 
 #include <Eigen/Dense>
 
@@ -48,9 +52,13 @@ class DormandPrince final : public OdeMethod {
   bool attempt(OdeRightHandSide& rhs, double t, const Eigen::VectorXd& y,
                const Eigen::VectorXd& f, double h, Eigen::VectorXd& y_new, double* err);
 
+  /// The step factor after an accepted step with error err.
+  double piFactor(double err, double largest) const;
+
   OdeOptions options_;
   double h_;
-  bool unevaluable_{false};  ///< the last attempt could not evaluate f
+  double previous_err_{1e-4};  ///< err of the last accepted step (at least 1e-4)
+  bool unevaluable_{false};    ///< the last attempt could not evaluate f
   Eigen::VectorXd k_[7], stage_y_, error_;
   OdeCounts counts_;
 };

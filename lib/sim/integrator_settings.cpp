@@ -15,7 +15,8 @@ const EnumNames<IntegratorKind>& integratorNames() {
       {"cpodes", IntegratorKind::kCPodes},
       {"semi_explicit_euler2", IntegratorKind::kSemiExplicitEuler2},
       {"explicit_euler", IntegratorKind::kExplicitEuler},
-      {"rosenbrock_w", IntegratorKind::kRosenbrockW}};
+      {"rosenbrock_w", IntegratorKind::kRosenbrockW},
+      {"dormand_prince", IntegratorKind::kDormandPrince}};
   return names;
 }
 
@@ -28,11 +29,13 @@ const FieldTable<IntegratorSettings>& integratorTable() {
   static const FieldTable<S> table = [] {
     FieldTable<S> t("Integrator",
                     "The `integrator` block of a protocol (Simbody's integrators and the "
-                    "project's Rosenbrock-W method).");
+                    "project's Rosenbrock-W and Dormand-Prince methods).");
     t.choice("name", &S::kind, integratorNames(),
              "rk_merson: 4th order; rk3; rk_feldberg: 4(5); cpodes: BDF/Newton; "
              "semi_explicit_euler2; explicit_euler: fixed step, needs fixed_step_s; "
-             "rosenbrock_w: 3rd order linearly implicit (ROS34PW2), for stiff muscles")
+             "rosenbrock_w: 3rd order linearly implicit (ROS34PW2), for stiff muscles; "
+             "dormand_prince: 5(4) explicit (DOPRI5), the arm's fastest: it evaluates "
+             "the arm without realizing Simbody's stages")
         .number("accuracy", &S::accuracy, "-", Range::from(0, 1, true, true),
                 "relative accuracy of the error control")
         .number("max_step_s", &S::max_step_s, "s", Range::nonNegative(),
@@ -75,7 +78,9 @@ std::unique_ptr<SimTK::Integrator> makeIntegrator(const SimTK::System& system,
       integ = std::make_unique<SimTK::ExplicitEulerIntegrator>(system);
       break;
     case IntegratorKind::kRosenbrockW:  // not one of Simbody's: the run loop's own
-      throw std::logic_error("makeIntegrator: rosenbrock_w is run by runSimulation");
+    case IntegratorKind::kDormandPrince:
+      throw std::logic_error(std::string("makeIntegrator: ") +
+                             integratorName(settings.kind) + " is run by runSimulation");
   }
   integ->setAccuracy(settings.accuracy);
   if (settings.max_step_s > 0.0) integ->setMaximumStepSize(settings.max_step_s);

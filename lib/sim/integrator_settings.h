@@ -1,6 +1,6 @@
 #pragma once
 // Which integrator a simulation uses (one of Simbody's, or the project's
-// Rosenbrock-W method), and how tightly.
+// Rosenbrock-W and Dormand-Prince methods), and how tightly.
 
 #include <Simbody.h>
 
@@ -22,6 +22,10 @@ enum class IntegratorKind {
   /// "rosenbrock_w": ROS34PW2, 3rd order, linearly implicit, error controlled
   /// (ode/rosenbrock_w.h); the project's own, driven by the run loop.
   kRosenbrockW,
+  /// "dormand_prince": DOPRI5, 5(4), explicit, error controlled
+  /// (ode/dormand_prince.h); the run loop's own, over a system's direct
+  /// right-hand side where it has one (the arm: arm/arm_dynamics.h).
+  kDormandPrince,
 };
 
 struct IntegratorSettings {

@@ -10,6 +10,7 @@
 
 #include "common/cubic_hermite.h"
 #include "common/input_error.h"
+#include "ode/dormand_prince.h"
 #include "ode/rosenbrock_w.h"
 
 namespace ehtm {
@@ -23,21 +24,44 @@ bool allFinite(const SimTK::Vector& v) {
   return true;
 }
 
-// One end of an integrator step.
+// One end of an integrator step (plain vectors: the interpolation between
+// two ends runs for every output, and SimTK::Vector's elements are function
+// calls).
 struct StepEnd {
   double t{};
-  SimTK::Vector y, ydot;
+  std::vector<double> y, ydot;
   void take(const SimTK::State& s) {
     t = s.getTime();
-    y = s.getY();
-    ydot = s.getYDot();
+    const SimTK::Vector& Y = s.getY();
+    const SimTK::Vector& Ydot = s.getYDot();
+    y.resize(Y.size());
+    ydot.resize(Y.size());
+    for (int i = 0; i < Y.size(); ++i) {
+      y[i] = Y[i];
+      ydot[i] = Ydot[i];
+    }
   }
 };
 
-// Cubic Hermite interpolation of y between two step ends.
-void hermite(const StepEnd& a, const StepEnd& b, double t, SimTK::Vector& y) {
+// Cubic Hermite interpolation between two step ends at t: the components
+// `which` (all if empty) into values, in that order.
+void hermite(const StepEnd& a, const StepEnd& b, double t, const std::vector<int>& which,
+             std::vector<double>& values) {
   const CubicHermite p(b.t - a.t, (t - a.t) / (b.t - a.t));
-  for (int i = 0; i < y.size(); ++i) y[i] = p.value(a.y[i], a.ydot[i], b.y[i], b.ydot[i]);
+  const std::size_t n = which.empty() ? a.y.size() : which.size();
+  values.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = which.empty() ? k : static_cast<std::size_t>(which[k]);
+    values[k] = p.value(a.y[i], a.ydot[i], b.y[i], b.ydot[i]);
+  }
+}
+
+// The components `which` (all if empty) of a state's y.
+void pick(const SimTK::Vector& y, const std::vector<int>& which,
+          std::vector<double>& values) {
+  const int n = which.empty() ? y.size() : static_cast<int>(which.size());
+  values.resize(n);
+  for (int k = 0; k < n; ++k) values[k] = y[which.empty() ? k : which[k]];
 }
 
 // An integration failure: the only kind of exception that ends a run as a
@@ -70,8 +94,13 @@ class Stepper {
   /// One step, ending at t_break at the latest. False if no step was taken
   /// (the start of an interval).
   virtual bool step(double t_break) = 0;
-  /// The state after the last step, realized to Acceleration.
+  /// The state after the last step: its time, y and discrete state (realized
+  /// to Acceleration unless the stepper uses a direct right-hand side).
   virtual const SimTK::State& state() const = 0;
+  /// The same state realized to at least `stage`, for an output.
+  virtual const SimTK::State& outputState(SimTK::Stage stage) = 0;
+  /// The time, y and f after the last step.
+  virtual void takeEnd(StepEnd& end) const = 0;
   /// The state at a breakpoint, for the breakpoint hook to change; then
   /// restart() with the lowest stage it changed.
   virtual SimTK::State& stateAtBreakpoint() = 0;
@@ -109,6 +138,8 @@ class SimbodyStepper final : public Stepper {
     return true;
   }
   const SimTK::State& state() const override { return integ_->getState(); }
+  const SimTK::State& outputState(SimTK::Stage) override { return integ_->getState(); }
+  void takeEnd(StepEnd& end) const override { end.take(integ_->getState()); }
   SimTK::State& stateAtBreakpoint() override { return integ_->updAdvancedState(); }
   void restart(SimTK::Stage changed) override {
     integ_->reinitialize(changed, false);
@@ -123,33 +154,49 @@ class SimbodyStepper final : public Stepper {
   std::unique_ptr<SimTK::Integrator> integ_;
 };
 
-// The Rosenbrock-W method (ode/rosenbrock_w.h) over the system's
-// realizations. One State serves the trial stages and holds the accepted
-// point between steps: after each accepted step it is set there, realized to
-// Acceleration (f for the next step's first stage, and the delay lines'
-// samples) and its auto-update discrete variables (the controllers'
-// histories) are swapped in, as Simbody's integrators do, so that trial
-// stages only ever read the accepted history.
-class RosenbrockStepper final : public Stepper, private OdeRightHandSide {
+// The project's one-step methods (ode/): the Rosenbrock-W method and the
+// Dormand-Prince method, over the system's realizations or, for
+// dormand_prince, over its direct right-hand side (RunHooks::direct). One
+// State serves the trial stages (realizing) and holds the accepted point
+// between steps. After each accepted step it is set there and
+//   realizing: realized to Acceleration (f for the next step's first stage,
+//     and the delay lines' samples), and its auto-update discrete variables
+//     (the controllers' histories) swapped in, as Simbody's integrators do;
+//   direct: f is the method's last stage (first same as last) or evaluated,
+//     the direct side records the samples, and nothing is realized unless an
+//     output needs it;
+// so that trial stages only ever read the accepted history.
+class OdeStepper final : public Stepper, private OdeRightHandSide {
  public:
-  RosenbrockStepper(const SimTK::System& system, const IntegratorSettings& settings,
-                    std::vector<JacobianGroup> groups,
-                    std::vector<JacobianTension> tensions)
+  OdeStepper(const SimTK::System& system, const IntegratorSettings& settings,
+             const RunHooks& hooks)
       : system_(system),
         settings_(settings),
-        groups_(std::move(groups)),
-        tensions_(std::move(tensions)),
+        groups_(hooks.jacobian_groups),
+        tensions_(hooks.jacobian_tensions),
+        direct_(hooks.direct),
+        use_direct_(settings.kind == IntegratorKind::kDormandPrince &&
+                    hooks.direct.prepare && hooks.direct.derivative &&
+                    hooks.direct.accept),
         base_tension_(tensions_.size()),
         gain_(tensions_.size()) {}
 
   void initialize(const SimTK::State& s) override {
     state_ = s;
     const int n = state_.getNY();
-    RosenbrockWOptions o;
-    o.accuracy = settings_.accuracy;
-    o.max_step_s = settings_.max_step_s;
-    o.fixed_step_s = settings_.fixed_step_s;
-    method_ = std::make_unique<RosenbrockW>(n, o);
+    if (settings_.kind == IntegratorKind::kRosenbrockW) {
+      RosenbrockWOptions o;
+      o.accuracy = settings_.accuracy;
+      o.max_step_s = settings_.max_step_s;
+      o.fixed_step_s = settings_.fixed_step_s;
+      method_ = std::make_unique<RosenbrockW>(n, o);
+    } else {
+      OdeOptions o;
+      o.accuracy = settings_.accuracy;
+      o.max_step_s = settings_.max_step_s;
+      o.fixed_step_s = settings_.fixed_step_s;
+      method_ = std::make_unique<DormandPrince>(n, o);
+    }
     y_.resize(n);
     f_.resize(n);
     y_new_.resize(n);
@@ -158,7 +205,7 @@ class RosenbrockStepper final : public Stepper, private OdeRightHandSide {
     if (groups_.empty()) {  // every column alone, every row
       for (int c = 0; c < n; ++c) groups_.push_back({{c}, {{}}});
     }
-    realizeAccepted();
+    startAt(nullptr);
   }
   bool step(double t_break) override {
     double t_new = 0;
@@ -169,14 +216,24 @@ class RosenbrockStepper final : public Stepper, private OdeRightHandSide {
     }
     state_.setTime(t_new);
     setY(y_new_);
-    realizeAccepted();
+    if (use_direct_) realizations_ += direct_.accept(state_, t_new, y_new_.data());
+    startAt(method_->derivativeAtEnd());
     return true;
   }
   const SimTK::State& state() const override { return state_; }
+  const SimTK::State& outputState(SimTK::Stage stage) override {
+    if (use_direct_) system_.realize(state_, stage);
+    return state_;
+  }
+  void takeEnd(StepEnd& end) const override {
+    end.t = t_;
+    end.y.assign(y_.data(), y_.data() + y_.size());
+    end.ydot.assign(f_.data(), f_.data() + f_.size());
+  }
   SimTK::State& stateAtBreakpoint() override { return state_; }
   void restart(SimTK::Stage) override {
     method_->restart();
-    realizeAccepted();
+    startAt(nullptr);
   }
   double time() const override { return t_; }
   long steps() const override { return method_ ? method_->counts().steps : 0; }
@@ -187,18 +244,27 @@ class RosenbrockStepper final : public Stepper, private OdeRightHandSide {
     SimTK::Vector& Y = state_.updY();
     for (int i = 0; i < Y.size(); ++i) Y[i] = y[i];
   }
-  // Realizes the accepted point and takes its t, y and f.
-  void realizeAccepted() {
-    ++realizations_;
-    at_accepted_ = true;
-    system_.realize(state_, SimTK::Stage::Acceleration);
-    state_.autoUpdateDiscreteVariables();
+  // Takes t, y and f at the accepted point the state holds (f_end: f there
+  // from the method, if it has it and the direct side is used).
+  void startAt(const Eigen::VectorXd* f_end) {
     t_ = state_.getTime();
     const SimTK::Vector& Y = state_.getY();
-    const SimTK::Vector& Ydot = state_.getYDot();
-    for (int i = 0; i < Y.size(); ++i) {
-      y_[i] = Y[i];
-      f_[i] = Ydot[i];
+    for (int i = 0; i < Y.size(); ++i) y_[i] = Y[i];
+    if (use_direct_) {
+      direct_.prepare(state_);
+      at_accepted_ = true;
+      if (f_end != nullptr) {
+        f_ = *f_end;
+      } else if (!derivative(t_, y_, f_)) {
+        throw IntegrationFailure("the right-hand side cannot be evaluated at the state");
+      }
+    } else {
+      ++realizations_;
+      at_accepted_ = true;
+      system_.realize(state_, SimTK::Stage::Acceleration);
+      state_.autoUpdateDiscreteVariables();
+      const SimTK::Vector& Ydot = state_.getYDot();
+      for (int i = 0; i < Ydot.size(); ++i) f_[i] = Ydot[i];
     }
     if (!y_.allFinite() || !f_.allFinite())
       throw IntegrationFailure("the state is no longer finite");
@@ -206,9 +272,18 @@ class RosenbrockStepper final : public Stepper, private OdeRightHandSide {
   // f at a trial point: the state's y and time changed, the rest as accepted.
   bool derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) override {
     at_accepted_ = false;
+    ++realizations_;
+    if (use_direct_) {
+      try {
+        return direct_.derivative(t, y.data(), ydot.data());
+      } catch (const InputError&) {
+        throw;
+      } catch (const std::exception&) {
+        return false;  // out of the model's domain: a smaller step
+      }
+    }
     state_.setTime(t);
     setY(y);
-    ++realizations_;
     try {
       system_.realize(state_, SimTK::Stage::Acceleration);
     } catch (const InputError&) {
@@ -268,10 +343,12 @@ class RosenbrockStepper final : public Stepper, private OdeRightHandSide {
   IntegratorSettings settings_;
   std::vector<JacobianGroup> groups_;
   std::vector<JacobianTension> tensions_;
+  DirectRightHandSide direct_;
+  bool use_direct_;
   std::vector<double> base_tension_, gain_;
   bool at_accepted_{false};
   SimTK::State state_;
-  std::unique_ptr<RosenbrockW> method_;
+  std::unique_ptr<OdeMethod> method_;
   double t_{};
   Eigen::VectorXd y_, f_, y_new_, work_, perturbed_;
   long realizations_{};
@@ -280,9 +357,9 @@ class RosenbrockStepper final : public Stepper, private OdeRightHandSide {
 std::unique_ptr<Stepper> makeStepper(const SimTK::System& system,
                                      const IntegratorSettings& settings,
                                      const RunHooks& hooks) {
-  if (settings.kind == IntegratorKind::kRosenbrockW)
-    return std::make_unique<RosenbrockStepper>(system, settings, hooks.jacobian_groups,
-                                               hooks.jacobian_tensions);
+  if (settings.kind == IntegratorKind::kRosenbrockW ||
+      settings.kind == IntegratorKind::kDormandPrince)
+    return std::make_unique<OdeStepper>(system, settings, hooks);
   return std::make_unique<SimbodyStepper>(system, settings);
 }
 
@@ -310,24 +387,30 @@ SimulationStats runSimulation(const SimTK::MultibodySystem& system,
   const long n_out = static_cast<long>(std::ceil((end_time_s - t0) / dt_out_s - 1e-9));
   long k = 1;  // next output index
   const auto outputTime = [&](long i) { return std::min(t0 + i * dt_out_s, end_time_s); };
-  // An output of a state the integrator holds (realized already).
-  const auto emit = [&](const SimTK::State& s) {
+  std::vector<double> values;  // a state output's components
+  // An output of the state the integrator holds.
+  const auto emit = [&] {
     if (hooks.state_output) {
-      hooks.state_output(s.getTime(), s.getY());
+      const SimTK::State& s = integ->state();
+      pick(s.getY(), hooks.state_output_indices, values);
+      hooks.state_output(s.getTime(), values);
     } else {
-      out(s);
+      const SimTK::State* s = nullptr;
+      integrate([&] { s = &integ->outputState(hooks.output_stage); });
+      out(*s);
     }
   };
   try {
     SimTK::State s0 = initial;
     clock.setActiveTime(s0, t0);
     integrate([&] { integ->initialize(s0); });
-    emit(integ->state());
+    emit();
 
     SimTK::State scratch = integ->state();  // the one copy; reused for every output
     StepEnd previous, current;
-    previous.take(integ->state());
-    SimTK::Vector y_out(previous.y.size());
+    integ->takeEnd(previous);
+    SimTK::Vector y_out(static_cast<int>(previous.y.size()));
+    const std::vector<int> all;
 
     while (k <= n_out) {
       const double t_break =
@@ -336,22 +419,24 @@ SimulationStats runSimulation(const SimTK::MultibodySystem& system,
       integrate([&] { stepped = integ->step(t_break); });
       if (!stepped) continue;  // start of an interval: no step taken
       const SimTK::State& s = integ->state();
-      current.take(s);
+      integ->takeEnd(current);
       const bool at_break = sameTime(current.t, t_break) && t_break < end_time_s;
       // Outputs inside the step (and at its end unless a switch happens there).
       for (; k <= n_out; ++k) {
         const double t = outputTime(k);
         if (sameTime(t, current.t)) {
           if (at_break) break;  // shown after the switch below
-          emit(s);
+          emit();
           continue;
         }
         if (t > current.t) break;
-        hermite(previous, current, t, y_out);
         if (hooks.state_output) {
-          hooks.state_output(t, y_out);
+          hermite(previous, current, t, hooks.state_output_indices, values);
+          hooks.state_output(t, values);
           continue;
         }
+        hermite(previous, current, t, all, values);
+        for (int i = 0; i < y_out.size(); ++i) y_out[i] = values[i];
         scratch.setTime(t);
         scratch.updY() = y_out;
         clock.setActiveTime(scratch, clock.activeTime(s));
@@ -367,10 +452,10 @@ SimulationStats runSimulation(const SimTK::MultibodySystem& system,
           changed = std::min(changed, hooks.on_breakpoint(advanced, t_break));
         integrate([&] { integ->restart(changed); });
         if (k <= n_out && sameTime(outputTime(k), t_break)) {
-          emit(integ->state());
+          emit();
           ++k;
         }
-        current.take(integ->state());
+        integ->takeEnd(current);
       }
       std::swap(previous, current);
     }

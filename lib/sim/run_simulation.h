@@ -22,8 +22,10 @@ namespace ehtm {
 struct SimulationStats {
   double simulated_time_s{};  ///< time reached [s]
   double wall_time_s{};
-  long steps{};         ///< integrator steps taken
-  long realizations{};  ///< right-hand-side evaluations (system realizations)
+  long steps{};  ///< integrator steps taken
+  /// Right-hand-side evaluations: system realizations, or evaluations of a
+  /// direct right-hand side (DirectRightHandSide).
+  long realizations{};
   bool failed{false};
   std::string failure;  ///< what went wrong, with the time
 };
@@ -62,6 +64,26 @@ struct JacobianTension {
   std::function<double(const SimTK::State&)> gain;     ///< needs Stage::Dynamics
 };
 
+/// A system's right-hand side evaluated without realizing it (the arm's:
+/// arm/arm_dynamics.h), which the project's explicit method
+/// (IntegratorKind::kDormandPrince) steps with instead of realizing the
+/// system at every stage. It must give the derivatives a realization to
+/// Acceleration gives. The run's State still holds t, y and the discrete
+/// state, and is realized only for outputs that need it.
+struct DirectRightHandSide {
+  /// Reads from the state what stays fixed over a step (the clock's piece,
+  /// locks, histories): at the start, after each accepted step, at restarts.
+  std::function<void(const SimTK::State&)> prepare;
+  /// ydot = f(t, y) (y and ydot of the state's size); false where the model
+  /// cannot be evaluated (the step is retried smaller).
+  std::function<bool(double t, const double* y, double* ydot)> derivative;
+  /// Records the accepted step's end (t, y), which the state holds, in the
+  /// state's discrete variables: the delay lines' samples, as a
+  /// realization's auto-update would. Returns the evaluations of f it made
+  /// (0 if it kept the last one of derivative(), made at that point).
+  std::function<long(SimTK::State&, double t, const double* y)> accept;
+};
+
 struct RunHooks {
   /// May change the state at each breakpoint (after the clock moved); returns
   /// the lowest stage it changed.
@@ -73,17 +95,22 @@ struct RunHooks {
   /// callbacks that read forces or muscle outputs; Velocity (or lower) for
   /// those that read only q and u, which spares a realization per output.
   SimTK::Stage output_stage{SimTK::Stage::Dynamics};
-  /// If set, every output is handed over as its time and state vector y
-  /// instead (between steps the cubic Hermite interpolant of the step's ends,
-  /// the same numbers an interpolated output state holds), nothing is
-  /// realized for it, and the OutputCallback is not called: outputs of states
-  /// only (angle, speed, fibre lengths, activations) at the price of the
-  /// interpolation.
-  std::function<void(double t, const SimTK::Vector& y)> state_output;
+  /// If set, every output is handed over as its time and the components
+  /// state_output_indices of the state vector y (all of y if empty), in that
+  /// order, instead: between steps the cubic Hermite interpolant of the
+  /// step's ends (the same numbers an interpolated output state holds),
+  /// nothing is realized for it, and the OutputCallback is not called:
+  /// outputs of states only (angle, speed, fibre lengths, activations) at
+  /// the price of interpolating the components asked for.
+  std::function<void(double t, const std::vector<double>& values)> state_output;
+  std::vector<int> state_output_indices;
   /// How the Rosenbrock-W method's matrix is estimated; empty: each column
   /// of y alone, all rows (n evaluations). Ignored by Simbody's integrators.
   std::vector<JacobianGroup> jacobian_groups;
   std::vector<JacobianTension> jacobian_tensions;
+  /// If set (all three functions), dormand_prince steps with it; else it
+  /// realizes the system like the Rosenbrock-W method.
+  DirectRightHandSide direct;
 };
 
 SimulationStats runSimulation(const SimTK::MultibodySystem& system,

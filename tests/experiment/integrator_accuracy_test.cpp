@@ -56,24 +56,38 @@ double largestAngleDifference(const KistemakerRun& a, const KistemakerRun& b) {
   return worst;
 }
 
-// The Rosenbrock-W method (rosenbrock_w) at the default accuracy against the
-// rk_merson 1e-9 reference on the hybrid protocol, without and with a 25 ms
-// delay (its trial stages read only the accepted history), through both
-// switches and the unlocking of the elbow.
-TEST(IntegratorAccuracy, RosenbrockWStaysWithinTheDocumentedErrorOfATightRun) {
+// The project's methods (rosenbrock_w over the realizations, dormand_prince
+// over the arm's direct right-hand side) at the default accuracy against the
+// rk_merson 1e-9 reference on the hybrid protocol, through both switches and
+// the unlocking of the elbow: within 0.01 deg, as the default rk_merson.
+// With a 25 ms delay (trial stages read only the accepted history) the
+// delayed loop amplifies every method's local errors: the README documents
+// 0.05 deg for the explicit methods there, rk_merson's 0.014 included.
+TEST(IntegratorAccuracy, TheProjectsMethodsStayWithinTheDocumentedErrorOfATightRun) {
   const Fixture f;
   for (double delay : {0.0, 0.025}) {
-    KistemakerProtocol tight = f.protocol, rosenbrock = f.protocol;
-    tight.delay_s = rosenbrock.delay_s = delay;
+    KistemakerProtocol tight = f.protocol;
+    tight.delay_s = delay;
     tight.integrator.accuracy = 1e-9;
-    rosenbrock.integrator.kind = IntegratorKind::kRosenbrockW;
     const KistemakerRun reference =
         runKistemaker(f.model, f.eps, ControllerType::kHybridKistemaker, tight, {});
-    const KistemakerRun run =
-        runKistemaker(f.model, f.eps, ControllerType::kHybridKistemaker, rosenbrock, {});
-    ASSERT_FALSE(run.stats.failed) << run.stats.failure;
-    EXPECT_LT(largestAngleDifference(run, reference), 0.01) << "delay " << delay;
-    EXPECT_LT(run.stats.realizations, reference.stats.realizations);
+    for (IntegratorKind kind :
+         {IntegratorKind::kRungeKuttaMerson, IntegratorKind::kRosenbrockW,
+          IntegratorKind::kDormandPrince}) {
+      SCOPED_TRACE(integratorName(kind));
+      // (rk_merson without delay: DefaultSettingsStayWithinTheDocumentedError...)
+      if (delay == 0 && kind == IntegratorKind::kRungeKuttaMerson) continue;
+      KistemakerProtocol p = f.protocol;
+      p.delay_s = delay;
+      p.integrator.kind = kind;
+      const KistemakerRun run =
+          runKistemaker(f.model, f.eps, ControllerType::kHybridKistemaker, p, {});
+      ASSERT_FALSE(run.stats.failed) << run.stats.failure;
+      const bool delayed_explicit = delay > 0 && kind != IntegratorKind::kRosenbrockW;
+      EXPECT_LT(largestAngleDifference(run, reference), delayed_explicit ? 0.05 : 0.01)
+          << "delay " << delay;
+      EXPECT_LT(run.stats.realizations, reference.stats.realizations);
+    }
   }
 }
 

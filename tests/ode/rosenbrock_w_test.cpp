@@ -6,6 +6,8 @@
 
 #include "ode/rosenbrock_w.h"
 
+#include "ode_test_problems.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,79 +17,19 @@
 namespace ehtm {
 namespace {
 
-// y' = M y, M = V diag(-1, -100, -1e4) V^-1: y(t) = V exp(D t) V^-1 y0.
-class StiffLinear : public OdeRightHandSide {
- public:
-  StiffLinear() {
-    V_ << 1, 1, 0, 0, 1, 1, 1, 0, 1;
-    D_ << -1, -100, -1e4;
-    M_ = V_ * D_.asDiagonal() * V_.inverse();
-  }
-  bool derivative(double, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) override {
-    ++evaluations;
-    ydot = M_ * y;
-    return true;
-  }
-  void jacobian(double, const Eigen::VectorXd&, const Eigen::VectorXd&,
-                Eigen::MatrixXd& A) override {
-    A = M_;
-  }
-  Eigen::VectorXd exact(double t, const Eigen::VectorXd& y0) const {
-    const Eigen::Vector3d e = (D_ * t).array().exp();
-    return V_ * e.asDiagonal() * V_.inverse() * y0;
-  }
-  long evaluations{};
+using test::maxError;
+using test::Prothero;
+using test::StiffLinear;
 
- private:
-  Eigen::Matrix3d V_, M_;
-  Eigen::Vector3d D_;
-};
-
-// y' = lambda (y - cos t) - sin t, y(t) = cos t + exp(lambda t) (y0 - 1): stiff
-// for lambda << 0, non-autonomous, with the matrix `matrix_factor` times the
-// exact df/dy.
-class Prothero : public OdeRightHandSide {
- public:
-  Prothero(double lambda, double matrix_factor)
-      : lambda_(lambda), factor_(matrix_factor) {}
-  bool derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) override {
-    ydot[0] = lambda_ * (y[0] - std::cos(t)) - std::sin(t);
-    return true;
-  }
-  void jacobian(double, const Eigen::VectorXd&, const Eigen::VectorXd&,
-                Eigen::MatrixXd& A) override {
-    A(0, 0) = factor_ * lambda_;
-  }
-  double exact(double t, double y0) const {
-    return std::cos(t) + std::exp(lambda_ * t) * (y0 - 1);
-  }
-
- private:
-  double lambda_, factor_;
-};
-
-// Integrates from t = 0 to t_end, handing each step's end to `on_step`;
-// returns y(t_end).
+// The Rosenbrock-W method with options o from t = 0 to t_end (test::integrate).
 Eigen::VectorXd integrate(
     OdeRightHandSide& rhs, const RosenbrockWOptions& o, Eigen::VectorXd y, double t_end,
     OdeCounts* counts,
     const std::function<void(double t, const Eigen::VectorXd& y)>& on_step = {}) {
   RosenbrockW method(static_cast<int>(y.size()), o);
-  Eigen::VectorXd f(y.size()), y_new(y.size());
-  double t = 0;
-  while (t < t_end) {
-    rhs.derivative(t, y, f);
-    t = method.step(rhs, t, y, f, t_end, y_new);
-    y = y_new;
-    if (on_step) on_step(t, y);
-  }
-  EXPECT_EQ(t, t_end);  // the last step ends exactly there
+  y = test::integrate(rhs, method, y, t_end, on_step);
   if (counts) *counts = method.counts();
   return y;
-}
-
-double error(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  return (a - b).cwiseAbs().maxCoeff();
 }
 
 TEST(RosenbrockW, SolvesAStiffLinearSystemWithStepsThatFollowTheSlowMode) {
@@ -97,7 +39,7 @@ TEST(RosenbrockW, SolvesAStiffLinearSystemWithStepsThatFollowTheSlowMode) {
   o.accuracy = 1e-6;
   OdeCounts counts;
   const Eigen::VectorXd y = integrate(rhs, o, y0, 2.0, &counts);
-  EXPECT_LT(error(y, rhs.exact(2.0, y0)), 1e-5);
+  EXPECT_LT(maxError(y, rhs.exact(2.0, y0)), 1e-5);
   // An explicit method is stable only for h < about 3/1e4 s: over 6,000
   // steps for these 2 s. The L-stable method follows the slow modes.
   EXPECT_LT(counts.steps, 300);
@@ -159,24 +101,8 @@ TEST(RosenbrockW, TheErrorFollowsTheAccuracyAtTheMethodsOrder) {
   }
 }
 
-// A right-hand side that cannot be evaluated beyond a time makes the steps
-// smaller until they stay before it; one that never can fails with a
-// StepFailure, not a hang.
-class Unevaluable : public OdeRightHandSide {
- public:
-  bool derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) override {
-    ydot = -y;
-    return t < 0.5;
-  }
-  void jacobian(double, const Eigen::VectorXd&, const Eigen::VectorXd&,
-                Eigen::MatrixXd& A) override {
-    A.setIdentity();
-    A *= -1;
-  }
-};
-
 TEST(RosenbrockW, FailsWithAStepFailureWhereTheRightHandSideCannotBeEvaluated) {
-  Unevaluable rhs;
+  test::Unevaluable rhs;
   RosenbrockW method(1, RosenbrockWOptions{});
   Eigen::VectorXd y(1), f(1), y_new(1);
   y[0] = 1.0;

@@ -103,14 +103,17 @@ TEST(ScheduleClock, BreakpointsAreSortedOnceAndTheSmallestStepLimitWins) {
   EXPECT_THROW(clock.addBreakpoints({0.7}), std::logic_error);
 }
 
-// Simbody's default integrator and the project's Rosenbrock-W method.
+// Simbody's default integrator and the project's Rosenbrock-W and
+// Dormand-Prince methods (over the realizations: this system has no direct
+// right-hand side).
 IntegratorSettings withKind(IntegratorKind kind) {
   IntegratorSettings s;
   s.kind = kind;
   return s;
 }
 const IntegratorKind kKinds[] = {IntegratorKind::kRungeKuttaMerson,
-                                 IntegratorKind::kRosenbrockW};
+                                 IntegratorKind::kRosenbrockW,
+                                 IntegratorKind::kDormandPrince};
 
 TEST(RunSimulation, StepsEndAtBreakpointsSoAStepInTheTorqueIsIntegratedExactly) {
   for (IntegratorKind kind : kKinds) {
@@ -166,7 +169,11 @@ TEST(RunSimulation, StateOutputsEqualRealizedOnesAndConvergeAtTheInterpolantsOrd
         pin.system, pin.state, pin.clock, fixed, 1.0, 0.001,
         [&](const SimTK::State& s) { realized.push_back(pin.body.getOneQ(s, 0)); });
     RunHooks hooks;
-    hooks.state_output = [&](double, const SimTK::Vector& y) { from_y.push_back(y[0]); };
+    hooks.state_output_indices = {pin.state.getQStart()};
+    hooks.state_output = [&](double, const std::vector<double>& q) {
+      ASSERT_EQ(q.size(), 1u);
+      from_y.push_back(q[0]);
+    };
     runSimulation(
         pin.system, pin.state, pin.clock, fixed, 1.0, 0.001, [](const SimTK::State&) {},
         hooks);

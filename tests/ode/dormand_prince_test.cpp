@@ -1,0 +1,166 @@
+// lib/ode alone: the Dormand-Prince 5(4) method on problems with known
+// solutions. Its order under fixed steps, the global error's proportionality
+// to the accuracy, first same as last (the last stage is f at the step's
+// end), the stability limit on a stiff system, the step limit, and a
+// failure where f cannot be evaluated.
+
+#include "ode/dormand_prince.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "ode_test_problems.h"
+
+namespace ehtm {
+namespace {
+
+using test::integrate;
+using test::maxError;
+
+// y' = y cos t, y(0) = 1: y = exp(sin t) (smooth, non-autonomous). It
+// remembers each evaluation's point and result.
+class ExpSin : public OdeRightHandSide {
+ public:
+  bool derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) override {
+    ydot[0] = y[0] * std::cos(t);
+    last_t = t;
+    last_y = y;
+    last_f = ydot;
+    ++evaluations;
+    return true;
+  }
+  static double exact(double t) { return std::exp(std::sin(t)); }
+  double last_t{};
+  Eigen::VectorXd last_y, last_f;
+  long evaluations{};
+};
+
+Eigen::VectorXd one(double v) {
+  return Eigen::VectorXd::Constant(1, v);
+}
+
+TEST(DormandPrince, ConvergesAtOrderFiveUnderFixedSteps) {
+  std::vector<double> errors;
+  for (double h : {0.1, 0.05, 0.025}) {
+    ExpSin rhs;
+    OdeOptions o;
+    o.fixed_step_s = h;
+    DormandPrince method(1, o);
+    const Eigen::VectorXd y = integrate(rhs, method, one(1.0), 4.0);
+    errors.push_back(std::fabs(y[0] - ExpSin::exact(4.0)));
+  }
+  for (std::size_t i = 1; i < errors.size(); ++i) {
+    const double ratio = errors[i - 1] / errors[i];  // 2^5 = 32 for order 5
+    EXPECT_GT(ratio, 24.0) << i;
+    EXPECT_LT(ratio, 40.0) << i;
+  }
+}
+
+TEST(DormandPrince, GlobalErrorFollowsTheAccuracy) {
+  double previous_error = 0;
+  long previous_steps = 0;
+  for (double accuracy : {1e-4, 1e-6, 1e-8}) {
+    SCOPED_TRACE(accuracy);
+    ExpSin rhs;
+    OdeOptions o;
+    o.accuracy = accuracy;
+    DormandPrince method(1, o);
+    double worst = 0;
+    integrate(rhs, method, one(1.0), 30.0, [&](double t, const Eigen::VectorXd& y) {
+      worst = std::max(worst, std::fabs(y[0] - ExpSin::exact(t)));
+    });
+    // The accuracy bounds each step's error (relative to y, which stays
+    // within [1/e, e]); over 30 s (about five periods of sin t) they add up
+    // to a few times the accuracy.
+    EXPECT_LT(worst, 20 * accuracy);
+    if (previous_error > 0) {
+      // A 100 times tighter accuracy: an error close to 100 times smaller,
+      // with about 100^(1/5) = 2.5 times the steps.
+      EXPECT_LT(worst, previous_error / 40);
+      const double steps_ratio =
+          static_cast<double>(method.counts().steps) / previous_steps;
+      EXPECT_GT(steps_ratio, 1.8);
+      EXPECT_LT(steps_ratio, 3.5);
+    }
+    previous_error = worst;
+    previous_steps = method.counts().steps;
+  }
+}
+
+TEST(DormandPrince, ItsLastStageIsTheDerivativeAtTheStepsEnd) {
+  ExpSin rhs;
+  OdeOptions o;
+  o.accuracy = 1e-7;
+  DormandPrince method(1, o);
+  Eigen::VectorXd y = one(1.0), f(1), y_new(1);
+  double t = 0;
+  rhs.derivative(t, y, f);
+  const long start_evaluations = rhs.evaluations;
+  while (t < 3.0) {
+    t = method.step(rhs, t, y, f, 3.0, y_new);
+    // The method's last call of f was at the new point, and it hands that f on.
+    EXPECT_EQ(rhs.last_t, t);
+    EXPECT_EQ(rhs.last_y[0], y_new[0]);
+    ASSERT_NE(method.derivativeAtEnd(), nullptr);
+    EXPECT_EQ((*method.derivativeAtEnd())[0], rhs.last_f[0]);
+    y = y_new;
+    f = *method.derivativeAtEnd();
+  }
+  // Six evaluations per attempt, none for the steps' first stages.
+  const OdeCounts& c = method.counts();
+  EXPECT_EQ(rhs.evaluations - start_evaluations, 6 * (c.steps + c.rejections));
+  EXPECT_EQ(c.evaluations, 6 * (c.steps + c.rejections));
+}
+
+TEST(DormandPrince, StaysStableOnAStiffSystemAtTheEdgeOfItsStabilityRegion) {
+  // Eigenvalues to -1e4 1/s: an explicit method is stable for h |lambda| up
+  // to about 3.3, so it needs at least 0.2 s * 1e4 / 3.3 = 600 steps over
+  // 0.2 s however loose the accuracy, and stays accurate with them.
+  test::StiffLinear rhs;
+  const Eigen::Vector3d y0(1.0, -2.0, 0.5);
+  OdeOptions o;
+  o.accuracy = 1e-4;
+  DormandPrince method(3, o);
+  const Eigen::VectorXd y = integrate(rhs, method, y0, 0.2);
+  EXPECT_LT(maxError(y, rhs.exact(0.2, y0)), 1e-3);
+  EXPECT_GT(method.counts().steps, 550);
+  EXPECT_LT(method.counts().steps, 3000);
+}
+
+TEST(DormandPrince, KeepsTheLargestStepAndEndsExactlyWhereAsked) {
+  ExpSin rhs;
+  OdeOptions o;
+  o.accuracy = 1e-3;  // loose: the limit sets the step
+  o.max_step_s = 0.01;
+  DormandPrince method(1, o);
+  double previous = 0;
+  integrate(rhs, method, one(1.0), 0.995, [&](double t, const Eigen::VectorXd&) {
+    EXPECT_LE(t - previous, 0.01 * (1 + 1e-12));
+    previous = t;
+  });
+  EXPECT_EQ(previous, 0.995);
+}
+
+TEST(DormandPrince, FailsWithAStepFailureWhereTheRightHandSideCannotBeEvaluated) {
+  test::Unevaluable rhs;
+  DormandPrince method(1, OdeOptions{});
+  Eigen::VectorXd y = one(1.0), f = one(-1.0), y_new(1);
+  double t = 0;
+  EXPECT_THROW(
+      {
+        while (t < 1.0) {
+          t = method.step(rhs, t, y, f, 1.0, y_new);
+          y = y_new;
+          f = -y;
+        }
+      },
+      StepFailure);
+  EXPECT_LT(t, 0.5);
+  EXPECT_NEAR(y[0], std::exp(-t), 1e-6);
+}
+
+}  // namespace
+}  // namespace ehtm
