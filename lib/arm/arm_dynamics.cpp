@@ -50,8 +50,14 @@ ArmDynamics::ArmDynamics(const ArmModel& model, const ArmSetup& setup,
       if (a.body == b.body) {
         d.constant_length_m += (eigen(b.p_m) - eigen(a.p_m)).norm();
       } else {
-        d.crossings.push_back({eigen(a.p_m), eigen(b.p_m), a.body == ArmBody::kForearm,
-                               b.body == ArmBody::kForearm});
+        Crossing c{eigen(a.p_m), eigen(b.p_m), a.body == ArmBody::kForearm,
+                   b.body == ArmBody::kForearm, std::nullopt};
+        if (d.wrap && !c.from_forearm) {
+          c.fixed_from = wrapEnd(*d.wrap, c.from);
+          if (c.fixed_from->distance_m > d.wrap->radius_m)
+            setTangent(*d.wrap, *c.fixed_from);
+        }
+        d.crossings.push_back(c);
       }
     }
     muscles_.push_back(std::move(d));
@@ -77,7 +83,8 @@ PathKinematics ArmDynamics::pathAt(const Muscle& m, const Eigen::Matrix3d& R) co
       k.length_m += len;
       u_start = u_end = d / len;
     } else {
-      const WrappedSegment w = wrapSegment(*m.wrap, a, b);
+      const WrappedSegment w = c.fixed_from ? wrapSegment(*m.wrap, *c.fixed_from, b)
+                                            : wrapSegment(*m.wrap, a, b);
       k.length_m += w.length_m;
       u_start = w.u_start;
       u_end = w.u_end;

@@ -85,6 +85,7 @@ class ArmDynamics {
   struct Crossing {
     Eigen::Vector3d from, to;  ///< the ends, in their bodies' frames [m]
     bool from_forearm, to_forearm;
+    std::optional<WrapEnd> fixed_from;  ///< a wrapped segment's upper-arm start
   };
   struct Muscle {
     MuscleModel model;

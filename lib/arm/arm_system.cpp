@@ -157,11 +157,16 @@ ArmSystem::ArmSystem(const ArmModel& model, const ArmSetup& setup)
 
 ArmStepContext ArmSystem::stepContext(const SimTK::State& s) const {
   ArmStepContext c;
+  updateStepContext(s, c);
+  return c;
+}
+
+void ArmSystem::updateStepContext(const SimTK::State& s, ArmStepContext& c) const {
   c.t_active_s = clock_.activeTime(s);
   c.locked = forearm_.isLocked(s);
-  for (const MuscleForce* m : muscles_)
-    c.histories.push_back(m->keepsHistory() ? &m->history(s) : nullptr);
-  return c;
+  c.histories.resize(muscles_.size());
+  for (std::size_t i = 0; i < muscles_.size(); ++i)
+    c.histories[i] = muscles_[i]->keepsHistory() ? &muscles_[i]->history(s) : nullptr;
 }
 
 SimTK::State ArmSystem::initialState(double angle_rad,
@@ -297,7 +302,7 @@ RunHooks ArmSystem::runHooks() const {
   d->muscles.resize(muscles_.size());
   d->recorded.resize(muscles_.size());
   hooks.direct.prepare = [this, d](const SimTK::State& st) {
-    d->context = stepContext(st);
+    updateStepContext(st, d->context);
     d->valid = false;
   };
   hooks.direct.derivative = [this, d, n](double t, const double* y, double* ydot) {

@@ -75,6 +75,8 @@ class ArmSystem {
   const ArmDynamics& dynamics() const { return *dynamics_; }
   /// What the direct right-hand side holds fixed over a step, from a state.
   ArmStepContext stepContext(const SimTK::State& s) const;
+  /// The same into `c`, reusing its storage (once per step of a run).
+  void updateStepContext(const SimTK::State& s, ArmStepContext& c) const;
   /// The setup with only open-loop (alpha) controllers at these schedules.
   static ArmSetup openLoop(const std::vector<PiecewiseLinear>& stimulation);
 

@@ -15,28 +15,60 @@ double wrapTo2Pi(double a) {
 
 }  // namespace
 
+WrapEnd wrapEnd(const WrapCylinder& c, const Eigen::Vector3d& X) {
+  WrapEnd w;
+  // A frame (e1, e2, axis) at the centre.
+  w.e1 = c.axis.unitOrthogonal();
+  w.e2 = c.axis.cross(w.e1);
+  w.x = X;
+  w.p = X - c.center_m;
+  w.p2 = Eigen::Vector2d(w.p.dot(w.e1), w.p.dot(w.e2));
+  w.distance_m = w.p2.norm();
+  return w;
+}
+
+void setTangent(const WrapCylinder& c, WrapEnd& w) {
+  const double R = c.radius_m, d = w.distance_m;
+  w.phi = std::atan2(w.p2.y(), w.p2.x());
+  w.alpha = std::acos(R / d);
+  w.tangent_m = std::sqrt(d * d - R * R);
+  w.tangent = true;
+}
+
 WrappedSegment wrapSegment(const WrapCylinder& c, const Eigen::Vector3d& P,
                            const Eigen::Vector3d& S) {
-  const Eigen::Vector3d straight = S - P;
-  WrappedSegment out{straight.norm(), false, straight.normalized(), straight.normalized(),
-                     c.center_m};
-  // A frame (e1, e2, axis) at the centre.
+  return wrapSegment(c, wrapEnd(c, P), S);
+}
+
+WrappedSegment wrapSegment(const WrapCylinder& c, const WrapEnd& from,
+                           const Eigen::Vector3d& S) {
+  const Eigen::Vector3d straight = S - from.x;
+  const double straight_m = straight.norm();
+  const Eigen::Vector3d along = straight / straight_m;
+  WrappedSegment out{straight_m, false, along, along, c.center_m};
   const Eigen::Vector3d& a = c.axis;
-  const Eigen::Vector3d e1 = a.unitOrthogonal();
-  const Eigen::Vector3d e2 = a.cross(e1);
-  const Eigen::Vector3d p = P - c.center_m, s = S - c.center_m;
-  const Eigen::Vector2d p2(p.dot(e1), p.dot(e2)), s2(s.dot(e1), s.dot(e2));
+  const Eigen::Vector3d &e1 = from.e1, &e2 = from.e2;
+  const Eigen::Vector3d& p = from.p;
+  const Eigen::Vector3d s = S - c.center_m;
+  const Eigen::Vector2d& p2 = from.p2;
+  const Eigen::Vector2d s2(s.dot(e1), s.dot(e2));
   const double R = c.radius_m;
-  const double dp = p2.norm(), ds = s2.norm();
+  const double dp = from.distance_m, ds = s2.norm();
   if (!(dp > R && ds > R)) return out;  // an end inside: no wrap (documented limit)
   // Does the projected segment cut the circle?
   const Eigen::Vector2d d2 = s2 - p2;
   const double t = std::clamp(-p2.dot(d2) / d2.squaredNorm(), 0.0, 1.0);
   if ((p2 + t * d2).norm() >= R) return out;
 
-  const double phi_p = std::atan2(p2.y(), p2.x()), phi_s = std::atan2(s2.y(), s2.x());
-  const double alpha_p = std::acos(R / dp), alpha_s = std::acos(R / ds);
-  const double tan_p = std::sqrt(dp * dp - R * R), tan_s = std::sqrt(ds * ds - R * R);
+  WrapEnd computed;
+  if (!from.tangent) {
+    computed = from;
+    setTangent(c, computed);
+  }
+  const WrapEnd& start = from.tangent ? from : computed;
+  const double phi_p = start.phi, phi_s = std::atan2(s2.y(), s2.x());
+  const double alpha_p = start.alpha, alpha_s = std::acos(R / ds);
+  const double tan_p = start.tangent_m, tan_s = std::sqrt(ds * ds - R * R);
   // Counter-clockwise (about the axis) and clockwise ways round.
   const double th1_ccw = phi_p + alpha_p, th2_ccw = phi_s - alpha_s;
   const double th1_cw = phi_p - alpha_p, th2_cw = phi_s + alpha_s;

@@ -36,8 +36,30 @@ struct WrappedSegment {
       contact_point;  ///< on the axis, between the tangent points (wrapped only)
 };
 
+/// One end of a segment seen from the cylinder: its position relative to
+/// the centre, its projection onto the plane normal to the axis (in the
+/// frame e1, e2 of that plane), and, once `tangent` is set, the angles and
+/// tangent length a wrap needs. An end fixed to the cylinder's body (a via
+/// point on the upper arm) is prepared once instead of at every evaluation.
+struct WrapEnd {
+  Eigen::Vector3d e1, e2;  ///< the plane's frame (unit, with the axis right-handed)
+  Eigen::Vector3d x;       ///< the end [m]
+  Eigen::Vector3d p;       ///< end - centre [m]
+  Eigen::Vector2d p2;      ///< its projection [m]
+  double distance_m{};     ///< |p2|
+  bool tangent{false};     ///< phi, alpha and tangent_m are set
+  double phi{}, alpha{};   ///< the projection's angle, and the tangent's half-angle [rad]
+  double tangent_m{};      ///< length of the tangent from the end to the circle [m]
+};
+WrapEnd wrapEnd(const WrapCylinder& cylinder, const Eigen::Vector3d& X);
+/// Sets the end's tangent (for an end outside the cylinder).
+void setTangent(const WrapCylinder& cylinder, WrapEnd& end);
+
 /// P, S and the cylinder in one frame. P and S must lie outside the cylinder.
 WrappedSegment wrapSegment(const WrapCylinder& cylinder, const Eigen::Vector3d& P,
+                           const Eigen::Vector3d& S);
+/// The same with P prepared (wrapEnd, setTangent): the same numbers.
+WrappedSegment wrapSegment(const WrapCylinder& cylinder, const WrapEnd& P,
                            const Eigen::Vector3d& S);
 
 }  // namespace ehtm

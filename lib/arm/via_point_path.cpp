@@ -30,8 +30,17 @@ ViaPointPath::ViaPointPath(const SimTK::MobilizedBody& upper_arm,
     if (a.body == b.body) {
       constant_length_m_ += (toSimTK(b.p_m) - toSimTK(a.p_m)).norm();
     } else {
-      crossings_.push_back({body(a.body), toSimTK(a.p_m), body(b.body), toSimTK(b.p_m),
-                            body(a.body)->isGround(), body(b.body)->isGround()});
+      CrossingSegment c{
+          body(a.body),   toSimTK(a.p_m),           body(b.body),
+          toSimTK(b.p_m), body(a.body)->isGround(), body(b.body)->isGround(),
+          std::nullopt};
+      // A start on Ground is where it is at every evaluation: its part of
+      // the wrap is prepared once.
+      if (wrap_ && c.from_ground) {
+        c.fixed_from = wrapEnd(*wrap_, toEigen(a.p_m));
+        if (c.fixed_from->distance_m > wrap_->radius_m) setTangent(*wrap_, *c.fixed_from);
+      }
+      crossings_.push_back(c);
     }
   }
   // Each crossing applies at most two body forces; PathGeometry holds a fixed
@@ -59,7 +68,9 @@ PathGeometry ViaPointPath::geometry(const SimTK::State& s) const {
       g.length += len;
       u_start = u_end = d / len;
     } else {
-      const WrappedSegment w = wrapSegment(*wrap_, toEigen(a), toEigen(b));
+      const WrappedSegment w = c.fixed_from
+                                   ? wrapSegment(*wrap_, *c.fixed_from, toEigen(b))
+                                   : wrapSegment(*wrap_, toEigen(a), toEigen(b));
       g.length += w.length_m;
       u_start = toSimTK(w.u_start);
       u_end = toSimTK(w.u_end);

@@ -44,6 +44,7 @@ class ViaPointPath : public MusclePath {
     // Whether an end is on Ground, decided once: MobilizedBody::isGround()
     // costs a dynamic cast, and Ground's transform is the identity.
     bool from_ground, to_ground;
+    std::optional<WrapEnd> fixed_from;  ///< a wrapped segment's Ground start
   };
   const SimTK::MobilizedBody* upper_arm_;
   const SimTK::MobilizedBody* forearm_;
