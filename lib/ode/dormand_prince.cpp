@@ -73,17 +73,11 @@ double DormandPrince::step(OdeRightHandSide& rhs, double t, const Eigen::VectorX
   const bool fixed = options_.fixed_step_s > 0;
   bool rejected = false;
   for (;;) {
-    const auto [h, last] =
-        planStep(options_, h_, t, t_end,
-                 unevaluable_ ? "the derivatives are no longer finite just after this "
-                                "time (the step fell below 1e-12 s)"
-                              : "the step fell below 1e-12 s to meet the accuracy");
+    const auto [h, last] = planStep(options_, h_, t, t_end, unevaluable_);
     double err = 0;
     const bool ok = attempt(rhs, t, y, f, h, y_new, &err);
     unevaluable_ = !ok;
-    if (fixed && !ok) {
-      throw StepFailure("the right-hand side could not be evaluated in a fixed step");
-    }
+    requireEvaluatedFixedStep(options_, ok);
     if (fixed || (ok && err <= 1)) {
       ++counts_.steps;
       if (!fixed) {

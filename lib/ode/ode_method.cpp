@@ -11,7 +11,7 @@ void OdeRightHandSide::jacobian(double, const Eigen::VectorXd&, const Eigen::Vec
 }
 
 PlannedStep planStep(const OdeOptions& options, double proposed, double t, double t_end,
-                     const char* why) {
+                     bool unevaluable) {
   const bool fixed = options.fixed_step_s > 0;
   double h = fixed ? options.fixed_step_s : proposed;
   if (options.max_step_s > 0) h = std::min(h, options.max_step_s);
@@ -23,8 +23,18 @@ PlannedStep planStep(const OdeOptions& options, double proposed, double t, doubl
   } else if (!fixed && 2 * h > remaining) {
     h = remaining / 2;
   }
-  if (!(h > 1e-12 * std::max(1.0, std::fabs(t)))) throw StepFailure(why);
+  if (!(h > 1e-12 * std::max(1.0, std::fabs(t)))) {
+    throw StepFailure(unevaluable
+                          ? "the derivatives are no longer finite just after this time "
+                            "(the step fell below 1e-12 s)"
+                          : "the step fell below 1e-12 s to meet the accuracy");
+  }
   return {h, last};
+}
+
+void requireEvaluatedFixedStep(const OdeOptions& options, bool evaluated) {
+  if (options.fixed_step_s > 0 && !evaluated)
+    throw StepFailure("the right-hand side could not be evaluated in a fixed step");
 }
 
 double errorNorm(double accuracy, const Eigen::VectorXd& y, const Eigen::VectorXd& y_new,

@@ -75,14 +75,19 @@ class OdeMethod {
 /// The length of the next attempt from t towards t_end: `proposed` (or the
 /// fixed step), at most max_step_s; the step ends exactly at t_end if it
 /// reaches it, and a remainder of up to two steps is split evenly rather
-/// than leave a sliver. StepFailure (`why` says what shrank it) if the step
-/// is below 1e-12 s times max(1, |t|).
+/// than leave a sliver. StepFailure if the step is below 1e-12 s times
+/// max(1, |t|), saying what shrank it: the accuracy, or a right-hand side
+/// that could not be evaluated in the last attempt (`unevaluable`).
 struct PlannedStep {
   double h;
   bool last;  ///< the step ends at t_end
 };
 PlannedStep planStep(const OdeOptions& options, double proposed, double t, double t_end,
-                     const char* why);
+                     bool unevaluable);
+
+/// StepFailure if a fixed step's attempt could not evaluate the right-hand
+/// side (it cannot be retried smaller).
+void requireEvaluatedFixedStep(const OdeOptions& options, bool evaluated);
 
 /// err of the error control above for the error estimate e of a step from y
 /// to y_new (NaN if any of them is not finite).

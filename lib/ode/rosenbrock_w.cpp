@@ -80,11 +80,7 @@ double RosenbrockW::step(OdeRightHandSide& rhs, double t, const Eigen::VectorXd&
                          const Eigen::VectorXd& f, double t_end, Eigen::VectorXd& y_new) {
   const bool fixed = options_.fixed_step_s > 0;
   for (;;) {
-    const auto [h, last] =
-        planStep(options_, h_, t, t_end,
-                 unevaluable_ ? "the derivatives are no longer finite just after this "
-                                "time (the step fell below 1e-12 s)"
-                              : "the step fell below 1e-12 s to meet the accuracy");
+    const auto [h, last] = planStep(options_, h_, t, t_end, unevaluable_);
     if (jacobian_age_ < 0 || jacobian_age_ >= options_.jacobian_reuse_steps) {
       rhs.jacobian(t, y, f, A_);
       ++counts_.jacobians;
@@ -101,9 +97,7 @@ double RosenbrockW::step(OdeRightHandSide& rhs, double t, const Eigen::VectorXd&
     double err = 0;
     const bool ok = attempt(rhs, t, y, f, h, y_new, &err);
     unevaluable_ = !ok;
-    if (fixed && !ok) {
-      throw StepFailure("the right-hand side could not be evaluated in a fixed step");
-    }
+    requireEvaluatedFixedStep(options_, ok);
     if (fixed || (ok && err <= 1)) {
       ++counts_.steps;
       ++jacobian_age_;

@@ -145,21 +145,8 @@ TEST(DormandPrince, KeepsTheLargestStepAndEndsExactlyWhereAsked) {
 }
 
 TEST(DormandPrince, FailsWithAStepFailureWhereTheRightHandSideCannotBeEvaluated) {
-  test::Unevaluable rhs;
   DormandPrince method(1, OdeOptions{});
-  Eigen::VectorXd y = one(1.0), f = one(-1.0), y_new(1);
-  double t = 0;
-  EXPECT_THROW(
-      {
-        while (t < 1.0) {
-          t = method.step(rhs, t, y, f, 1.0, y_new);
-          y = y_new;
-          f = -y;
-        }
-      },
-      StepFailure);
-  EXPECT_LT(t, 0.5);
-  EXPECT_NEAR(y[0], std::exp(-t), 1e-6);
+  test::expectStepFailureBeforeTheUnevaluableTime(method, 1e-6);
 }
 
 }  // namespace

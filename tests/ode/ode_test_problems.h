@@ -80,6 +80,27 @@ class Unevaluable : public OdeRightHandSide {
   }
 };
 
+// Steps y' = -y (Unevaluable) towards 1 s: the method must end with a
+// StepFailure before 0.5 s (not hang), its last y within `tolerance` of
+// exp(-t).
+inline void expectStepFailureBeforeTheUnevaluableTime(OdeMethod& method,
+                                                      double tolerance) {
+  Unevaluable rhs;
+  Eigen::VectorXd y = Eigen::VectorXd::Constant(1, 1.0), f = -y, y_new(1);
+  double t = 0;
+  EXPECT_THROW(
+      {
+        while (t < 1.0) {
+          t = method.step(rhs, t, y, f, 1.0, y_new);
+          y = y_new;
+          f = -y;
+        }
+      },
+      StepFailure);
+  EXPECT_LT(t, 0.5);
+  EXPECT_NEAR(y[0], std::exp(-t), tolerance);
+}
+
 // Integrates from t = 0 to t_end with `method`, handing each step's end to
 // `on_step`; returns y(t_end).
 inline Eigen::VectorXd integrate(

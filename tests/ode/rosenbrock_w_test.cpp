@@ -102,23 +102,8 @@ TEST(RosenbrockW, TheErrorFollowsTheAccuracyAtTheMethodsOrder) {
 }
 
 TEST(RosenbrockW, FailsWithAStepFailureWhereTheRightHandSideCannotBeEvaluated) {
-  test::Unevaluable rhs;
   RosenbrockW method(1, RosenbrockWOptions{});
-  Eigen::VectorXd y(1), f(1), y_new(1);
-  y[0] = 1.0;
-  f[0] = -1.0;
-  double t = 0;
-  EXPECT_THROW(
-      {
-        while (t < 1.0) {
-          t = method.step(rhs, t, y, f, 1.0, y_new);
-          y = y_new;
-          f = -y;
-        }
-      },
-      StepFailure);
-  EXPECT_LT(t, 0.5);
-  EXPECT_NEAR(y[0], std::exp(-t), 1e-4);
+  test::expectStepFailureBeforeTheUnevaluableTime(method, 1e-4);
 }
 
 }  // namespace
