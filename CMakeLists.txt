@@ -13,6 +13,22 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
+# Speed for the optimised builds: -O3 and link-time optimisation, which
+# inlines the small functions of the muscle, controller and arm libraries
+# into the direct right-hand side across their files (README, Speed: 11.3 to
+# 10.0 ms on the delayed Kistemaker run). Floating point stays IEEE (no
+# fast-math, no FMA on the x86-64 baseline): the results are those of -O2 bit
+# for bit (the MainJob test's checksums).
+string(REPLACE "-O2" "-O3" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
+include(CheckIPOSupported)
+check_ipo_supported(RESULT ehtm_lto OUTPUT ehtm_lto_why LANGUAGES CXX)
+if(ehtm_lto)
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION_RELWITHDEBINFO ON)
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
+else()
+  message(STATUS "no link-time optimisation: ${ehtm_lto_why}")
+endif()
+
 find_package(Simbody 3.7 REQUIRED CONFIG)   # SimTKcommon SimTKmath SimTKsimbody
 find_package(NLopt REQUIRED CONFIG)         # NLopt::nlopt
 find_package(Eigen3 3.3 REQUIRED NO_MODULE) # Eigen3::Eigen
