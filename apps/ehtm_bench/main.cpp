@@ -3,9 +3,11 @@
 // (scripts/bench.sh builds it optimised and runs it).
 //
 // Cases: one EHTM contraction-dynamics evaluation; a single-muscle
-// isometric contraction; the 3 s Kistemaker protocol with the hybrid
-// controller on the female arm (without and with a 25 ms delay); the same
-// with 1, 9, 36 and 90 muscles; each integrator (Simbody's and rosenbrock_w) at a few
+// isometric contraction; one realization of the arm and one evaluation of
+// its direct right-hand side; the 3 s Kistemaker protocol with the hybrid
+// controller on the female arm (rk_merson and dormand_prince, without and
+// with a 25 ms delay, 1 and 10 ms outputs); the same with 1, 9, 36 and 90
+// muscles; each integrator (Simbody's, rosenbrock_w, dormand_prince) at a few
 // accuracies with its largest angle error against a tight reference; the optimisation of
 // the three equilibria on 1 and 2 threads. `--only SECTION...` runs some of them (muscle,
 // kistemaker, count, integrators, optimise); `--eps FILE` takes the female arm's
@@ -133,6 +135,21 @@ void benchArmRealization(const ArmModel& female, const EpsFile& eps,
       "| female arm, nine muscles (hybrid): one realization, without the integrator | "
       "%.2f us | | | |\n",
       1e6 * per_call);
+  // The same right-hand side evaluated directly (dormand_prince's), at the
+  // same states.
+  const ArmStepContext context = arm.stepContext(s);
+  std::vector<double> y(s.getNY()), ydot(s.getNY());
+  for (int i = 0; i < s.getNY(); ++i) y[i] = s.getY()[i];
+  const int q = arm.dynamics().layout().q, u = arm.dynamics().layout().u;
+  const double direct = medianTimePerCall(20000, 5, [&](int i) {
+    y[q] = 95 * kRadPerDeg + 1e-9 * i;
+    y[u] = 1e-9 * i;
+    arm.dynamics().derivatives(context, 0.0, y.data(), ydot.data());
+  });
+  std::printf(
+      "| female arm, nine muscles (hybrid): one evaluation of the direct right-hand "
+      "side (arm/arm_dynamics.h) | %.2f us | | | |\n",
+      1e6 * direct);
 }
 
 // The nine muscles replicated n/9 times, each copy with F_max / (n/9): the
@@ -201,44 +218,54 @@ int runBench(const std::vector<std::string>& only, const std::string& eps_path) 
   if (wanted(only, "kistemaker")) {
     header(
         "Kistemaker protocol (3 s), hybrid (Kistemaker) controller, female arm, "
-        "rk_merson "
-        "1e-5");
-    for (double dt_out : {0.001, 0.01}) {
-      for (double delay : {0.0, 0.025}) {
-        p.dt_out_s = dt_out;
-        p.delay_s = delay;
-        double wall = 0;
-        const KistemakerRun run = timedHybrid(female, eps, p, &wall);
-        row("delay " + std::to_string(static_cast<int>(1000 * delay)) +
-                " ms, output every " + std::to_string(static_cast<int>(1000 * dt_out)) +
-                " ms",
-            wall, 3.0, run.stats);
+        "accuracy 1e-5");
+    for (IntegratorKind kind :
+         {IntegratorKind::kRungeKuttaMerson, IntegratorKind::kDormandPrince}) {
+      for (double dt_out : {0.001, 0.01}) {
+        for (double delay : {0.0, 0.025}) {
+          KistemakerProtocol q = p;
+          q.integrator.kind = kind;
+          q.dt_out_s = dt_out;
+          q.delay_s = delay;
+          double wall = 0;
+          const KistemakerRun run = timedHybrid(female, eps, q, &wall);
+          row(std::string(integratorName(kind)) + ", delay " +
+                  std::to_string(static_cast<int>(1000 * delay)) + " ms, output every " +
+                  std::to_string(static_cast<int>(1000 * dt_out)) + " ms",
+              wall, 3.0, run.stats);
+        }
       }
     }
   }
 
   if (wanted(only, "count")) {
-    header("Cost against the muscle count (3 s hybrid, 25 ms delay, 10 ms output)");
+    header(
+        "Cost against the muscle count (3 s hybrid, 25 ms delay, 10 ms output, accuracy "
+        "1e-5)");
     p.dt_out_s = 0.01;
     p.delay_s = 0.025;
-    {
+    for (IntegratorKind kind :
+         {IntegratorKind::kRungeKuttaMerson, IntegratorKind::kDormandPrince}) {
+      KistemakerProtocol q = p;
+      q.integrator.kind = kind;
+      const std::string by = std::string(", ") + integratorName(kind);
       ArmModel one = female;
       one.muscles = {female.muscles[female.muscleIndex("BRAC")]};
       EpsFile e = eps;
-      for (EquilibriumPoint& q : e.equilibria) {
-        q.stimulation = {{"BRAC", q.stimulation.at("BRAC")}};
-        q.lambda_m = {{"BRAC", q.lambda_m.at("BRAC")}};
+      for (EquilibriumPoint& point : e.equilibria) {
+        point.stimulation = {{"BRAC", point.stimulation.at("BRAC")}};
+        point.lambda_m = {{"BRAC", point.lambda_m.at("BRAC")}};
       }
       double wall = 0;
-      const KistemakerRun run = timedHybrid(one, e, p, &wall);
-      row("1 muscle (brachialis alone)", wall, 3.0, run.stats);
+      const KistemakerRun run = timedHybrid(one, e, q, &wall);
+      row("1 muscle (brachialis alone)" + by, wall, 3.0, run.stats);
+      for (int copies : {1, 4, 10}) {
+        const KistemakerRun r = timedHybrid(
+            replicated(female, copies), replicatedEps(eps, female, copies), q, &wall, 3);
+        row(std::to_string(9 * copies) + " muscles" + by, wall, 3.0, r.stats);
+      }
     }
-    for (int copies : {1, 4, 10}) {
-      double wall = 0;
-      const KistemakerRun run = timedHybrid(
-          replicated(female, copies), replicatedEps(eps, female, copies), p, &wall, 3);
-      row(std::to_string(9 * copies) + " muscles", wall, 3.0, run.stats);
-    }
+    p.integrator.kind = IntegratorKind::kRungeKuttaMerson;
   }
 
   if (wanted(only, "integrators")) {
