@@ -38,21 +38,30 @@ def g10(x):
     return "%.10g" % x
 
 
-def test_simulate_gives_the_cli_rows_bit_for_bit():
+@pytest.mark.parametrize("integrator", ["rk_merson", "dormand_prince"])
+def test_simulate_gives_the_cli_rows_bit_for_bit(integrator):
+    # dormand_prince steps with the arm's direct right-hand side; its rows
+    # (forces included) come out the same through either door.
+    with open(TWO_PROTOCOL) as f:
+        protocol = json.load(f)
+    protocol["integrator"]["name"] = integrator
     with tempfile.TemporaryDirectory() as d:
+        protocol_file = os.path.join(d, "protocol.json")
+        with open(protocol_file, "w") as f:
+            json.dump(protocol, f)
         out = os.path.join(d, "run.csv")
-        subprocess.run([BINARY, "simulate", "--model", TWO_ARM, "--protocol", TWO_PROTOCOL,
+        subprocess.run([BINARY, "simulate", "--model", TWO_ARM, "--protocol", protocol_file,
                         "--out", out], check=True, capture_output=True)
         header, rows = read_csv(out)
-    run = ehtm.Arm.from_file(TWO_ARM).simulate(TWO_PROTOCOL)
+    run = ehtm.Arm.from_file(TWO_ARM).simulate(protocol)
     assert run.columns == header
     assert len(run.t) == len(rows) == 31
     for c, name in enumerate(header):
         assert [g10(v) for v in run[name]] == [r[c] for r in rows], name
-    # The same protocol as a dict, and its muscles' arrays by id.
-    with open(TWO_PROTOCOL) as f:
-        again = ehtm.Arm.from_file(TWO_ARM).simulate(json.load(f))
-    assert np.array_equal(again.angle_deg, run.angle_deg)
+    # The same protocol as a file, and its muscles' arrays by id.
+    if integrator == "rk_merson":
+        again = ehtm.Arm.from_file(TWO_ARM).simulate(TWO_PROTOCOL)
+        assert np.array_equal(again.angle_deg, run.angle_deg)
     assert np.array_equal(run.muscles["BRAC"].F_MTU, run["BRAC_F_MTU"])
     assert run.to_pandas().shape == (31, len(header))
 
