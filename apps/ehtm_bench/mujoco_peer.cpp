@@ -187,6 +187,11 @@ void load(const ArmModel& model, const char* integrator, MujocoArm* arm) {
   }
 }
 
+// Repetitions of every timed run, ours and MuJoCo's; the tables show the
+// medians (this shared machine's bursts of load move a single run by up to
+// a factor of two).
+constexpr int kRepetitions = 15;
+
 struct MujocoRun {
   double wall_s{};
   double end_angle_deg{};
@@ -200,7 +205,7 @@ MujocoRun runMujoco(const ArmModel& model, const ArmSetup& alpha, double start_a
   load(model, integrator, &arm);
   std::vector<double> best;
   MujocoRun run;
-  for (int rep = 0; rep < 7; ++rep) {
+  for (int rep = 0; rep < kRepetitions; ++rep) {
     mj_resetData(arm.m, arm.d);
     arm.d->qpos[0] = start_angle_rad;
     for (int i = 0; i < arm.m->nu; ++i)
@@ -234,11 +239,11 @@ int runPeers(const std::string& eps_path) {
 
   std::printf(
       "\nehtm-arm beside MuJoCo %s on the same elbow (female arm, %g s Kistemaker "
-      "protocol; MuJoCo: the alpha run's stimulations, fixed 1 ms step; median of 7)\n\n"
+      "protocol; MuJoCo: the alpha run's stimulations, fixed 1 ms step; median of %d)\n\n"
       "| ehtm-arm case | integrator | ehtm-arm | steps | realizations | MuJoCo Euler | "
       "MuJoCo RK4 | ratio to Euler | ratio to RK4 "
       "|\n|---|---|---|---|---|---|---|---|---|\n",
-      mj_versionString(), protocol.end_time_s);
+      mj_versionString(), protocol.end_time_s, kRepetitions);
   struct Case {
     const char* label;
     ControllerType type;
@@ -256,7 +261,8 @@ int runPeers(const std::string& eps_path) {
       p.delay_s = c.delay_s;
       p.integrator.kind = kind;
       double wall = 0;
-      const KistemakerRun run = bench::timedKistemaker(female, eps, c.type, p, &wall, 7);
+      const KistemakerRun run =
+          bench::timedKistemaker(female, eps, c.type, p, &wall, kRepetitions);
       std::printf(
           "| %s | %s %g | %.2f ms | %ld | %ld | %.2f ms | %.2f ms | %.2f | %.2f |\n",
           c.label, integratorName(kind), p.integrator.accuracy, 1e3 * wall,
@@ -265,8 +271,8 @@ int runPeers(const std::string& eps_path) {
     }
   }
   double wall = 0;
-  const KistemakerRun ours =
-      bench::timedKistemaker(female, eps, ControllerType::kAlpha, protocol, &wall, 7);
+  const KistemakerRun ours = bench::timedKistemaker(female, eps, ControllerType::kAlpha,
+                                                    protocol, &wall, kRepetitions);
   std::printf(
       "\nEnd angle of the alpha run at %g s: ehtm-arm %.2f deg; MuJoCo Euler %.2f deg, "
       "RK4 "
