@@ -224,7 +224,7 @@ SimulationStats ArmSystem::runAngles(
   // y = [q, u, z]: the elbow's one q and one u, where the state puts them.
   const int q = forearm_.getFirstQIndex(initial);
   const int u = initial.getNQ() + forearm_.getFirstUIndex(initial);
-  RunHooks hooks = runHooks();
+  RunHooks hooks = runHooks(integrator.kind);
   hooks.state_output_indices = {q, u};
   hooks.state_output = [&](double t, const std::vector<double>& y) {
     out(t, y[0], y[1]);
@@ -234,7 +234,7 @@ SimulationStats ArmSystem::runAngles(
       [](const SimTK::State&) {}, hooks);
 }
 
-RunHooks ArmSystem::runHooks() const {
+RunHooks ArmSystem::runHooks(IntegratorKind kind) const {
   const double hold = setup_.hold_until_s;
   RunHooks hooks;
   hooks.on_breakpoint = [this, hold](SimTK::State& s, double t) {
@@ -247,6 +247,12 @@ RunHooks ArmSystem::runHooks() const {
   hooks.sync_scratch = [this](const SimTK::State& from, SimTK::State& to) {
     for (const MuscleForce* m : muscles_) m->copyHistory(from, to);
   };
+  if (kind == IntegratorKind::kRosenbrockW) addJacobianHooks(hooks);
+  if (kind == IntegratorKind::kDormandPrince) addDirectHooks(hooks);
+  return hooks;
+}
+
+void ArmSystem::addJacobianHooks(RunHooks& hooks) const {
   // The Rosenbrock-W method's matrix in 2 + (states per muscle) evaluations:
   // the elbow's q and u alone (whole columns), then the k-th state of every
   // muscle at once, each read from its own muscle's rows only. The muscles'
@@ -285,6 +291,9 @@ RunHooks ArmSystem::runHooks() const {
     }
     hooks.jacobian_groups.push_back(g);
   }
+}
+
+void ArmSystem::addDirectHooks(RunHooks& hooks) const {
   // The direct right-hand side (arm/arm_dynamics.h). It keeps its last
   // evaluation: for dormand_prince that is the accepted point's (its last
   // stage), whose samples accept() records without evaluating again.
@@ -331,14 +340,13 @@ RunHooks ArmSystem::runHooks() const {
     }
     return evaluations;
   };
-  return hooks;
 }
 
 SimulationStats ArmSystem::run(const SimTK::State& initial,
                                const IntegratorSettings& integrator, double end_time_s,
                                double dt_out_s, const OutputCallback& out,
                                SimTK::Stage output_stage) const {
-  RunHooks hooks = runHooks();
+  RunHooks hooks = runHooks(integrator.kind);
   hooks.output_stage = output_stage;
   return runSimulation(system_, initial, clock_, integrator, end_time_s, dt_out_s, out,
                        hooks);

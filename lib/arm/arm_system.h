@@ -82,9 +82,12 @@ class ArmSystem {
 
  private:
   /// The hooks of every run: the elbow unlocked at hold_until_s, the
-  /// controllers' histories copied into interpolated output states, the
-  /// Rosenbrock-W method's matrix groups and the direct right-hand side.
-  RunHooks runHooks() const;
+  /// controllers' histories copied into interpolated output states; and
+  /// what the integrator uses of the arm's structure: the Rosenbrock-W
+  /// method's matrix groups, dormand_prince's direct right-hand side.
+  RunHooks runHooks(IntegratorKind kind) const;
+  void addJacobianHooks(RunHooks& hooks) const;
+  void addDirectHooks(RunHooks& hooks) const;
   ArmModel model_;
   ArmSetup setup_;
   SimTK::MultibodySystem system_;
