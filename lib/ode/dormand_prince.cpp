@@ -38,7 +38,7 @@ double DormandPrince::piFactor(double err, double largest) const {
 
 DormandPrince::DormandPrince(int n, const OdeOptions& options)
     : options_(options),
-      h_(options.fixed_step_s > 0 ? options.fixed_step_s : options.initial_step_s),
+      h_(firstStep(options)),
       stage_y_(n),
       error_(n) {
   for (Eigen::VectorXd& k : k_) k.resize(n);

@@ -85,6 +85,11 @@ struct PlannedStep {
 PlannedStep planStep(const OdeOptions& options, double proposed, double t, double t_end,
                      bool unevaluable);
 
+/// The first step a method tries: the fixed step, or the initial one.
+inline double firstStep(const OdeOptions& options) {
+  return options.fixed_step_s > 0 ? options.fixed_step_s : options.initial_step_s;
+}
+
 /// StepFailure if a fixed step's attempt could not evaluate the right-hand
 /// side (it cannot be retried smaller).
 void requireEvaluatedFixedStep(const OdeOptions& options, bool evaluated);

@@ -31,7 +31,7 @@ constexpr int kErrorOrder = 2;  // the embedded solution's order (local error ~ 
 
 RosenbrockW::RosenbrockW(int n, const RosenbrockWOptions& options)
     : options_(options),
-      h_(options.fixed_step_s > 0 ? options.fixed_step_s : options.initial_step_s),
+      h_(firstStep(options)),
       A_(n, n),
       W_(n, n),
       stage_y_(n),
