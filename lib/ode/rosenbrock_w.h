@@ -3,7 +3,7 @@
 // ROS34PW2 of Rang and Angermann (2005), "New Rosenbrock W-methods of order 3
 // for partial differential algebraic equations of index 1", BIT 45, 761-787.
 // Pure maths (Eigen, no Simbody): the run loop drives it over Simbody's
-// realizations (sim/rosenbrock_stepper.h).
+// realizations (OdeStepper in sim/run_simulation.cpp).
 //
 // With W = I - h gamma A, one step solves four linear systems with the same W,
 //   W k_i = h f(t + alpha_i h, y + sum_{j<i} alpha_ij k_j) + h A sum_{j<i} gamma_ij k_j,
