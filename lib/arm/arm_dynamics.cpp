@@ -52,11 +52,7 @@ ArmDynamics::ArmDynamics(const ArmModel& model, const ArmSetup& setup,
       } else {
         Crossing c{eigen(a.p_m), eigen(b.p_m), a.body == ArmBody::kForearm,
                    b.body == ArmBody::kForearm, std::nullopt};
-        if (d.wrap && !c.from_forearm) {
-          c.fixed_from = wrapEnd(*d.wrap, c.from);
-          if (c.fixed_from->distance_m > d.wrap->radius_m)
-            setTangent(*d.wrap, *c.fixed_from);
-        }
+        if (d.wrap && !c.from_forearm) c.fixed_from = preparedWrapEnd(*d.wrap, c.from);
         d.crossings.push_back(c);
       }
     }
@@ -76,23 +72,13 @@ PathKinematics ArmDynamics::pathAt(const Muscle& m, const Eigen::Matrix3d& R) co
   for (const Crossing& c : m.crossings) {
     const Eigen::Vector3d a = place(c.from, c.from_forearm),
                           b = place(c.to, c.to_forearm);
-    Eigen::Vector3d u_start, u_end;
-    if (!m.wrap) {
-      const Eigen::Vector3d d = b - a;
-      const double len = d.norm();
-      k.length_m += len;
-      u_start = u_end = d / len;
-    } else {
-      const WrappedSegment w = c.fixed_from ? wrapSegment(*m.wrap, *c.fixed_from, b)
-                                            : wrapSegment(*m.wrap, a, b);
-      k.length_m += w.length_m;
-      u_start = w.u_start;
-      u_end = w.u_end;
-    }
+    const WrappedSegment w =
+        crossingSegment(m.wrap, c.fixed_from ? &*c.fixed_from : nullptr, a, b);
+    k.length_m += w.length_m;
     // The tension pulls the proximal end along u_start and the distal end
     // back along u_end; its torque about the axis per newton.
-    if (c.from_forearm) k.moment_arm_m += axis_.dot((a - elbow_m_).cross(u_start));
-    if (c.to_forearm) k.moment_arm_m -= axis_.dot((b - elbow_m_).cross(u_end));
+    if (c.from_forearm) k.moment_arm_m += axis_.dot((a - elbow_m_).cross(w.u_start));
+    if (c.to_forearm) k.moment_arm_m -= axis_.dot((b - elbow_m_).cross(w.u_end));
   }
   return k;
 }

@@ -13,8 +13,6 @@ double wrapTo2Pi(double a) {
   return a < 0 ? a + two_pi : a;
 }
 
-}  // namespace
-
 WrapEnd wrapEnd(const WrapCylinder& c, const Eigen::Vector3d& X) {
   WrapEnd w;
   // A frame (e1, e2, axis) at the centre.
@@ -33,6 +31,27 @@ void setTangent(const WrapCylinder& c, WrapEnd& w) {
   w.alpha = std::acos(R / d);
   w.tangent_m = std::sqrt(d * d - R * R);
   w.tangent = true;
+}
+
+}  // namespace
+
+WrapEnd preparedWrapEnd(const WrapCylinder& c, const Eigen::Vector3d& X) {
+  WrapEnd w = wrapEnd(c, X);
+  if (w.distance_m > c.radius_m) setTangent(c, w);
+  return w;
+}
+
+WrappedSegment crossingSegment(const std::optional<WrapCylinder>& cylinder,
+                               const WrapEnd* prepared_start, const Eigen::Vector3d& P,
+                               const Eigen::Vector3d& S) {
+  if (cylinder) {
+    return prepared_start ? wrapSegment(*cylinder, *prepared_start, S)
+                          : wrapSegment(*cylinder, P, S);
+  }
+  const Eigen::Vector3d d = S - P;
+  const double length = d.norm();
+  const Eigen::Vector3d u = d / length;
+  return {length, false, u, u, P};
 }
 
 WrappedSegment wrapSegment(const WrapCylinder& c, const Eigen::Vector3d& P,

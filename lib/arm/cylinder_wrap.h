@@ -16,6 +16,8 @@
 
 #include <Eigen/Core>
 
+#include <optional>
+
 #include "arm/arm_model.h"  // WrapSense
 
 namespace ehtm {
@@ -51,15 +53,24 @@ struct WrapEnd {
   double phi{}, alpha{};   ///< the projection's angle, and the tangent's half-angle [rad]
   double tangent_m{};      ///< length of the tangent from the end to the circle [m]
 };
-WrapEnd wrapEnd(const WrapCylinder& cylinder, const Eigen::Vector3d& X);
-/// Sets the end's tangent (for an end outside the cylinder).
-void setTangent(const WrapCylinder& cylinder, WrapEnd& end);
+/// The end X prepared: its projection, and its tangent if it lies outside
+/// the cylinder.
+WrapEnd preparedWrapEnd(const WrapCylinder& cylinder, const Eigen::Vector3d& X);
 
 /// P, S and the cylinder in one frame. P and S must lie outside the cylinder.
 WrappedSegment wrapSegment(const WrapCylinder& cylinder, const Eigen::Vector3d& P,
                            const Eigen::Vector3d& S);
-/// The same with P prepared (wrapEnd, setTangent): the same numbers.
+/// The same with P prepared (preparedWrapEnd): the same numbers.
 WrappedSegment wrapSegment(const WrapCylinder& cylinder, const WrapEnd& P,
                            const Eigen::Vector3d& S);
+
+/// A muscle path's segment from P to S across the elbow: over the cylinder
+/// if the path has one (from P's prepared end if given), else straight
+/// (length |S - P|, both directions (S - P) / length). The one rule of the
+/// Simbody path (arm/via_point_path.h) and the direct right-hand side
+/// (arm/arm_dynamics.h).
+WrappedSegment crossingSegment(const std::optional<WrapCylinder>& cylinder,
+                               const WrapEnd* prepared_start, const Eigen::Vector3d& P,
+                               const Eigen::Vector3d& S);
 
 }  // namespace ehtm

@@ -36,10 +36,7 @@ ViaPointPath::ViaPointPath(const SimTK::MobilizedBody& upper_arm,
           std::nullopt};
       // A start on Ground is where it is at every evaluation: its part of
       // the wrap is prepared once.
-      if (wrap_ && c.from_ground) {
-        c.fixed_from = wrapEnd(*wrap_, toEigen(a.p_m));
-        if (c.fixed_from->distance_m > wrap_->radius_m) setTangent(*wrap_, *c.fixed_from);
-      }
+      if (wrap_ && c.from_ground) c.fixed_from = preparedWrapEnd(*wrap_, toEigen(a.p_m));
       crossings_.push_back(c);
     }
   }
@@ -61,20 +58,10 @@ PathGeometry ViaPointPath::geometry(const SimTK::State& s) const {
     const SimTK::Transform& X_GB = c.to_ground ? X_GG : c.to->getBodyTransform(s);
     const SimTK::Vec3 r_A = X_GA.R() * c.p_from, r_B = X_GB.R() * c.p_to;
     const SimTK::Vec3 a = X_GA.p() + r_A, b = X_GB.p() + r_B;
-    SimTK::Vec3 u_start, u_end;
-    if (!wrap_) {
-      const SimTK::Vec3 d = b - a;
-      const double len = d.norm();
-      g.length += len;
-      u_start = u_end = d / len;
-    } else {
-      const WrappedSegment w = c.fixed_from
-                                   ? wrapSegment(*wrap_, *c.fixed_from, toEigen(b))
-                                   : wrapSegment(*wrap_, toEigen(a), toEigen(b));
-      g.length += w.length_m;
-      u_start = toSimTK(w.u_start);
-      u_end = toSimTK(w.u_end);
-    }
+    const WrappedSegment w = crossingSegment(
+        wrap_, c.fixed_from ? &*c.fixed_from : nullptr, toEigen(a), toEigen(b));
+    g.length += w.length_m;
+    const SimTK::Vec3 u_start = toSimTK(w.u_start), u_end = toSimTK(w.u_end);
     // The tension pulls the proximal end along u_start and the distal end back along
     // u_end.
     if (!c.from_ground) g.addForce(c.from->getMobilizedBodyIndex(), r_A, u_start);
