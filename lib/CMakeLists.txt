@@ -52,6 +52,7 @@ target_link_libraries(ehtm_sim PUBLIC ehtm_muscle ehtm_control ehtm_common ehtm_
 # lib/arm: the elbow model (file format, no Simbody) and its Simbody system.
 add_library(ehtm_arm
   arm/arm_dynamics.cpp
+  arm/arm_figure.cpp
   arm/arm_model.cpp
   arm/arm_outputs.cpp
   arm/arm_protocol.cpp

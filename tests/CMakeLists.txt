@@ -39,7 +39,7 @@ ehtm_test(arm_tests
   SOURCES arm/arm_controllers_test.cpp arm/arm_dynamics_test.cpp arm/arm_model_test.cpp
           arm/arm_system_test.cpp
           arm/calibration_test.cpp
-          arm/cylinder_wrap_test.cpp
+          arm/cylinder_wrap_test.cpp arm/arm_figure_test.cpp
   LIBS ehtm_arm)
 
 ehtm_test(control_tests

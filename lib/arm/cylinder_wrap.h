@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 
 #include <optional>
+#include <vector>
 
 #include "arm/arm_model.h"  // WrapSense
 
@@ -63,6 +64,14 @@ WrappedSegment wrapSegment(const WrapCylinder& cylinder, const Eigen::Vector3d& 
 /// The same with P prepared (preparedWrapEnd): the same numbers.
 WrappedSegment wrapSegment(const WrapCylinder& cylinder, const WrapEnd& P,
                            const Eigen::Vector3d& S);
+
+/// The same geodesic as points for drawing: P, the first tangent point,
+/// arc_points (at least 2) along the surface ending at the second tangent
+/// point, S; or just P and S when it does not wrap. Its chords sum to
+/// wrapSegment's length as arc_points grows.
+std::vector<Eigen::Vector3d> wrapPolyline(const WrapCylinder& cylinder,
+                                          const Eigen::Vector3d& P,
+                                          const Eigen::Vector3d& S, int arc_points);
 
 /// A muscle path's segment from P to S across the elbow: over the cylinder
 /// if the path has one (from P's prepared end if given), else straight

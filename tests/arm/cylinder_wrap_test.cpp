@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 namespace ehtm {
 namespace {
@@ -73,6 +74,51 @@ TEST(CylinderWrap, FixedSenseKeepsItsSideWhereTheShorterWayFlips) {
   const WrappedSegment shorter = wrapSegment(unitCylinder(), P, S);
   EXPECT_NEAR(shorter.length_m, std::min(pos.length_m, neg.length_m), 1e-15);
   EXPECT_GT(std::fabs(pos.length_m - neg.length_m), 1e-5);
+}
+
+// The drawn geodesic: its tangent points lie on the surface with the
+// straight parts tangent there, its arc points on the surface, and its
+// chords sum to the geodesic's length, the gap shrinking as the square of
+// the number of arc chords (n - 1 for n arc points).
+TEST(CylinderWrap, PolylineIsTheGeodesicDrawn) {
+  for (WrapSense sense :
+       {WrapSense::kShorter, WrapSense::kPositive, WrapSense::kNegative}) {
+    const WrapCylinder c = unitCylinder(sense);
+    const Eigen::Vector3d P(-0.08, -0.01, 0.004), S(0.06, 0.015, -0.01);
+    const double L = wrapSegment(c, P, S).length_m;
+    double previous_gap = 0;
+    for (int n : {8, 16, 32}) {
+      const std::vector<Eigen::Vector3d> line = wrapPolyline(c, P, S, n);
+      ASSERT_EQ(line.size(), static_cast<std::size_t>(n + 2));
+      EXPECT_EQ(line.front(), P);
+      EXPECT_EQ(line.back(), S);
+      double sum = 0;
+      for (std::size_t k = 1; k < line.size(); ++k) sum += (line[k] - line[k - 1]).norm();
+      for (std::size_t k = 1; k + 1 < line.size(); ++k) {
+        EXPECT_NEAR(Eigen::Vector2d(line[k].x(), line[k].y()).norm(), c.radius_m, 1e-15);
+      }
+      const auto radial = [](const Eigen::Vector3d& T) {
+        return Eigen::Vector3d(T.x(), T.y(), 0).normalized();
+      };
+      EXPECT_NEAR((line[1] - P).normalized().dot(radial(line[1])), 0, 1e-12);
+      EXPECT_NEAR((S - line[n]).normalized().dot(radial(line[n])), 0, 1e-12);
+      const double gap = L - sum;
+      EXPECT_GE(gap, 0);
+      if (previous_gap > 0) {
+        const double chords = n - 1, before = n / 2 - 1;
+        EXPECT_NEAR(previous_gap / gap, chords * chords / (before * before), 1e-3);
+      }
+      previous_gap = gap;
+    }
+  }
+}
+
+TEST(CylinderWrap, PolylineOfAClearSegmentIsItsEnds) {
+  const Eigen::Vector3d P(-0.1, 0.05, 0), S(0.1, 0.05, 0.01);
+  const std::vector<Eigen::Vector3d> line = wrapPolyline(unitCylinder(), P, S, 8);
+  ASSERT_EQ(line.size(), 2u);
+  EXPECT_EQ(line[0], P);
+  EXPECT_EQ(line[1], S);
 }
 
 }  // namespace
