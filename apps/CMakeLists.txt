@@ -10,6 +10,7 @@ add_executable(ehtm
   ehtm/stability_commands.cpp
   ehtm/formats_command.cpp
   ehtm/lsdyna_commands.cpp
+  ehtm/report_command.cpp
   ehtm/options.cpp
 )
 target_include_directories(ehtm PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

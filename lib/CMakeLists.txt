@@ -15,6 +15,7 @@ target_link_libraries(ehtm_muscle
 
 # lib/common: small shared utilities (no Simbody).
 add_library(ehtm_common
+  common/csv_table.cpp
   common/field_table.cpp
   common/input_file.cpp
   common/output_file.cpp
@@ -90,9 +91,36 @@ target_include_directories(ehtm_lsdyna PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ehtm_lsdyna PUBLIC ehtm_control ehtm_muscle ehtm_common PRIVATE ehtm_warnings)
 
 # lib/experiment: the Kistemaker (2006) study, its reference and its scores.
+# lib/report: report pages (one self-contained HTML file: the page's script,
+# plotly.js from Debian's python3-plotly minified by esbuild, the document).
+find_program(EHTM_ESBUILD esbuild REQUIRED)
+set(EHTM_PLOTLY_SOURCE /usr/share/python3-plotly/plotly.js CACHE FILEPATH
+    "plotly.js as python3-plotly ships it")
+set(EHTM_PLOTLY_JS ${CMAKE_BINARY_DIR}/share/plotly.min.js)
+add_custom_command(OUTPUT ${EHTM_PLOTLY_JS}
+  COMMAND ${EHTM_ESBUILD} ${EHTM_PLOTLY_SOURCE} --minify --log-level=warning
+          "--banner:js=/* plotly.js (MIT licence, Plotly, Inc.), minified from Debian's python3-plotly */"
+          --outfile=${EHTM_PLOTLY_JS}
+  DEPENDS ${EHTM_PLOTLY_SOURCE}
+  COMMENT "Minifying plotly.js for the report pages" VERBATIM)
+add_custom_target(ehtm_plotly ALL DEPENDS ${EHTM_PLOTLY_JS})
+set(EHTM_PAGE_TEXT ${CMAKE_CURRENT_BINARY_DIR}/report/report_page_text.cpp)
+add_custom_command(OUTPUT ${EHTM_PAGE_TEXT}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${EHTM_PAGE_TEXT}
+          -DHTML=${CMAKE_CURRENT_SOURCE_DIR}/report/report_page.html
+          -DJS=${CMAKE_CURRENT_SOURCE_DIR}/report/report_page.js
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/report/embed_page.cmake
+  DEPENDS report/report_page.html report/report_page.js report/embed_page.cmake)
+add_library(ehtm_report report/arm_report.cpp report/report_page.cpp ${EHTM_PAGE_TEXT})
+target_include_directories(ehtm_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(ehtm_report PRIVATE EHTM_PLOTLY_JS="${EHTM_PLOTLY_JS}")
+target_link_libraries(ehtm_report PUBLIC ehtm_arm ehtm_common PRIVATE ehtm_warnings)
+add_dependencies(ehtm_report ehtm_plotly)
+
 add_library(ehtm_experiment
   experiment/formats.cpp
   experiment/isometric_study.cpp
+  experiment/kistemaker_page.cpp
   experiment/kistemaker_protocol.cpp
   experiment/kistemaker_report.cpp
   experiment/kistemaker_run.cpp
@@ -104,7 +132,7 @@ add_library(ehtm_experiment
   experiment/tuning_settings.cpp
 )
 target_include_directories(ehtm_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ehtm_experiment PUBLIC ehtm_optimise PRIVATE ehtm_lsdyna ehtm_warnings)
+target_link_libraries(ehtm_experiment PUBLIC ehtm_optimise ehtm_report PRIVATE ehtm_lsdyna ehtm_warnings)
 
 # An arm's rows as umat41 cards (lsdyna/export_arm.h), above the study.
 add_library(ehtm_lsdyna_arm lsdyna/export_arm.cpp)

@@ -15,8 +15,8 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,11 +26,11 @@
 #include "arm/torque_angle.h"
 #include "common/field_table.h"
 #include "common/input_error.h"
-#include "control/muscle_columns.h"
 #include "common/input_file.h"
 #include "common/interrupt.h"
 #include "common/output_file.h"
 #include "common/simulation_error.h"
+#include "control/muscle_columns.h"
 #include "experiment/formats.h"
 #include "experiment/isometric_study.h"
 #include "experiment/kistemaker_study.h"
@@ -43,6 +43,8 @@
 #include "optimise/eps_file.h"
 #include "optimise/equilibrium_search.h"
 #include "optimise/transfer.h"
+#include "report/arm_report.h"
+#include "report/report_page.h"
 #include "sim/single_muscle.h"
 
 namespace py = pybind11;
@@ -67,7 +69,8 @@ std::string utf8(const py::handle& h, const std::string& where) {
   try {
     return h.cast<std::string>();
   } catch (const py::error_already_set&) {
-    throw InputError(where + ": a string that is not valid Unicode text (a lone surrogate)");
+    throw InputError(where +
+                     ": a string that is not valid Unicode text (a lone surrogate)");
   } catch (const py::cast_error&) {
     throw InputError(where + ": a string that is not valid Unicode text");
   }
@@ -84,7 +87,8 @@ json toJsonAt(const py::handle& h, const std::string& where, int depth) {
     try {
       return h.cast<long long>();
     } catch (const py::cast_error&) {
-      throw InputError(where + ": the integer " + py::repr(h).cast<std::string>().substr(0, 40) +
+      throw InputError(where + ": the integer " +
+                       py::repr(h).cast<std::string>().substr(0, 40) +
                        " does not fit 64 bits");
     }
   }
@@ -114,7 +118,9 @@ json toJsonAt(const py::handle& h, const std::string& where, int depth) {
                    " cannot be read (expected a number, string, bool, list or dict)");
 }
 
-json toJson(const py::handle& h, const std::string& where) { return toJsonAt(h, where, 0); }
+json toJson(const py::handle& h, const std::string& where) {
+  return toJsonAt(h, where, 0);
+}
 
 // While C++ runs: the GIL released, and (on Python's main thread) Ctrl-C
 // turned into a request the run loops poll (common/interrupt.h), which ends
@@ -124,8 +130,9 @@ class CppCall {
   CppCall() {
     clearInterrupt();
     main_thread_ = PyGILState_Check() &&
-                   py::module_::import("threading").attr("current_thread")().is(
-                       py::module_::import("threading").attr("main_thread")());
+                   py::module_::import("threading")
+                       .attr("current_thread")()
+                       .is(py::module_::import("threading").attr("main_thread")());
     if (main_thread_) {
       struct sigaction action {};
       action.sa_handler = [](int) { requestInterrupt(); };
@@ -311,6 +318,59 @@ PYBIND11_MODULE(_ehtm, m) {
     return seriesDict(s, stats);
   });
 
+  // Report pages (report/report_page.h): a document from Python (the
+  // parameter study's), or arm runs with their models.
+  m.def("write_report_page", [](const py::object& document, const std::string& path) {
+    const json doc = toJson(document, "report document");
+    CppCall cpp;
+    writeReportPage(doc, path);
+  });
+  m.def("write_runs_report", [](const py::list& runs, const std::string& path,
+                                const py::object& extra, double frame_step_s,
+                                int plot_points) {
+    // runs: (name, ArmModel, {"order": [...], "columns": {name: array}}) each
+    std::vector<TimeSeries> series;
+    series.reserve(runs.size());
+    std::vector<ReportRun> report;
+    for (const auto& item : runs) {
+      const py::tuple r = item.cast<py::tuple>();
+      const std::string name = r[0].cast<std::string>();
+      const ArmModel& model = r[1].cast<const ArmModel&>();
+      const py::dict result = r[2].cast<py::dict>();
+      TimeSeries s;
+      s.columns = result["order"].cast<std::vector<std::string>>();
+      const py::dict columns = result["columns"].cast<py::dict>();
+      std::vector<std::vector<double>> values;
+      for (const std::string& c : s.columns)
+        values.push_back(flat(
+            columns[py::str(c)]
+                .cast<py::array_t<double, py::array::c_style | py::array::forcecast>>()));
+      const std::size_t n = values.empty() ? 0 : values.front().size();
+      for (std::size_t i = 0; i < n; ++i) {
+        std::vector<double> row;
+        for (std::size_t c = 0; c < values.size(); ++c) {
+          if (values[c].size() != n)
+            throw InputError(name + ": its columns differ in length");
+          if (!std::isfinite(values[c][i]))
+            throw InputError(name + ": column " + s.columns[c] + " row " +
+                             std::to_string(i) + " is not a finite number");
+          row.push_back(values[c][i]);
+        }
+        s.rows.push_back(std::move(row));
+      }
+      series.push_back(std::move(s));
+      report.push_back({name, &model, &series.back()});
+    }
+    json doc = toJson(extra, "report");
+    {
+      CppCall cpp;
+      const json parts =
+          armRunsReport(report, std::nullopt, ReportSettings{frame_step_s, plot_points});
+      for (const auto& [key, value] : parts.items()) doc[key] = value;
+      writeReportPage(doc, path);
+    }
+  });
+
   py::class_<ArmModel>(m, "ArmModel")
       .def_static("from_source",
                   [](const py::object& source) {
@@ -468,21 +528,22 @@ PYBIND11_MODULE(_ehtm, m) {
   });
   // The source arm's equilibria of a protocol, from (or into) the C++ cache
   // in out_dir: the one equilibrium cache, keyed on what made it.
-  m.def("kistemaker_equilibria", [](const py::object& protocol_source, const ArmModel& arm,
-                                    const std::string& out_dir, int threads) {
-    std::string context;
-    const KistemakerProtocol p = kistemakerProtocolOf(protocol_source, &context);
-    KistemakerStudyOptions o;
-    o.out_dir = out_dir;
-    o.threads = threads;
-    EquilibriumSet eps;
-    {
-      CppCall cpp;
-      if (!out_dir.empty()) makeOutputFolder(out_dir);
-      eps = kistemakerSourceEquilibria(p, arm, o);
-    }
-    return py::module_::import("json").attr("loads")(epsToJson(eps).dump());
-  });
+  m.def("kistemaker_equilibria",
+        [](const py::object& protocol_source, const ArmModel& arm,
+           const std::string& out_dir, int threads) {
+          std::string context;
+          const KistemakerProtocol p = kistemakerProtocolOf(protocol_source, &context);
+          KistemakerStudyOptions o;
+          o.out_dir = out_dir;
+          o.threads = threads;
+          EquilibriumSet eps;
+          {
+            CppCall cpp;
+            if (!out_dir.empty()) makeOutputFolder(out_dir);
+            eps = kistemakerSourceEquilibria(p, arm, o);
+          }
+          return py::module_::import("json").attr("loads")(epsToJson(eps).dump());
+        });
   // What kistemaker_sample reports for a protocol: the study's outputs.
   m.def("kistemaker_sample_outputs", [](const py::object& protocol_source) {
     std::string context;
@@ -630,7 +691,8 @@ PYBIND11_MODULE(_ehtm, m) {
         return names;
       },
       py::arg("study") = false,
-      "The per-muscle columns of an arm run (or of the Kistemaker study's series), in order.");
+      "The per-muscle columns of an arm run (or of the Kistemaker study's series), in "
+      "order.");
   m.def(
       "field_names",
       [](const std::string& table) {

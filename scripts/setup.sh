@@ -19,6 +19,8 @@ packages=(
   python3-distributed python3-dask python3-tqdm  # parameter studies (ehtm.study)
   python3-openturns python3-scipy  # their samples and Sobol indices
   openssl  # the study's TLS test makes its own certificates
+  python3-plotly esbuild  # report pages: plotly.js, minified at build time
+  chromium python3-websocket python3-pil  # the pages' test in a headless browser
   "$@"
 )
 

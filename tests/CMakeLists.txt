@@ -67,6 +67,13 @@ set_tests_properties(Python.Package PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;EHTM_BINARY=$<TARGET_FILE:ehtm>"
   TIMEOUT 300)
 
+# Report pages in a real browser (Debian's headless chromium, DevTools protocol).
+add_test(NAME Report.PageInABrowser
+         COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/report)
+set_tests_properties(Report.PageInABrowser PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;EHTM_BINARY=$<TARGET_FILE:ehtm>"
+  TIMEOUT 300)
+
 ehtm_test(lsdyna_tests
   SOURCES lsdyna/keyword_field_test.cpp lsdyna/keyword_deck_test.cpp
           lsdyna/umat41_card_test.cpp lsdyna/export_arm_test.cpp

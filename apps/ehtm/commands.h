@@ -16,6 +16,15 @@ namespace ehtm::cli {
 /// run stopped early (naming `out`, which keeps the rows written until then).
 void reportRun(const char* command, const SimulationStats& stats, const std::string& out);
 
+/// The Kistemaker study's inputs, with the bundled ones as defaults (the
+/// study and its report name them alike).
+struct KistemakerInputs {
+  std::string protocol{"experiments/kistemaker2006/protocol.json"};
+  std::string source_model{"models/viva_female_arm.json"};
+  std::string target_model{"models/thums_v3_male_arm.json"};
+};
+void addKistemakerInputOptions(CLI::App* cmd, KistemakerInputs* inputs);
+
 void addMuscleCommand(CLI::App& app);
 void addArmCommands(CLI::App& app);
 void addCalibrateCommand(CLI::App& app);
@@ -26,5 +35,6 @@ void addTuneCommand(CLI::App& app);
 void addStabilityCommands(CLI::App& app);
 void addFormatsCommand(CLI::App& app);
 void addLsDynaCommands(CLI::App& app);  ///< export lsdyna, import lsdyna
+void addReportCommand(CLI::App& app);
 
 }  // namespace ehtm::cli

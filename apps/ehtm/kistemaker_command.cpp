@@ -14,14 +14,23 @@ namespace ehtm::cli {
 namespace {
 struct KistemakerOptions {
   std::string out{"results/kistemaker"};
-  std::string protocol{"experiments/kistemaker2006/protocol.json"};
-  std::string source_model{"models/viva_female_arm.json"};
-  std::string target_model{"models/thums_v3_male_arm.json"};
+  KistemakerInputs inputs;
   std::string reference, write_reference;
   bool quiet{false};
   KistemakerStudyOptions study;
 };
 }  // namespace
+
+void addKistemakerInputOptions(CLI::App* cmd, KistemakerInputs* inputs) {
+  cmd->add_option("--protocol", inputs->protocol, "study protocol (JSON)")
+      ->capture_default_str();
+  cmd->add_option("--female-model,--source-model", inputs->source_model,
+                  "source arm (optimised)")
+      ->capture_default_str();
+  cmd->add_option("--male-model,--target-model", inputs->target_model,
+                  "target arm (transferred to)")
+      ->capture_default_str();
+}
 
 void addKistemakerCommand(CLI::App& app) {
   auto o = std::make_shared<KistemakerOptions>();
@@ -32,17 +41,11 @@ void addKistemakerCommand(CLI::App& app) {
       "controller "
       "on both, score them against the reference (MSE, peak velocity, settling time) "
       "beside "
-      "the paper's values. Writes table.md, table.csv, <arm>_<controller>.csv/.sto, the "
+      "the paper's values. Writes table.md, table.csv, report.html, "
+      "<arm>_<controller>.csv/.sto, the "
       "equilibrium files (reused by the next run) and reference.csv into --out.");
   cmd->add_option("--out", o->out, "output folder")->capture_default_str();
-  cmd->add_option("--protocol", o->protocol, "study protocol (JSON)")
-      ->capture_default_str();
-  cmd->add_option("--female-model,--source-model", o->source_model,
-                  "source arm (optimised)")
-      ->capture_default_str();
-  cmd->add_option("--male-model,--target-model", o->target_model,
-                  "target arm (transferred to)")
-      ->capture_default_str();
+  addKistemakerInputOptions(cmd, &o->inputs);
   cmd->add_option(
       "--reference", o->reference,
       "measured reference trajectory, CSV with t [s], angle_deg (replaces the "
@@ -57,14 +60,14 @@ void addKistemakerCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--quiet", o->quiet, "no progress display");
   cmd->callback([o] {
-    const KistemakerProtocol p = readKistemakerProtocol(o->protocol);
+    const KistemakerProtocol p = readKistemakerProtocol(o->inputs.protocol);
     if (!o->write_reference.empty()) {
       writeReferenceCsv(referenceSignal(p), o->write_reference);
       std::printf("wrote %s\n", o->write_reference.c_str());
       return;
     }
-    const ArmModel source = readArmModel(o->source_model);
-    const ArmModel target = readArmModel(o->target_model);
+    const ArmModel source = readArmModel(o->inputs.source_model);
+    const ArmModel target = readArmModel(o->inputs.target_model);
     KistemakerStudyOptions study = o->study;
     study.out_dir = o->out;
     if (!o->reference.empty()) {

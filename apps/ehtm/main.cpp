@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
   ehtm::cli::addStabilityCommands(app);
   ehtm::cli::addFormatsCommand(app);
   ehtm::cli::addLsDynaCommands(app);
+  ehtm::cli::addReportCommand(app);
   // CLI11 reports an unknown command as "A subcommand is required": name it.
   if (argc > 1 && argv[1][0] != '-') {
     std::string names;

@@ -1,5 +1,6 @@
 #include "experiment/kistemaker_study.h"
 
+#include "experiment/kistemaker_page.h"
 #include "experiment/kistemaker_report.h"
 
 #include <algorithm>
@@ -228,6 +229,7 @@ KistemakerStudyResult runKistemakerStudy(const KistemakerProtocol& p,
   if (writing) {
     writeTextFile(file("table.csv"), kistemakerTableCsv(result));
     writeTextFile(file("table.md"), result.markdown);
+    if (o.report) writeKistemakerReport(result, source, target, file("report.html"));
   }
   progress("done; results in " + (writing ? o.out_dir : std::string("memory")));
   return result;

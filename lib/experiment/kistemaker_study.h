@@ -19,13 +19,15 @@ namespace ehtm {
 
 struct KistemakerStudyOptions {
   /// Output folder: equilibrium files (a cache: reused unless reoptimise),
-  /// reference.csv, each run's time series as it finishes, table.md and
-  /// table.csv. Empty: nothing is written and nothing is cached.
+  /// reference.csv, each run's time series as it finishes, table.md,
+  /// table.csv and report.html. Empty: nothing is written and nothing is cached.
   std::string out_dir;
   /// A measured reference (replaces the reconstruction), and what to call it.
   std::optional<Signal> reference;
   std::string reference_name;
   bool reoptimise{false};
+  /// Also write report.html (experiment/kistemaker_page.h) into out_dir.
+  bool report{true};
   int threads{2};  ///< for the optimisation
   /// Progress lines (empty: none).
   std::function<void(const std::string&)> progress;

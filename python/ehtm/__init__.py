@@ -157,12 +157,56 @@ class MuscleSeries:
 class Run(_Series):
     """An arm run: t [s], angle_deg, omega_deg_s and muscles[id] (MuscleSeries)."""
 
-    def __init__(self, result, muscle_ids):
+    def __init__(self, result, muscle_ids, arm=None):
         super().__init__(result)
+        self._result = result
+        self._arm = arm  # the C++ ArmModel it ran on, for its report
         self.t = self["t"]
         self.angle_deg = self["angle_deg"]
         self.omega_deg_s = self["omega_deg_s"]
         self.muscles = {m: MuscleSeries(self, m) for m in muscle_ids}
+
+    def report(self, path, name="run", frame_step_s=0.05, plot_points=400):
+        """Writes a self-contained report page (HTML, as `ehtm report`): the
+        arm moving and the signals over time."""
+        report_runs({name: self}, path, frame_step_s=frame_step_s, plot_points=plot_points)
+
+
+def report_runs(runs, path, title=None, frame_step_s=0.05, plot_points=400, table=None):
+    """Writes one report page (HTML, as `ehtm report`) of several Runs side by
+    side: `runs` a dict name -> Run (each from Arm.simulate or a Study);
+    `table` an optional list of dicts shown as a sortable table."""
+    if not isinstance(runs, dict) or not runs:
+        raise InputError(f"report_runs: runs: expected a non-empty dict of name -> Run, got a "
+                         f"{_got(runs)}")
+    for name, run in runs.items():
+        if not isinstance(name, str) or not isinstance(run, Run) or run._arm is None:
+            raise InputError(f"report_runs: runs[{name!r}]: expected a Run from Arm.simulate or "
+                             f"a Study, got a {_got(run)}")
+    if not isinstance(path, (str, os.PathLike)):
+        raise InputError(f"report_runs: path: expected a file path, got a {_got(path)}")
+    step = _number(frame_step_s, "report_runs: frame_step_s")
+    if not 0.001 <= step <= 1.0:
+        raise InputError(f"report_runs: frame_step_s = {step!r} is outside [0.001, 1] s")
+    points = _number(plot_points, "report_runs: plot_points", integer=True)
+    if not 10 <= points <= 100000:
+        raise InputError(f"report_runs: plot_points = {points!r} is outside [10, 100000]")
+    extra = {"title": title or ", ".join(runs), "subtitle": "ehtm (Python) runs"}
+    if table:
+        columns = list(table[0])
+        extra["tables"] = [{"title": "Scores", "columns": columns,
+                            "rows": [[_cell(r.get(c)) for c in columns] for r in table]}]
+    _ehtm.write_runs_report([(n, r._arm, r._result) for n, r in runs.items()], os.fspath(path),
+                            extra, step, points)
+
+
+def _cell(value):
+    """A table cell: numbers (finite), text, or empty."""
+    if isinstance(value, (list, tuple)):
+        return ", ".join(str(_cell(v)) for v in value)
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
 
 
 class MuscleRun(_Series):
@@ -259,7 +303,7 @@ class Arm(_Model):
         the partial run) if it fails part way."""
         ids = self.muscle_ids
         return _checked(self._model.simulate(_path_or_dict(protocol, "Arm.simulate: protocol")),
-                        lambda r: Run(r, ids))
+                        lambda r: Run(r, ids, self._model))
 
     def torque_angle(self):
         """Isometric torque at full activation over 0-150 deg: numpy arrays
@@ -308,14 +352,21 @@ class Study:
     settling_time_s per step), `runs[label_controller]` (Runs) and `markdown`
     (table.md)."""
 
-    def __init__(self, records, runs, markdown):
+    def __init__(self, records, runs, markdown, arms=None):
         self.records = records
-        self.runs = {k: Run(v, _ids_of(v)) for k, v in runs.items()}
+        arms = arms or {}
+        self.runs = {k: Run(v, _ids_of(v), arms.get(k)) for k, v in runs.items()}
         self.markdown = markdown
 
     def to_pandas(self):
         import pandas
         return pandas.DataFrame(self.records)
+
+    def report(self, path, frame_step_s=0.05, plot_points=400):
+        """Writes the study's report page (HTML): every row's arm moving and
+        its signals, and the records as a table."""
+        report_runs(self.runs, path, title="Kistemaker study", frame_step_s=frame_step_s,
+                    plot_points=plot_points, table=self.records)
 
 
 def _ids_of(result):
@@ -329,11 +380,15 @@ def kistemaker(protocol, source, target, out_dir="", reoptimise=False, threads=2
     `protocol` a path or a dict with the Kistemaker protocol's fields;
     `out_dir` (optional) receives the same files as the CLI and caches the
     equilibria. Returns a Study."""
+    source_model = _model_of(source, Arm, "kistemaker: source")
+    target_model = _model_of(target, Arm, "kistemaker: target")
     records, runs, markdown = _ehtm.kistemaker(
-        _path_or_dict(protocol, "kistemaker: protocol"), _model_of(source, Arm, "kistemaker: source"),
-        _model_of(target, Arm, "kistemaker: target"), _out_dir(out_dir), bool(reoptimise),
-        _threads(threads))
-    return Study(records, runs, markdown)
+        _path_or_dict(protocol, "kistemaker: protocol"), source_model, target_model,
+        _out_dir(out_dir), bool(reoptimise), _threads(threads))
+    # Runs are keyed "<arm label>_<row>", source rows first, as the records.
+    arms = {f"{r['arm']}_{r['controller']}": source_model if r["arm"] == records[0]["arm"]
+            else target_model for r in records}
+    return Study(records, runs, markdown, arms)
 
 
 class Tuning:

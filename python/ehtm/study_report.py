@@ -129,7 +129,83 @@ def write_report(study, result, out_dir, quick):
             md.append("\n" + _compare(ranking, study["reference_ranking"]))
     report = "\n".join(md) + "\n"
     write_atomic(os.path.join(out_dir, "report.md"), report)
+    write_page(study, samples, outputs, indices, os.path.join(out_dir, "report.html"), quick)
     return indices
+
+
+SCATTER_POINTS = 1000  # samples drawn per scatter (every sample is in results.csv)
+
+
+def _finite(x):
+    return float(x) if x is not None and math.isfinite(x) else None
+
+
+def write_page(study, samples, outputs, indices, path, quick):
+    """report.html: the study's tables, the Sobol indices with their
+    intervals, and each output against each parameter (one self-contained
+    page, as `ehtm report` writes)."""
+    from . import _ehtm
+    names = [q["name"] for q in study["parameters"]]
+    tables = [{"title": "Parameters", "columns": ["parameter", "path", "mode", "low", "high",
+                                                  "unit", "group"],
+               "rows": [[q["name"], q["path"], q["mode"], q["range"][0], q["range"][1],
+                         q["unit"], q["group"]] for q in study["parameters"]]}]
+    summary = []
+    for j, o in enumerate(study["outputs"]):
+        y = outputs[:, j][np.isfinite(outputs[:, j])] if len(outputs) else np.array([])
+        summary.append([o, int(y.size)] + ([float(y.min()), float(y.mean()), float(y.max())]
+                                           if y.size else [None, None, None]))
+    tables.append({"title": "Outputs", "columns": ["output", "samples", "min", "mean", "max"],
+                   "rows": summary})
+    figures = []
+    if indices:
+        rows = []
+        for o, ind in indices.items():
+            if "error" in ind:
+                continue
+            for i, n in enumerate(names):
+                rows.append([o, n] + [_finite(ind[k][i]) for k in (
+                    "first", "first_lo", "first_hi", "total", "total_lo", "total_hi")])
+            data = []
+            for key, label in (("first", "first order"), ("total", "total")):
+                v = np.array(ind[key])
+                data.append({"type": "bar", "name": label, "x": names, "y": v.tolist(),
+                             "error_y": {"type": "data", "symmetric": False,
+                                         "array": np.clip(np.array(ind[key + "_hi"]) - v, 0,
+                                                          None).tolist(),
+                                         "arrayminus": np.clip(v - np.array(ind[key + "_lo"]), 0,
+                                                               None).tolist()}})
+            figures.append({"title": f"Sobol indices: {o}", "y_label": "index", "data": data,
+                            "layout": {"barmode": "group"}})
+        tables.append({"title": "Sobol indices", "columns": [
+            "output", "parameter", "first order", "low", "high", "total", "low", "high"],
+            "rows": rows})
+    d = len(names)
+    columns = min(d, 4)
+    grid_rows = (d + columns - 1) // columns if d else 0
+    for j, o in enumerate(study["outputs"]):
+        if not len(outputs):
+            break
+        ok = np.isfinite(outputs[:, j])
+        x, y = samples[ok][:SCATTER_POINTS], outputs[ok, j][:SCATTER_POINTS]
+        data, layout = [], {"grid": {"rows": grid_rows, "columns": columns,
+                                     "pattern": "independent"},
+                            "height": 260 * grid_rows + 80, "showlegend": False}
+        for i, n in enumerate(names):
+            axis = "" if i == 0 else str(i + 1)
+            data.append({"type": "scatter", "mode": "markers", "name": n,
+                         "x": x[:, i].tolist(), "y": y.tolist(), "xaxis": "x" + axis,
+                         "yaxis": "y" + axis, "marker": {"size": 3, "opacity": 0.5}})
+            layout["xaxis" + axis] = {"title": {"text": f"{n} [{study['parameters'][i]['unit']}]"}}
+        figures.append({"title": f"{o} against each parameter "
+                                 f"({len(y)} of {int(ok.sum())} samples drawn)",
+                        "data": data, "layout": layout})
+    document = {"title": f"Parameter study: {study['file']}",
+                "subtitle": (study["description"] or "") + f" Method {study['method']}, "
+                            f"{len(outputs)} samples{' (--quick)' if quick else ''}, seed "
+                            f"{study['seed']}.",
+                "tables": tables, "figures": figures}
+    _ehtm.write_report_page(document, path)
 
 
 def _compare(ours, reference):
