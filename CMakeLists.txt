@@ -15,7 +15,7 @@ endif()
 
 # Speed for the optimised builds: -O3 and link-time optimisation, which
 # inlines the small functions of the muscle, controller and arm libraries
-# into the direct right-hand side across their files (README, Speed: 11.3 to
+# into the direct right-hand side across their files (docs/performance.md: 11.3 to
 # 10.0 ms on the delayed Kistemaker run). Floating point stays IEEE (no
 # fast-math, no FMA on the x86-64 baseline): the results are those of -O2 bit
 # for bit (the MainJob test's checksums).

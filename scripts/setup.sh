@@ -21,6 +21,7 @@ packages=(
   openssl  # the study's TLS test makes its own certificates
   python3-plotly esbuild  # report pages: plotly.js, minified at build time
   chromium python3-websocket python3-pil  # the pages' test in a headless browser
+  python3-sphinx python3-myst-parser python3-numpydoc furo  # the documentation (docs/)
   "$@"
 )
 

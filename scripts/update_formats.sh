@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Writes `ehtm formats` (every input format's field table) into the README's
-# "Input formats" section, and `ehtm-study format` into its "Study file"
+# Writes `ehtm formats` (every input format's field table) into
+# docs/formats.md, and `ehtm-study format` into docs/studies.md's "Study file"
 # section, each between its two markers. Run after changing a
 # format's table; a test fails while the two differ. Needs the build.
 set -euo pipefail
@@ -8,13 +8,12 @@ cd "$(dirname "$0")/.."
 build/apps/ehtm formats > build/formats.md
 PYTHONPATH=build/python /usr/bin/python3 -m ehtm.study format > build/study_format.md
 /usr/bin/python3 - <<'PY'
-readme = open("README.md").read()
-for marker, source in (("ehtm formats", "build/formats.md"),
-                       ("ehtm-study format", "build/study_format.md")):
+for page, marker, source in (("docs/formats.md", "ehtm formats", "build/formats.md"),
+                             ("docs/studies.md", "ehtm-study format", "build/study_format.md")):
+    text = open(page).read()
     begin, end = f"<!-- {marker}: begin -->\n", f"<!-- {marker}: end -->\n"
-    head, rest = readme.split(begin)
+    head, rest = text.split(begin)
     _, tail = rest.split(end)
-    readme = head + begin + open(source).read() + end + tail
-open("README.md", "w").write(readme)
+    open(page, "w").write(head + begin + open(source).read() + end + tail)
 PY
-echo "README.md: Input formats and the study file format updated"
+echo "docs/formats.md and docs/studies.md: the formats updated"

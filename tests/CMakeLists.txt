@@ -67,6 +67,14 @@ set_tests_properties(Python.Package PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;EHTM_BINARY=$<TARGET_FILE:ehtm>"
   TIMEOUT 300)
 
+# The documentation site (docs/, Sphinx): warnings, broken links between
+# pages and bad docstrings fail it.
+add_test(NAME Docs.BuildWithoutWarnings
+         COMMAND /usr/bin/python3 -m sphinx -W --keep-going -n -q -E -a -b html
+                 ${PROJECT_SOURCE_DIR}/docs ${CMAKE_BINARY_DIR}/docs)
+set_tests_properties(Docs.BuildWithoutWarnings PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python" TIMEOUT 300)
+
 # Report pages in a real browser (Debian's headless chromium, DevTools protocol).
 add_test(NAME Report.PageInABrowser
          COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/report)

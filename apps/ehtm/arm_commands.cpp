@@ -28,7 +28,7 @@ void addArmCommands(CLI::App& app) {
   CLI::App* sim =
       withModel(app.add_subcommand("simulate",
                                    "Simulate the arm under a protocol. Writes a "
-                                   "CSV (columns: README, ehtm simulate) and a "
+                                   "CSV (columns: docs/formats.md, Arm run columns) and a "
                                    "summary line on stderr."),
                 *o);
   sim->add_option("--protocol", o->protocol,

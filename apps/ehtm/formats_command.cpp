@@ -1,4 +1,4 @@
-// `ehtm formats`: every input format's fields, as Markdown (the README's
+// `ehtm formats`: every input format's fields, as Markdown (docs/formats.md's
 // "Input formats" section is this output).
 
 #include <cstdio>

@@ -22,7 +22,7 @@
 // elbow is locked (the settling hold) q and u stay: dq/dt = du/dt = 0.
 //
 // Why: one realization of the Simbody system costs 10-12 us, of which its
-// stage and cache machinery is most (README, Speed); this is the same model
+// stage and cache machinery is most (docs/performance.md); this is the same model
 // evaluated directly, and tests check that it gives the Simbody system's
 // derivatives to rounding at any state. The Simbody system stays the model
 // of record: it builds the initial state, holds the run's state and the

@@ -2,7 +2,7 @@
 // The protocol file of `ehtm simulate` (JSON, SI units; degrees only in
 // fields named *_deg). Its fields, their units, defaults and ranges are
 // declared once, in the table of arm_protocol.cpp (`ehtm formats` prints it,
-// and the README's format section is that output): the start angle, duration
+// and docs/formats.md is that output): the start angle, duration
 // and output interval, the integrator block (sim/integrator_settings.h), a
 // hold, gravity, the initial activation, open-loop stimulations and
 // controllers (control/controller.h) per muscle or group, and external loads.

@@ -477,7 +477,7 @@ class FieldTable {
   }
   /// "### title", the intro, and one table row per field.
   std::string markdown() const {
-    std::string md = "### " + title_ + "\n\n";
+    std::string md = "## " + title_ + "\n\n";
     if (!intro_.empty()) md += intro_ + "\n\n";
     md +=
         "| field | type | unit | default | allowed | description |\n"

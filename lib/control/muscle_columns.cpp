@@ -52,7 +52,7 @@ void appendMuscleColumnValues(const std::vector<MuscleColumn>& columns,
 
 std::string muscleColumnsMarkdown() {
   std::string md =
-      "### Arm run columns\n\n"
+      "## Arm run columns\n\n"
       "The CSV of `ehtm simulate` (and `Arm.simulate`'s run) has t [s], angle_deg, "
       "omega_deg_s and, for each muscle, these columns prefixed with its id "
       "(`BILH_stim`, ...); the Kistemaker study's time series have t, angle_deg, "

@@ -36,7 +36,7 @@ std::string allFormatsMarkdown() {
     md += part + "\n";
   }
   md += muscleColumnsMarkdown() + "\n";
-  md += "### umat41 material constants (LS-DYNA)\n\n"
+  md += "## umat41 material constants (LS-DYNA)\n\n"
         "What `ehtm export lsdyna` writes into and `ehtm import lsdyna` reads from each "
         "umat41 v2.0 card's constants cm(1..40), in the deck's units (`--units`); "
         "`ehtm` names the muscle or activation field it maps to.\n\n" +

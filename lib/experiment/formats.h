@@ -1,6 +1,6 @@
 #pragma once
 // Every input format's documentation, from the formats' own field tables:
-// what `ehtm formats` prints and the README's "Input formats" section holds
+// what `ehtm formats` prints and docs/formats.md holds
 // (a test fails when they differ).
 
 #include <string>

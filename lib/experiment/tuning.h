@@ -16,7 +16,7 @@
 // simulation of the 3 s protocol and its MSE; it is not smooth (adaptive
 // steps, clipping, the settling of a saturating controller), so the search is
 // derivative free: NLopt's Subplex by default, which handled this objective
-// best of the four measured (README, Controller tuning). A parameter set that
+// best of the four measured (docs/commands.md, ehtm tune). A parameter set that
 // cannot run (a lambda piece <= 0, a failed simulation) scores a penalty of
 // kTuningPenalty_deg2 and the search goes on.
 //

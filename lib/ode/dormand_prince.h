@@ -12,7 +12,7 @@
 // first, so an accepted step costs six evaluations of f.
 //
 // Why it fits the arm: on the arm's protocols the accuracy of the forearm's
-// motion sets the steps, not the fibres' stiffness (README, Speed): an
+// motion sets the steps, not the fibres' stiffness (docs/performance.md): an
 // explicit method of order 5 takes fewer steps for the same accuracy than
 // Simbody's RK Merson (order 4, five evaluations), and its stability region
 // reaches about -3.3 / h on the real axis, which covers the fibre and

@@ -15,7 +15,7 @@
 // - Order 3 (embedded order 2), stiffly accurate and L-stable: the fibre and
 //   activation modes (eigenvalues to about -3,000 1/s on the arm) are damped
 //   at any step, so the step follows the motion, not the stiffness. (On the
-//   arm protocols the motion sets the steps anyway: README, Speed.)
+//   arm protocols the motion sets the steps anyway: docs/performance.md.)
 // - A W-method: its order holds for ANY matrix A, not only the exact Jacobian
 //   df/dy. So A may be lagged over steps and approximate: the arm's comes
 //   from four grouped finite differences (JacobianGroup and JacobianTension

@@ -430,7 +430,7 @@ def mse(t, angle_deg, t_ref, reference_deg, from_s, to_s, dt_s=0.001):
 
 
 def peak_velocity(t, omega_deg_s, from_s, to_s):
-    """The largest |omega| [deg/s] in [from_s, to_s]."""
+    """The largest abs(omega) [deg/s] in [from_s, to_s]."""
     return _ehtm.peak_velocity(_numbers(t, "peak_velocity: t"),
                                _numbers(omega_deg_s, "peak_velocity: omega_deg_s"),
                                _number(from_s, "peak_velocity: from_s"),
@@ -438,7 +438,7 @@ def peak_velocity(t, omega_deg_s, from_s, to_s):
 
 
 def settling_time(t, angle_deg, target_deg, band_deg, from_s, to_s):
-    """Time [s] from from_s after which |angle - target| <= band to to_s; < 0: never."""
+    """Time [s] from from_s after which abs(angle - target) <= band to to_s; < 0: never."""
     return _ehtm.settling_time(_numbers(t, "settling_time: t"),
                                _numbers(angle_deg, "settling_time: angle_deg"),
                                _number(target_deg, "settling_time: target_deg"),

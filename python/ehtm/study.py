@@ -16,7 +16,7 @@ and seed give the same file whatever the number of workers. A sample that
 fails is recorded with its error and never stops the study.
 
 The file format is declared once, in FIELDS below; `ehtm-study format` prints it
-(the README's "Study file" section is that output).
+(docs/studies.md's "Study file" section is that output).
 """
 
 import argparse
@@ -215,7 +215,7 @@ def format_markdown():
     """The study file's format as Markdown tables (from FIELDS)."""
     out = []
     for title, (intro, fields) in FIELDS.items():
-        out.append(f"### {title}\n\n{intro}\n\n| field | type | unit | default | allowed | "
+        out.append(f"## {title}\n\n{intro}\n\n| field | type | unit | default | allowed | "
                    "description |\n|---|---|---|---|---|---|")
         for field in fields:
             if len(field) == 5:

@@ -1,4 +1,4 @@
-// The formats' documentation comes from their tables and stands in the README.
+// The formats' documentation comes from their tables and stands in docs/formats.md.
 
 #include "experiment/formats.h"
 
@@ -15,8 +15,8 @@
 namespace ehtm {
 namespace {
 
-TEST(Formats, ReadmeSectionIsTheOutputOfEhtmFormats) {
-  std::ifstream in(test::sourcePath("README.md"));
+TEST(Formats, DocsPageIsTheOutputOfEhtmFormats) {
+  std::ifstream in(test::sourcePath("docs/formats.md"));
   std::stringstream readme;
   readme << in.rdbuf();
   const std::string text = readme.str();
@@ -35,8 +35,8 @@ TEST(Formats, ReadmeSectionIsTheOutputOfEhtmFormats) {
     ++line;
     if (!more_a && !more_g) break;
     ASSERT_TRUE(more_a == more_g && a == g)
-        << "the README's Input formats section differs from `ehtm formats` at its line "
-        << line << " (run scripts/update_formats.sh):\n README: " << a
+        << "docs/formats.md differs from `ehtm formats` at its line "
+        << line << " (run scripts/update_formats.sh):\n docs: " << a
         << "\n formats: " << g;
   }
 }
@@ -44,11 +44,11 @@ TEST(Formats, ReadmeSectionIsTheOutputOfEhtmFormats) {
 TEST(Formats, EveryFormatIsDocumentedWithEachOfItsFields) {
   const std::string md = allFormatsMarkdown();
   for (const char* heading :
-       {"### Muscle\n", "### Activation: zajac", "### Arm model\n",
-        "### Arm model: muscle", "### Protocol\n", "### Protocol: load", "### Controller",
-        "### Integrator", "### Kistemaker protocol\n", "### Optimisation",
-        "### Equilibrium file\n", "### Single-muscle settings", "### Isometric settings",
-        "### Reflex settings"}) {
+       {"## Muscle\n", "## Activation: zajac", "## Arm model\n",
+        "## Arm model: muscle", "## Protocol\n", "## Protocol: load", "## Controller",
+        "## Integrator", "## Kistemaker protocol\n", "## Optimisation",
+        "## Equilibrium file\n", "## Single-muscle settings", "## Isometric settings",
+        "## Reflex settings"}) {
     EXPECT_NE(md.find(heading), std::string::npos) << heading;
   }
   // Defaults are the structs' own: the table shows what a default struct holds.

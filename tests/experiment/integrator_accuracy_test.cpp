@@ -27,7 +27,7 @@ struct Fixture {
   }
 };
 
-// Documented in the README: the default (rk_merson, accuracy 1e-5) keeps the
+// Documented in docs/performance.md: the default (rk_merson, accuracy 1e-5) keeps the
 // elbow angle within 0.01 deg of a run at accuracy 1e-9 over the protocol.
 TEST(IntegratorAccuracy, DefaultSettingsStayWithinTheDocumentedErrorOfATightRun) {
   const Fixture f;
@@ -61,7 +61,7 @@ double largestAngleDifference(const KistemakerRun& a, const KistemakerRun& b) {
 // rk_merson 1e-9 reference on the hybrid protocol, through both switches and
 // the unlocking of the elbow: within 0.01 deg, as the default rk_merson.
 // With a 25 ms delay (trial stages read only the accepted history) the
-// delayed loop amplifies every method's local errors: the README documents
+// delayed loop amplifies every method's local errors: docs/performance.md documents
 // 0.05 deg for the explicit methods there, rk_merson's 0.014 included.
 TEST(IntegratorAccuracy, TheProjectsMethodsStayWithinTheDocumentedErrorOfATightRun) {
   const Fixture f;

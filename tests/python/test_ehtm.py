@@ -214,16 +214,16 @@ def test_scores_and_equilibria_from_python():
     assert ehtm.formats().startswith("Every file is JSON")
 
 
-def test_the_readmes_python_example_runs():
-    with open(os.path.join(ROOT, "README.md")) as f:
+def test_the_docs_python_example_runs():
+    with open(os.path.join(ROOT, "docs", "python.md")) as f:
         text = f.read()
-    section = text.split("## From Python\n\n", 1)[1].split("\n\n", 1)[0]
+    section = text.split("# From Python\n\n", 1)[1].split("\n\n", 1)[0]
     code = "\n".join(line[4:] for line in section.splitlines())
     cwd = os.getcwd()
     os.chdir(ROOT)  # the example's paths are the repository's
     try:
         names = {}
-        exec(compile(code, "README.md", "exec"), names)
+        exec(compile(code, "docs/python.md", "exec"), names)
     finally:
         os.chdir(cwd)
     assert len(names["run"].angle_deg) == 2001

@@ -251,13 +251,13 @@ def test_a_local_study_over_tls_gives_the_same_results(tmp_path):
     assert half.returncode == 2 and "go together" in half.stderr
 
 
-def test_the_readmes_study_format_is_the_declared_one():
-    with open(os.path.join(ROOT, "README.md")) as f:
+def test_the_docs_study_format_is_the_declared_one():
+    with open(os.path.join(ROOT, "docs", "studies.md")) as f:
         text = f.read()
     begin, end = "<!-- ehtm-study format: begin -->\n", "<!-- ehtm-study format: end -->"
-    assert begin in text, "the README has no study format section"
+    assert begin in text, "docs/studies.md has no study format section"
     section = text.split(begin, 1)[1].split(end, 1)[0]
-    assert section == study.format_markdown(), "README out of date: scripts/update_formats.sh"
+    assert section == study.format_markdown(), "docs out of date: scripts/update_formats.sh"
 
 
 def test_a_simulate_base_varies_the_model_and_the_protocol_by_path(tmp_path):
