@@ -13,6 +13,7 @@ function(ehtm_test name)
 endfunction()
 
 ehtm_test(common_tests SOURCES common/cubic_hermite_test.cpp common/piecewise_linear_test.cpp
+          common/csv_table_test.cpp
           LIBS ehtm_common)
 
 ehtm_test(muscle_tests
@@ -30,7 +31,7 @@ ehtm_test(ode_tests SOURCES ode/dormand_prince_test.cpp ode/rosenbrock_w_test.cp
 ehtm_test(sim_tests SOURCES sim/single_muscle_test.cpp sim/run_simulation_test.cpp LIBS ehtm_sim)
 
 ehtm_test(cli_tests SOURCES apps/ehtm_cli_test.cpp apps/hostile_input_test.cpp apps/lsdyna_cli_test.cpp
-          apps/bounds_test.cpp
+          apps/bounds_test.cpp apps/report_cli_test.cpp
           LIBS ehtm_common)
 target_compile_definitions(cli_tests PRIVATE EHTM_BINARY="$<TARGET_FILE:ehtm>")
 add_dependencies(cli_tests ehtm)
@@ -66,6 +67,8 @@ add_test(NAME Python.Package
 set_tests_properties(Python.Package PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;EHTM_BINARY=$<TARGET_FILE:ehtm>"
   TIMEOUT 300)
+
+ehtm_test(report_tests SOURCES report/arm_report_test.cpp LIBS ehtm_report)
 
 # The documentation site (docs/, Sphinx): warnings, broken links between
 # pages and bad docstrings fail it.
