@@ -301,3 +301,25 @@ def test_tune_gives_the_clis_tuned_protocol():
     bad = dict(SMALL_STUDY, tuning={"kp_bounds": [4, 10], "per_group_gains": False})
     with pytest.raises(ehtm.InputError, match="tuning.kp_bounds"):
         ehtm.tune(bad, two, two)
+
+
+def test_a_runs_report_holds_its_rows_and_bad_arguments_are_input_errors(tmp_path):
+    arm = ehtm.Arm.from_file(TWO_ARM)
+    run = arm.simulate(TWO_PROTOCOL)
+    page = tmp_path / "run.html"
+    run.report(page, name="hold")
+    text = page.read_text()
+    data = text.split('<script type="application/json" id="ehtm-data">', 1)[1]
+    doc = json.loads(data.split("</script>", 1)[0])
+    row = doc["series"]["rows"][0]
+    assert row["name"] == "hold" and row["t_s"][-1] == pytest.approx(run.t[-1])
+    assert row["columns"]["angle_deg"][-1] == pytest.approx(run.angle_deg[-1], rel=1e-3)
+    assert [p["name"] for p in doc["animation"]["panels"]] == ["hold"]
+    for call in (lambda: ehtm.report_runs({}, page),
+                 lambda: ehtm.report_runs({"x": 3}, page),
+                 lambda: ehtm.report_runs({"x": run}, 7),
+                 lambda: run.report(page, frame_step_s=0),
+                 lambda: run.report(page, plot_points=2.5),
+                 lambda: run.report(tmp_path)):  # a folder is never replaced
+        with pytest.raises(ehtm.InputError):
+            call()
