@@ -171,7 +171,8 @@ ArmModel replicated(const ArmModel& model, int copies) {
   return m;
 }
 
-EquilibriumSet replicatedEps(const EquilibriumSet& eps, const ArmModel& model, int copies) {
+EquilibriumSet replicatedEps(const EquilibriumSet& eps, const ArmModel& model,
+                             int copies) {
   EquilibriumSet out = eps;
   for (EquilibriumPoint& p : out.equilibria) {
     for (int c = 1; c < copies; ++c) {
@@ -196,7 +197,8 @@ bool wanted(const std::vector<std::string>& only, const char* section) {
 }
 
 // Both arms' hybrid row out as umat41 cards (THUMS units) and read back.
-void benchLsDyna(const ArmModel& female, const EquilibriumSet& eps, const KistemakerProtocol& p) {
+void benchLsDyna(const ArmModel& female, const EquilibriumSet& eps,
+                 const KistemakerProtocol& p) {
   const ArmModel male = readArmModel("models/thums_v3_male_arm.json");
   const EquilibriumSet male_eps =
       transferEquilibria(female, eps, male, kistemakerTransferSettings(p)).eps;
@@ -216,16 +218,87 @@ void benchLsDyna(const ArmModel& female, const EquilibriumSet& eps, const Kistem
       const auto t0 = std::chrono::steady_clock::now();
       lsdyna::exportArmDeck(*model, *e, hybrid, p, o, dir + "/deck");
       const auto t1 = std::chrono::steady_clock::now();
-      cards = lsdyna::importUmat41Deck(dir + "/deck/ehtm_umat41.k", o.units, dir + "/imported")
+      cards = lsdyna::importUmat41Deck(dir + "/deck/ehtm_umat41.k", o.units,
+                                       dir + "/imported")
                   .size();
       const auto t2 = std::chrono::steady_clock::now();
       out_s.push_back(std::chrono::duration<double>(t1 - t0).count());
       in_s.push_back(std::chrono::duration<double>(t2 - t1).count());
     }
-    std::printf("| %s | %.2f ms | %.2f ms | %zu |\n", model->name.c_str(), 1e3 * median(out_s),
-                1e3 * median(in_s), cards);
+    std::printf("| %s | %.2f ms | %.2f ms | %zu |\n", model->name.c_str(),
+                1e3 * median(out_s), 1e3 * median(in_s), cards);
   }
   std::filesystem::remove_all(dir);
+}
+
+// Accuracy at the defaults over every row of both arms: the largest angle
+// error on the output grid and the MSE's relative change, against rk_merson
+// at 1e-9 on the same equilibria, without and with a 25 ms delay.
+void benchAccuracy(const ArmModel& female, const EquilibriumSet& eps,
+                   KistemakerProtocol p) {
+  const ArmModel male = readArmModel("models/thums_v3_male_arm.json");
+  const EquilibriumSet male_eps =
+      transferEquilibria(female, eps, male, kistemakerTransferSettings(p)).eps;
+  const Signal reference = referenceSignal(p);
+  std::printf(
+      "\nAccuracy, every row of both arms (reference: rk_merson 1e-9, the same "
+      "equilibria)"
+      "\n\n| delay | integrator | accuracy | largest angle error (deg) | where | worst "
+      "relative MSE change | evaluations |\n|---|---|---|---|---|---|---|\n");
+  struct Case {
+    IntegratorKind kind;
+    double accuracy;
+  };
+  for (double delay : {0.0, 0.025}) {
+    p.delay_s = delay;
+    std::vector<std::pair<KistemakerRun, double>> references;
+    KistemakerProtocol tight = p;
+    tight.integrator = {IntegratorKind::kRungeKuttaMerson, 1e-9};
+    std::vector<std::string> names;
+    for (const auto& [model, e] :
+         {std::pair{&female, &eps}, std::pair{&male, &male_eps}}) {
+      for (const ControllerRow& r : p.controllers) {
+        const KistemakerRun ref = runKistemaker(*model, *e, r, tight, {});
+        references.push_back({ref, scoreRun(ref, reference, tight).mse_deg2});
+        names.push_back(model->name + " " + r.label());
+      }
+    }
+    for (const Case& c : {Case{IntegratorKind::kRungeKuttaMerson, 1e-5},
+                          Case{IntegratorKind::kDormandPrince, 1e-5},
+                          Case{IntegratorKind::kDormandPrince, 1e-6},
+                          Case{IntegratorKind::kDormandPrince, 1e-7}}) {
+      KistemakerProtocol q = p;
+      q.integrator.kind = c.kind;
+      q.integrator.accuracy = c.accuracy;
+      double worst = 0, worst_mse = 0;
+      long evaluations = 0;
+      std::string where;
+      std::size_t k = 0;
+      for (const auto& [model, e] :
+           {std::pair{&female, &eps}, std::pair{&male, &male_eps}}) {
+        for (const ControllerRow& r : p.controllers) {
+          const KistemakerRun run = runKistemaker(*model, *e, r, q, {});
+          const KistemakerRun& ref = references[k].first;
+          evaluations += run.stats.realizations;
+          for (std::size_t i = 0; i < ref.angle_deg.t.size(); ++i) {
+            const double d = std::fabs(sampleAt(run.angle_deg, ref.angle_deg.t[i]) -
+                                       ref.angle_deg.value[i]);
+            if (d > worst) {
+              worst = d;
+              where = names[k] + " at " +
+                      std::to_string(ref.angle_deg.t[i]).substr(0, 5) + " s";
+            }
+          }
+          const double mse = scoreRun(run, reference, q).mse_deg2;
+          worst_mse = std::max(worst_mse, std::fabs(mse / references[k].second - 1));
+          ++k;
+        }
+      }
+      std::printf("| %.0f ms | %s | %g | %.3g | %s | %.3g %% | %ld |\n", delay * 1e3,
+                  integratorName(c.kind), c.accuracy, worst, where.c_str(),
+                  100 * worst_mse, evaluations);
+    }
+  }
 }
 
 int runBench(const std::vector<std::string>& only, const std::string& eps_path) {
@@ -236,7 +309,8 @@ int runBench(const std::vector<std::string>& only, const std::string& eps_path) 
     benchSingleMuscle();
   }
   if (!wanted(only, "muscle") && !wanted(only, "kistemaker") && !wanted(only, "count") &&
-      !wanted(only, "integrators") && !wanted(only, "optimise") && !wanted(only, "lsdyna")) {
+      !wanted(only, "integrators") && !wanted(only, "optimise") &&
+      !wanted(only, "lsdyna") && !wanted(only, "accuracy")) {
     return 0;
   }
 
@@ -252,6 +326,7 @@ int runBench(const std::vector<std::string>& only, const std::string& eps_path) 
   }
 
   if (wanted(only, "lsdyna")) benchLsDyna(female, eps, p);
+  if (wanted(only, "accuracy")) benchAccuracy(female, eps, p);
 
   if (wanted(only, "kistemaker")) {
     header(
@@ -403,8 +478,8 @@ int main(int argc, char** argv) {
       "real-time factor, integrator steps, realizations). Run from the repository root."};
   std::vector<std::string> only;
   app.add_option("--only", only, "sections to run (default: all)")
-      ->check(
-          CLI::IsMember({"muscle", "kistemaker", "count", "integrators", "optimise", "lsdyna"}));
+      ->check(CLI::IsMember({"muscle", "kistemaker", "count", "integrators", "optimise",
+                             "lsdyna", "accuracy"}));
   std::string eps_path;
   app.add_option("--eps", eps_path,
                  "the female arm's equilibria (eps.json) for the simulation cases, "
