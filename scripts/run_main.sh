@@ -9,7 +9,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
-scripts/build.sh
+scripts/build.sh ehtm  # the program alone: the tests and Python build with scripts/test.sh
 mkdir -p results
 build/apps/ehtm kistemaker --out results/kistemaker "$@"
 /usr/bin/python3 scripts/plot_kistemaker.py results/kistemaker

@@ -17,6 +17,11 @@ using test::expectExit;
 using test::runEhtm;
 
 const std::string kArm = test::dataPath("two_muscle_arm.json");
+// The study's inputs by absolute path: the test runs in the build folder.
+const std::string kStudyInputs = " --protocol " +
+                                 test::sourcePath(test::kKistemakerProtocol) +
+                                 " --source-model " + test::sourcePath(test::kFemaleArm) +
+                                 " --target-model " + test::sourcePath(test::kMaleArm);
 
 std::string runCsv() {
   const std::string csv = test::tempPath("report_cli_run.csv");
@@ -52,11 +57,12 @@ TEST(ReportCli, BadInputsAreInputErrors) {
   const std::string dir = test::tempPath("report_cli_folder");
   fs::remove_all(dir);
   fs::create_directories(dir);
-  expectExit("report " + dir, 2, {dir + "/table.csv"});
+  expectExit("report " + dir + kStudyInputs, 2, {dir + "/table.csv"});
   std::ofstream(dir + "/table.csv") << "arm,controller\nsomeone_else,alpha\n";
-  expectExit("report " + dir, 2, {"someone_else", "neither of the protocol's"});
+  expectExit("report " + dir + kStudyInputs, 2,
+             {"someone_else", "neither of the protocol's"});
   std::ofstream(dir + "/table.csv") << "arm,controller\nviva_female,../../etc\n";
-  expectExit("report " + dir, 2, {"../../etc", "letters, digits"});
+  expectExit("report " + dir + kStudyInputs, 2, {"../../etc", "letters, digits"});
   // An output that is a folder is refused, not replaced.
   expectExit("report " + csv + " --model " + kArm + " --out " + dir, 2, {dir});
   expectExit("report " + dir + " " + csv + " --model " + kArm, 2, {"a folder"});
