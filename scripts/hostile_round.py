@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """A hostile round against the `ehtm` program: mutated inputs (the Python fuzz
-test's mutations, written as files) for simulate, muscle, kistemaker, export
-and import, each run in an empty folder with its outputs in out/. Counts the
+test's mutations, written as files) for simulate, muscle, kistemaker, export,
+import and report (a mutated model, or a run CSV with one cell replaced), each run in an empty folder with its outputs in out/. Counts the
 exit codes and fails on a signal, an exit code outside 0-3, a run past its
 time limit, a NaN or inf in an output, or a file outside out/.
 
@@ -61,6 +61,12 @@ def main():
     rng = random.Random(seed)
     print(f"hostile round: {runs} runs, seed {seed}")
     load = lambda n: json.load(open(os.path.join(DATA, n)))
+    # One run CSV for the report cases, made once.
+    fixtures = tempfile.mkdtemp(prefix="hostile_fixtures_")
+    run_csv = os.path.join(fixtures, "run.csv")
+    subprocess.run([ehtm, "simulate", "--model", os.path.join(DATA, "two_muscle_arm.json"),
+                    "--protocol", os.path.join(DATA, "two_muscle_protocol.json"),
+                    "--out", run_csv], check=True, capture_output=True, timeout=60)
     cases = [
         ("simulate", "two_muscle_protocol.json",
          lambda f, o: ["simulate", "--model", os.path.join(DATA, "two_muscle_arm.json"),
@@ -79,6 +85,11 @@ def main():
          lambda f, o: ["export", "lsdyna", "--model", os.path.join(DATA, "two_muscle_arm.json"),
                        "--eps", f, "--protocol", os.path.join(DATA, "two_muscle_kistemaker.json"),
                        "--out", o + "/deck"]),
+        ("report-model", "two_muscle_arm.json",
+         lambda f, o: ["report", run_csv, "--model", f, "--out", o + "/r.html"]),
+        ("report-csv", None,
+         lambda f, o: ["report", f, "--model", os.path.join(DATA, "two_muscle_arm.json"),
+                       "--out", o + "/r.html"]),
     ]
     codes, failures = {}, []
     for i in range(runs):
@@ -87,9 +98,19 @@ def main():
         try:
             work, out = os.path.join(box, "work"), os.path.join(box, "work", "out")
             os.makedirs(out)
-            f = os.path.join(box, "input.json")
-            doc = mutate(load(fixture), rng)
-            write(f, doc)
+            if fixture is None:  # a run CSV with one cell replaced
+                f = os.path.join(box, "input.csv")
+                lines = open(run_csv).read().splitlines()
+                row = rng.randrange(len(lines))
+                cells = lines[row].split(",")
+                cells[rng.randrange(len(cells))] = str(rng.choice(
+                    ["nan", "inf", "", "x", "1e999", "-1e308", "0", "1,2", "t"]))
+                lines[row] = ",".join(cells)
+                with open(f, "w") as out_file:
+                    out_file.write("\n".join(lines) + "\n")
+            else:
+                f = os.path.join(box, "input.json")
+                write(f, mutate(load(fixture), rng))
             keep = os.environ.get("HOSTILE_KEEP")
             try:
                 r = subprocess.run([ehtm] + args(f, out), cwd=work, capture_output=True,
@@ -105,7 +126,9 @@ def main():
             for dirpath, _, files in os.walk(box):
                 for fn in files:
                     p = os.path.join(dirpath, fn)
-                    if p != f and not p.startswith(out):
+                    if p == f:
+                        continue
+                    if not p.startswith(out):
                         failures.append(f"{name} #{i}: wrote {p}")
                     elif p.endswith(".csv"):
                         text = open(p, errors="replace").read()
@@ -116,6 +139,7 @@ def main():
                                 shutil.copy(f, os.path.join(keep, f"{name}_{i}.json"))
         finally:
             shutil.rmtree(box, ignore_errors=True)
+    shutil.rmtree(fixtures, ignore_errors=True)
     print("exit codes:", dict(sorted(codes.items())))
     for line in failures:
         print("FAIL", line)

@@ -323,3 +323,21 @@ def test_a_runs_report_holds_its_rows_and_bad_arguments_are_input_errors(tmp_pat
                  lambda: run.report(tmp_path)):  # a folder is never replaced
         with pytest.raises(ehtm.InputError):
             call()
+
+
+def test_a_studys_report_holds_every_row_and_its_records(tmp_path):
+    arm = ehtm.Arm.from_file(TWO_ARM)
+    with open(os.path.join(DATA, "two_muscle_kistemaker.json")) as f:
+        protocol = json.load(f)
+    protocol["optimisation"] = {"starts": 1}
+    study = ehtm.kistemaker(protocol, arm, arm)
+    page = tmp_path / "study.html"
+    study.report(page)
+    data = page.read_text().split('<script type="application/json" id="ehtm-data">', 1)[1]
+    doc = json.loads(data.split("</script>", 1)[0])
+    names = [p["name"] for p in doc["animation"]["panels"]]
+    assert names == list(study.runs) and len(names) == 2 * len(protocol["controllers"])
+    table = doc["tables"][0]
+    assert len(table["rows"]) == len(study.records)
+    mse = table["columns"].index("mse_deg2")
+    assert [r[mse] for r in table["rows"]] == [r["mse_deg2"] for r in study.records]
