@@ -15,6 +15,7 @@ import os
 import pathlib
 import subprocess
 import sys
+import time
 
 import pytest
 from PIL import Image, ImageChops
@@ -125,6 +126,22 @@ def test_slider_draws_the_forearm_at_the_csvs_angle(page, study):
         turned = drawn_angle_deg(forearm(page, row)) - start
         expected = angle_at(study, run, 1.5) - angle_at(study, run, 0.0)
         assert abs(turned - expected) < 1.0, (row, turned, expected)
+
+
+def test_play_moves_the_arm_on_its_own(page, study):
+    row = "viva_female lambda"
+    set_time(page, 0)
+    start = forearm(page, row)["points"]
+    page.evaluate("document.getElementById('speed').value = '1';"
+                  "document.getElementById('play').click()")
+    time.sleep(1.0)
+    page.evaluate("document.getElementById('play').click()")  # pause
+    t = float(page.evaluate("document.getElementById('time-label').textContent").split()[0])
+    assert 0.3 < t < 3.0  # about the wall time passed, at 1x
+    assert forearm(page, row)["points"] != start
+    label = page.evaluate("document.getElementById('time-label').textContent")
+    time.sleep(0.3)
+    assert page.evaluate("document.getElementById('time-label').textContent") == label  # paused
 
 
 def test_screenshots_differ_where_the_forearm_moved(page, study):
