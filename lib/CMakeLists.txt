@@ -26,6 +26,11 @@ target_include_directories(ehtm_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ehtm_common PUBLIC nlohmann_json::nlohmann_json PRIVATE ehtm_warnings)
 target_link_libraries(ehtm_muscle PUBLIC ehtm_common)
 
+# lib/model: models as data (no Simbody): OpenSim's functions of a coordinate.
+add_library(ehtm_model model/coordinate_function.cpp)
+target_include_directories(ehtm_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ehtm_model PUBLIC ehtm_common PRIVATE ehtm_warnings)
+
 # lib/control: the controllers inside the muscle, and a muscle with its
 # controller, pure functions (no Simbody).
 add_library(ehtm_control control/controlled_muscle.cpp control/controller.cpp control/delay_line.cpp
