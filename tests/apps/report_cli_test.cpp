@@ -23,8 +23,9 @@ const std::string kStudyInputs = " --protocol " +
                                  " --source-model " + test::sourcePath(test::kFemaleArm) +
                                  " --target-model " + test::sourcePath(test::kMaleArm);
 
-std::string runCsv() {
-  const std::string csv = test::tempPath("report_cli_run.csv");
+// Each test its own file: ctest runs them at once.
+std::string runCsv(const std::string& name) {
+  const std::string csv = test::tempPath(name + ".csv");
   const test::Result r =
       runEhtm("simulate --model " + kArm + " --protocol " +
               test::dataPath("two_muscle_protocol.json") + " --out " + csv);
@@ -33,8 +34,8 @@ std::string runCsv() {
 }
 
 TEST(ReportCli, WritesAPageOfRuns) {
-  const std::string csv = runCsv();
-  const std::string page = test::tempPath("report_cli_run.html");
+  const std::string csv = runCsv("report_cli_page");
+  const std::string page = test::tempPath("report_cli_page.html");
   fs::remove(page);
   const test::Result r = runEhtm("report " + csv + " --model " + kArm);
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -42,11 +43,11 @@ TEST(ReportCli, WritesAPageOfRuns) {
   std::stringstream text;
   text << in.rdbuf();
   EXPECT_NE(text.str().find("\"panels\":[{"), std::string::npos);
-  EXPECT_NE(text.str().find("report_cli_run"), std::string::npos);
+  EXPECT_NE(text.str().find("report_cli_page"), std::string::npos);
 }
 
 TEST(ReportCli, BadInputsAreInputErrors) {
-  const std::string csv = runCsv();
+  const std::string csv = runCsv("report_cli_bad");
   expectExit("report", 2, {"inputs"});
   expectExit("report " + csv, 2, {"--model", "required"});
   expectExit("report /nonexistent/run.csv --model " + kArm, 2, {"/nonexistent/run.csv"});
