@@ -157,7 +157,7 @@ nlohmann::json armRunsReport(const std::vector<ReportRun>& runs,
        {{"key", "force"},
         {"label", "force"},
         {"unit", "N"},
-        {"max", rounded(max_force, 3)}}});
+        {"max", max_force > 0 ? rounded(max_force, 3) : 1.0}}});
   animation["note"] =
       "Each panel is one row's arm in its sagittal plane, drawn from the model's "
       "geometry at the run's angle; the muscles are coloured by the chosen signal. "

@@ -182,7 +182,7 @@ function buildFigures() {
 
 const VIRIDIS = [[68, 1, 84], [59, 82, 139], [33, 145, 140], [94, 201, 98], [253, 231, 37]];
 function colourOf(x) {
-  const f = Math.min(Math.max(x, 0), 1) * (VIRIDIS.length - 1);
+  const f = (Number.isFinite(x) ? Math.min(Math.max(x, 0), 1) : 0) * (VIRIDIS.length - 1);
   const i = Math.min(Math.floor(f), VIRIDIS.length - 2), w = f - i;
   const c = VIRIDIS[i].map((a, k) => Math.round(a + w * (VIRIDIS[i + 1][k] - a)));
   return "rgb(" + c.join(",") + ")";
