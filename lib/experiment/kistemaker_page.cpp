@@ -68,16 +68,8 @@ void writeKistemakerReportFromFolder(const std::string& dir, const KistemakerPro
     series.push_back(readTimeSeriesCsv(dir + "/" + name + ".csv"));
     runs.push_back({arm + " " + r[row_column], model, &series.back()});
   }
-  const std::string ref_path = dir + "/reference.csv";
-  const TimeSeries ref = readTimeSeriesCsv(ref_path);
-  const CsvTable ref_columns{ref.columns, {}};
-  const std::size_t angle = ref_columns.column("angle_deg", ref_path);
-  ReportReference reference{"reference", {}, {}};
-  for (const std::vector<double>& row : ref.rows) {
-    reference.t_s.push_back(row[0]);
-    reference.angle_deg.push_back(row[angle]);
-  }
-  writeReportPage(document(table, runs, reference), path);
+  writeReportPage(document(table, runs, reference(readReferenceCsv(dir + "/reference.csv"))),
+                  path);
 }
 
 }  // namespace ehtm
