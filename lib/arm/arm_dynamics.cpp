@@ -5,13 +5,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "arm/eigen_vec3.h"
+
 namespace ehtm {
 
 namespace {
-
-Eigen::Vector3d eigen(const Vec3d& v) {
-  return {v[0], v[1], v[2]};
-}
 
 const MuscleHistory kNoHistory{};
 
@@ -22,15 +20,15 @@ ArmDynamics::ArmDynamics(const ArmModel& model, const ArmSetup& setup,
     : model_(model),
       setup_(setup),
       layout_(std::move(layout)),
-      axis_(eigen(model.elbow.axis).normalized()),
-      elbow_m_(eigen(model.elbow.location_m)) {
+      axis_(toEigen(model.elbow.axis).normalized()),
+      elbow_m_(toEigen(model.elbow.location_m)) {
   const ForearmSegment& f = model.forearm;
   Eigen::Matrix3d I_com;
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) I_com(r, c) = f.inertia_about_com_kg_m2[r][c];
   }
   inertia_kg_m2_ = axis_.dot(I_com * axis_) +
-                   f.mass_kg * axis_.cross(eigen(f.com_m) - elbow_m_).squaredNorm();
+                   f.mass_kg * axis_.cross(toEigen(f.com_m) - elbow_m_).squaredNorm();
   for (std::size_t i = 0; i < model.muscles.size(); ++i) {
     const ArmMuscle& m = model.muscles[i];
     Muscle d{MuscleModel(m.params, model.name + ": " + m.id),
@@ -41,16 +39,16 @@ ArmDynamics::ArmDynamics(const ArmModel& model, const ArmSetup& setup,
              std::nullopt};
     if (m.wrap_cylinder) {
       d.wrap =
-          WrapCylinder{eigen(m.wrap_cylinder->center_m), eigen(m.wrap_cylinder->axis),
+          WrapCylinder{toEigen(m.wrap_cylinder->center_m), toEigen(m.wrap_cylinder->axis),
                        m.wrap_cylinder->radius_m, m.wrap_cylinder->sense};
     }
     for (std::size_t k = 0; k + 1 < m.path.size(); ++k) {
       const PathPoint& a = m.path[k];
       const PathPoint& b = m.path[k + 1];
       if (a.body == b.body) {
-        d.constant_length_m += (eigen(b.p_m) - eigen(a.p_m)).norm();
+        d.constant_length_m += (toEigen(b.p_m) - toEigen(a.p_m)).norm();
       } else {
-        Crossing c{eigen(a.p_m), eigen(b.p_m), a.body == ArmBody::kForearm,
+        Crossing c{toEigen(a.p_m), toEigen(b.p_m), a.body == ArmBody::kForearm,
                    b.body == ArmBody::kForearm, std::nullopt};
         if (d.wrap && !c.from_forearm) c.fixed_from = preparedWrapEnd(*d.wrap, c.from);
         d.crossings.push_back(c);
@@ -97,8 +95,8 @@ double ArmDynamics::passiveTorque(const ArmStepContext& context, double t, doubl
   if (e.damping_N_m_s_per_rad > 0) tau -= e.damping_N_m_s_per_rad * u;
   if (setup_.gravity) {
     const ForearmSegment& f = model_.forearm;
-    tau += axis_.dot(
-        (R * (eigen(f.com_m) - elbow_m_)).cross(f.mass_kg * eigen(model_.gravity_m_s2)));
+    tau += axis_.dot((R * (toEigen(f.com_m) - elbow_m_))
+                         .cross(f.mass_kg * toEigen(model_.gravity_m_s2)));
   }
   for (const ExternalLoad& load : setup_.loads) {
     const double size = load.schedule.valueOnPiece(context.t_active_s, t);
@@ -106,7 +104,7 @@ double ArmDynamics::passiveTorque(const ArmStepContext& context, double t, doubl
       tau += size;
     } else {
       tau += axis_.dot(
-          (R * (eigen(load.point_m) - elbow_m_)).cross(size * eigen(load.direction)));
+          (R * (toEigen(load.point_m) - elbow_m_)).cross(size * toEigen(load.direction)));
     }
   }
   const JointLock& lock = setup_.joint_lock;

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "arm/arm_model.h"
+#include "arm/eigen_vec3.h"
 
 namespace ehtm {
 
@@ -15,9 +16,6 @@ inline SimTK::Vec3 toSimTK(const Vec3d& v) {
   return {v[0], v[1], v[2]};
 }
 inline SimTK::Vec3 toSimTK(const Eigen::Vector3d& v) {
-  return {v[0], v[1], v[2]};
-}
-inline Eigen::Vector3d toEigen(const Vec3d& v) {
   return {v[0], v[1], v[2]};
 }
 inline Eigen::Vector3d toEigen(const SimTK::Vec3& v) {

@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "arm/arm_figure.h"
+#include "arm/eigen_vec3.h"
 #include "common/input_error.h"
 #include "common/units.h"
 
@@ -165,8 +166,7 @@ nlohmann::json armRunsReport(const std::vector<ReportRun>& runs,
   for (const ReportRun& run : runs) {
     const TimeSeries& s = *run.series;
     const ArmModel& model = *run.model;
-    const Eigen::Vector3d elbow(model.elbow.location_m[0], model.elbow.location_m[1],
-                                model.elbow.location_m[2]);
+    const Eigen::Vector3d elbow = toEigen(model.elbow.location_m);
     const int angle = columnIndex(s, "angle_deg");
     std::vector<int> stim, q, force;
     for (const ArmMuscle& m : model.muscles) {

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "arm/arm_system.h"
+#include "arm/eigen_vec3.h"
 #include "arm_fixtures.h"
 #include "common/units.h"
 
@@ -53,9 +54,7 @@ TEST(ArmFigure, DrawnPathsAreTheMusclesLengths) {
 
 TEST(ArmFigure, ForearmTurnsByTheElbowAngle) {
   const ArmModel model = test::femaleArm();
-  const Eigen::Vector3d axis =
-      Eigen::Vector3d(model.elbow.axis[0], model.elbow.axis[1], model.elbow.axis[2])
-          .normalized();
+  const Eigen::Vector3d axis = toEigen(model.elbow.axis).normalized();
   const auto direction = [&](double deg) {
     const ArmFigure figure = armFigure(model, deg * kRadPerDeg);
     const FigureLine& forearm = figure.bodies.at(1);
@@ -72,8 +71,7 @@ TEST(ArmFigure, ForearmTurnsByTheElbowAngle) {
   const FigureLine& upper = figure.bodies.at(0);
   EXPECT_EQ(upper.name, "upper_arm");
   // The upper arm stands against gravity.
-  const Eigen::Vector3d g(model.gravity_m_s2[0], model.gravity_m_s2[1],
-                          model.gravity_m_s2[2]);
+  const Eigen::Vector3d g = toEigen(model.gravity_m_s2);
   EXPECT_NEAR(
       (upper.points.front() - upper.points.back()).normalized().dot(-g.normalized()), 1.0,
       1e-12);

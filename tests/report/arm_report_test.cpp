@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "arm/arm_figure.h"
+#include "arm/eigen_vec3.h"
 #include "arm_fixtures.h"
 #include "common/input_error.h"
 #include "common/units.h"
@@ -56,8 +57,7 @@ TEST(ArmReport, PlotsHoldEveryRunThinnedAndFramesFollowTheAngle) {
   EXPECT_EQ(anim["colour"][2]["max"], 400.0);  // the second muscle's 200 N/s for 2 s
   const nlohmann::json& frame = anim["panels"][1]["frames"][30];  // t = 1.5 s, 75 deg
   const ArmFigure f = armFigure(model, 75 * kRadPerDeg);
-  const Eigen::Vector3d elbow(model.elbow.location_m[0], model.elbow.location_m[1],
-                              model.elbow.location_m[2]);
+  const Eigen::Vector3d elbow = toEigen(model.elbow.location_m);
   const Eigen::Vector3d tip = f.bodies[1].points.back() - elbow;
   for (int k = 0; k < 3; ++k)
     EXPECT_NEAR(frame["b"][1][3 + k].get<double>(), tip[k] * 1e3, 0.05);
