@@ -1,9 +1,8 @@
 // `ehtm report`: one self-contained report.html (report/report_page.h) of a
 // Kistemaker study's folder, or of `ehtm simulate` runs on one model.
 
-#include <sys/stat.h>
-
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,23 +25,6 @@ struct ReportOptions {
   ReportSettings settings;
 };
 
-bool isFolder(const std::string& path) {
-  struct stat st {};
-  return ::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
-}
-
-std::string stem(const std::string& path) {
-  const std::size_t dot = path.rfind('.'), slash = path.rfind('/');
-  return dot == std::string::npos || (slash != std::string::npos && dot < slash)
-             ? path
-             : path.substr(0, dot);
-}
-
-std::string baseName(const std::string& path) {
-  const std::size_t slash = path.rfind('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
 void runsReport(const ReportOptions& o, const std::string& out) {
   if (o.model.empty()) {
     throw InputError("--model: required for run CSV files (" + o.inputs.front() +
@@ -54,7 +36,7 @@ void runsReport(const ReportOptions& o, const std::string& out) {
   std::vector<ReportRun> runs;
   for (const std::string& path : o.inputs) {
     series.push_back(readTimeSeriesCsv(path));
-    runs.push_back({stem(baseName(path)), &model, &series.back()});
+    runs.push_back({std::filesystem::path(path).stem().string(), &model, &series.back()});
   }
   nlohmann::json doc = armRunsReport(runs, std::nullopt, o.settings);
   doc["title"] = model.name + ": " + std::to_string(runs.size()) + " run" +
@@ -91,10 +73,12 @@ void addReportCommand(CLI::App& app) {
       ->check(CLI::Range(10, 100000))
       ->capture_default_str();
   cmd->callback([o] {
-    const bool folder = o->inputs.size() == 1 && isFolder(o->inputs.front());
-    const std::string out = !o->out.empty() ? o->out
-                            : folder        ? o->inputs.front() + "/report.html"
-                                            : stem(o->inputs.front()) + ".html";
+    namespace fs = std::filesystem;
+    const bool folder = o->inputs.size() == 1 && fs::is_directory(o->inputs.front());
+    const std::string out =
+        !o->out.empty() ? o->out
+        : folder        ? o->inputs.front() + "/report.html"
+                        : fs::path(o->inputs.front()).replace_extension(".html").string();
     if (folder) {
       const KistemakerProtocol p = readKistemakerProtocol(o->study.protocol);
       const ArmModel source = readArmModel(o->study.source_model);
@@ -102,7 +86,7 @@ void addReportCommand(CLI::App& app) {
       writeKistemakerReportFromFolder(o->inputs.front(), p, source, target, out);
     } else {
       for (const std::string& path : o->inputs) {
-        if (isFolder(path)) {
+        if (fs::is_directory(path)) {
           throw InputError(path +
                            ": a folder; give one study folder alone, or run CSV files");
         }
