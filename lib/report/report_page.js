@@ -235,23 +235,18 @@ function buildAnimation() {
     title.setAttribute("font-size", panel.radius_mm / 10);
     title.textContent = panel.name;
     svg.appendChild(title);
-    panel.bodies.forEach((name) => {
+    const polyline = (kind, name, width) => {
       const line = document.createElementNS(SVG, "polyline");
-      line.classList.add("body");
+      line.classList.add(kind);
       line.dataset.name = name;
-      line.style.strokeWidth = panel.radius_mm / 30;
-      svg.appendChild(line);
-    });
-    A.muscles.forEach((name) => {
-      const line = document.createElementNS(SVG, "polyline");
-      line.classList.add("muscle");
-      line.dataset.name = name;
-      line.style.strokeWidth = panel.radius_mm / 120;
+      line.style.strokeWidth = width;
       const tip = document.createElementNS(SVG, "title");
       tip.textContent = name;
       line.appendChild(tip);
       svg.appendChild(line);
-    });
+    };
+    panel.bodies.forEach((name) => polyline("body", name, panel.radius_mm / 30));
+    A.muscles.forEach((name) => polyline("muscle", name, panel.radius_mm / 120));
     ui("panels").appendChild(svg);
     panel.svg = svg;
   }
