@@ -263,9 +263,13 @@ void benchAccuracy(const ArmModel& female, const EquilibriumSet& eps,
         names.push_back(model->name + " " + r.label());
       }
     }
+    // rk_merson 1e-5 was the default before issue 25; the default is
+    // IntegratorSettings{} (the row marked "default").
     for (const Case& c : {Case{IntegratorKind::kRungeKuttaMerson, 1e-5},
                           Case{IntegratorKind::kDormandPrince, 1e-5},
                           Case{IntegratorKind::kDormandPrince, 1e-6},
+                          Case{IntegratorSettings{}.kind, IntegratorSettings{}.accuracy},
+                          Case{IntegratorKind::kDormandPrince, 2e-7},
                           Case{IntegratorKind::kDormandPrince, 1e-7}}) {
       KistemakerProtocol q = p;
       q.integrator.kind = c.kind;
@@ -294,8 +298,11 @@ void benchAccuracy(const ArmModel& female, const EquilibriumSet& eps,
           ++k;
         }
       }
-      std::printf("| %.0f ms | %s | %g | %.3g | %s | %.3g %% | %ld |\n", delay * 1e3,
-                  integratorName(c.kind), c.accuracy, worst, where.c_str(),
+      const bool is_default = c.kind == IntegratorSettings{}.kind &&
+                              c.accuracy == IntegratorSettings{}.accuracy;
+      std::printf("| %.0f ms | %s | %g%s | %.3g | %s | %.3g %% | %ld |\n", delay * 1e3,
+                  integratorName(c.kind), c.accuracy, is_default ? " (default)" : "", worst,
+                  where.c_str(),
                   100 * worst_mse, evaluations);
     }
   }

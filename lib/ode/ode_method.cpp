@@ -17,7 +17,10 @@ PlannedStep planStep(const OdeOptions& options, double proposed, double t, doubl
   if (options.max_step_s > 0) h = std::min(h, options.max_step_s);
   const double remaining = t_end - t;
   bool last = false;
-  if (h >= remaining * (1 - 1e-12) || (!fixed && 1.1 * h >= remaining)) {
+  // A fixed step that would leave a remainder of rounding size (t summed step
+  // by step misses a breakpoint by a few ulps) takes that remainder along.
+  if (h >= remaining * (1 - 1e-12) || (fixed && remaining - h <= 1e-9 * h) ||
+      (!fixed && 1.1 * h >= remaining)) {
     h = remaining;
     last = true;
   } else if (!fixed && 2 * h > remaining) {

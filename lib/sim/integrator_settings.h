@@ -13,7 +13,7 @@
 namespace ehtm {
 
 enum class IntegratorKind {
-  kRungeKuttaMerson,    ///< "rk_merson": 4th order, error controlled (default)
+  kRungeKuttaMerson,    ///< "rk_merson": 4th order, error controlled
   kRungeKutta3,         ///< "rk3": 3rd order, error controlled
   kRungeKuttaFeldberg,  ///< "rk_feldberg": 4(5), error controlled
   kCPodes,              ///< "cpodes": BDF/Newton, for stiff problems
@@ -24,13 +24,18 @@ enum class IntegratorKind {
   kRosenbrockW,
   /// "dormand_prince": DOPRI5, 5(4), explicit, error controlled
   /// (ode/dormand_prince.h); the run loop's own, over a system's direct
-  /// right-hand side where it has one (the arm: arm/arm_dynamics.h).
+  /// right-hand side where it has one (the arm: arm/arm_dynamics.h). The
+  /// default.
   kDormandPrince,
 };
 
 struct IntegratorSettings {
-  IntegratorKind kind{IntegratorKind::kRungeKuttaMerson};
-  double accuracy{1e-5};     ///< relative accuracy of the error control [-]
+  IntegratorKind kind{IntegratorKind::kDormandPrince};
+  /// Relative accuracy of the error control [-]. The default holds every row
+  /// of the Kistemaker protocol on both arms within 0.01 deg of the converged
+  /// solution with a 25 ms delay (docs/performance.md: the delayed loops'
+  /// phase error follows the accuracy, not the method).
+  double accuracy{kDefaultAccuracy};
   double max_step_s{0.0};    ///< largest step [s]; 0: no limit
   double fixed_step_s{0.0};  ///< > 0: take fixed steps of this size [s]
   /// The run's bound on work: a run that needs more steps fails (exit 3,
@@ -38,6 +43,7 @@ struct IntegratorSettings {
   long max_steps{kDefaultMaxSteps};
   double max_wall_s{0.0};  ///< > 0: a run that takes longer fails [s of wall time]
   static constexpr long kDefaultMaxSteps = 5'000'000;
+  static constexpr double kDefaultAccuracy = 5e-7;
 };
 
 /// The integrators' names in files: rk_merson, rk3, ...

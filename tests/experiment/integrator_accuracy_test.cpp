@@ -1,5 +1,6 @@
-// The default integrator settings against a tight reference on the
-// Kistemaker protocol, and the output interval's independence.
+// The default integrator settings and the project's methods against a tight
+// reference on the Kistemaker protocol, and the output interval's
+// independence.
 
 #include <gtest/gtest.h>
 
@@ -27,27 +28,6 @@ struct Fixture {
   }
 };
 
-// Documented in docs/performance.md: the default (rk_merson, accuracy 1e-5) keeps the
-// elbow angle within 0.01 deg of a run at accuracy 1e-9 over the protocol.
-TEST(IntegratorAccuracy, DefaultSettingsStayWithinTheDocumentedErrorOfATightRun) {
-  const Fixture f;
-  KistemakerProtocol tight = f.protocol;
-  tight.integrator.accuracy = 1e-9;
-  for (ControllerType type :
-       {ControllerType::kAlpha, ControllerType::kHybridKistemaker}) {
-    const KistemakerRun normal = runKistemaker(f.model, f.eps, type, f.protocol, {});
-    const KistemakerRun reference = runKistemaker(f.model, f.eps, type, tight, {});
-    ASSERT_EQ(normal.angle_deg.t.size(), reference.angle_deg.t.size());
-    double worst = 0;
-    for (std::size_t i = 0; i < normal.angle_deg.t.size(); ++i) {
-      worst = std::max(
-          worst, std::fabs(normal.angle_deg.value[i] - reference.angle_deg.value[i]));
-    }
-    EXPECT_LT(worst, 0.01) << controllerTypeName(type);
-    EXPECT_LT(normal.stats.realizations, reference.stats.realizations);
-  }
-}
-
 double largestAngleDifference(const KistemakerRun& a, const KistemakerRun& b) {
   EXPECT_EQ(a.angle_deg.t.size(), b.angle_deg.t.size());
   double worst = 0;
@@ -56,29 +36,55 @@ double largestAngleDifference(const KistemakerRun& a, const KistemakerRun& b) {
   return worst;
 }
 
-// The project's methods (rosenbrock_w over the realizations, dormand_prince
-// over the arm's direct right-hand side) at the default accuracy against the
-// rk_merson 1e-9 reference on the hybrid protocol, through both switches and
-// the unlocking of the elbow: within 0.01 deg, as the default rk_merson.
-// With a 25 ms delay (trial stages read only the accepted history) the
-// delayed loop amplifies every method's local errors: docs/performance.md documents
-// 0.05 deg for the explicit methods there, rk_merson's 0.014 included.
+KistemakerProtocol tightReference(const KistemakerProtocol& p) {
+  KistemakerProtocol tight = p;
+  tight.integrator.kind = IntegratorKind::kRungeKuttaMerson;
+  tight.integrator.accuracy = 1e-9;
+  return tight;
+}
+
+// The default settings (dormand_prince, 5e-7) against rk_merson at 1e-9, on
+// the rows where the error is largest (docs/performance.md: the lambda row's
+// sustained oscillation with the delay) and on the paper's two others: within
+// 0.01 deg without delay and 0.02 deg with a 25 ms delay, the documented
+// bounds, for fewer evaluations than the reference.
+TEST(IntegratorAccuracy, DefaultSettingsStayWithinTheDocumentedErrorOfATightRun) {
+  const Fixture f;
+  EXPECT_EQ(f.protocol.integrator.kind, IntegratorSettings{}.kind);
+  EXPECT_EQ(f.protocol.integrator.accuracy, IntegratorSettings{}.accuracy);
+  for (double delay : {0.0, 0.025}) {
+    KistemakerProtocol p = f.protocol;
+    p.delay_s = delay;
+    for (ControllerType type : {ControllerType::kAlpha, ControllerType::kLambda,
+                                ControllerType::kHybridKistemaker}) {
+      SCOPED_TRACE(std::string(controllerTypeName(type)) + ", delay " + std::to_string(delay));
+      const KistemakerRun run = runKistemaker(f.model, f.eps, type, p, {});
+      const KistemakerRun reference = runKistemaker(f.model, f.eps, type, tightReference(p), {});
+      ASSERT_FALSE(run.stats.failed) << run.stats.failure;
+      EXPECT_LT(largestAngleDifference(run, reference), delay > 0 ? 0.02 : 0.01);
+      EXPECT_LT(run.stats.realizations, reference.stats.realizations);
+    }
+  }
+}
+
+// The error-controlled methods at accuracy 1e-5 (the default before issue 25)
+// against the rk_merson 1e-9 reference on the hybrid protocol, through both
+// switches and the unlocking of the elbow: within 0.01 deg. With a 25 ms
+// delay (trial stages read only the accepted history) the delayed loop
+// amplifies every method's local errors: docs/performance.md documents 0.05
+// deg for the explicit methods there, rk_merson's 0.014 included.
 TEST(IntegratorAccuracy, TheProjectsMethodsStayWithinTheDocumentedErrorOfATightRun) {
   const Fixture f;
   for (double delay : {0.0, 0.025}) {
-    KistemakerProtocol tight = f.protocol;
-    tight.delay_s = delay;
-    tight.integrator.accuracy = 1e-9;
-    const KistemakerRun reference =
-        runKistemaker(f.model, f.eps, ControllerType::kHybridKistemaker, tight, {});
+    KistemakerProtocol p = f.protocol;
+    p.delay_s = delay;
+    p.integrator.accuracy = 1e-5;
+    const KistemakerRun reference = runKistemaker(f.model, f.eps, ControllerType::kHybridKistemaker,
+                                                  tightReference(p), {});
     for (IntegratorKind kind :
          {IntegratorKind::kRungeKuttaMerson, IntegratorKind::kRosenbrockW,
           IntegratorKind::kDormandPrince}) {
       SCOPED_TRACE(integratorName(kind));
-      // (rk_merson without delay: DefaultSettingsStayWithinTheDocumentedError...)
-      if (delay == 0 && kind == IntegratorKind::kRungeKuttaMerson) continue;
-      KistemakerProtocol p = f.protocol;
-      p.delay_s = delay;
       p.integrator.kind = kind;
       const KistemakerRun run =
           runKistemaker(f.model, f.eps, ControllerType::kHybridKistemaker, p, {});
@@ -98,8 +104,8 @@ TEST(IntegratorAccuracy, TheProjectsMethodsStayWithinTheDocumentedErrorOfATightR
 // ran past the switch at 1.5 s and the angle was 0.5 to 9 deg off.)
 TEST(IntegratorAccuracy, CPodesRestartsExactlyAtTheSwitches) {
   const Fixture f;
-  KistemakerProtocol tight = f.protocol, cpodes = f.protocol;
-  tight.integrator.accuracy = 1e-9;
+  const KistemakerProtocol tight = tightReference(f.protocol);
+  KistemakerProtocol cpodes = f.protocol;
   cpodes.integrator.kind = IntegratorKind::kCPodes;
   cpodes.integrator.accuracy = 1e-5;
   const KistemakerRun reference =

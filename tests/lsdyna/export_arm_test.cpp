@@ -276,13 +276,13 @@ TEST(LsDynaExport, TheCardReadInUmat41sOrderGivesEhtmsMuscleForces) {
     run.integrator.fixed_step_s = 1e-3;
     std::vector<double> f_ehtm, f_card;
     run.controller = asUmat41Runs(setup.controllers[i]);
-    ASSERT_FALSE(runSingleMuscle(muscle.params, run, [&](const SingleMuscleRow& r) {
-                   f_ehtm.push_back(r.F_MTU);
-                 }).failed);
+    const SimulationStats ehtm_run = runSingleMuscle(
+        muscle.params, run, [&](const SingleMuscleRow& r) { f_ehtm.push_back(r.F_MTU); });
+    ASSERT_FALSE(ehtm_run.failed) << ehtm_run.failure;
     run.controller = c;
-    ASSERT_FALSE(runSingleMuscle(q, run, [&](const SingleMuscleRow& r) {
-                   f_card.push_back(r.F_MTU);
-                 }).failed);
+    const SimulationStats card_run =
+        runSingleMuscle(q, run, [&](const SingleMuscleRow& r) { f_card.push_back(r.F_MTU); });
+    ASSERT_FALSE(card_run.failed) << card_run.failure;
     ASSERT_EQ(f_ehtm.size(), f_card.size());
     for (std::size_t k = 0; k < f_ehtm.size(); ++k) {
       ASSERT_TRUE(std::isfinite(f_ehtm[k]) && std::isfinite(f_card[k]));

@@ -144,6 +144,22 @@ TEST(DormandPrince, KeepsTheLargestStepAndEndsExactlyWhereAsked) {
   EXPECT_EQ(previous, 0.995);
 }
 
+// A fixed step must not leave a step of rounding size before the end (a
+// breakpoint that the summed times miss by a few ulps).
+TEST(DormandPrince, AFixedStepTakesARoundingSizedRemainderAlong) {
+  ExpSin rhs;
+  OdeOptions o;
+  o.fixed_step_s = 1e-3;
+  DormandPrince method(1, o);
+  const double t_end = 2e-3 * (1 + 1e-11);
+  double last = 0;
+  const Eigen::VectorXd y =
+      integrate(rhs, method, one(1.0), t_end, [&](double t, const Eigen::VectorXd&) { last = t; });
+  EXPECT_EQ(last, t_end);
+  EXPECT_EQ(method.counts().steps, 2);
+  EXPECT_NEAR(y[0], ExpSin::exact(t_end), 1e-12);
+}
+
 TEST(DormandPrince, FailsWithAStepFailureWhereTheRightHandSideCannotBeEvaluated) {
   DormandPrince method(1, OdeOptions{});
   test::expectStepFailureBeforeTheUnevaluableTime(method, 1e-6);

@@ -73,7 +73,7 @@ TEST(SingleMuscle, MatchesIndependentFixedStepIntegration) {
         PiecewiseLinear::parse("0:0,0.05:0,0.25:0.8,0.5:0.3", "stim");
     protocol.duration_s = 0.8;
     protocol.dt_out_s = 0.01;
-    protocol.integrator.accuracy = 1e-8;
+    protocol.integrator.accuracy = 1e-9;
     const auto rows = run(p, protocol);
 
     // Reference: RK4 at 10 us on the pure functions; the curves are evaluated
