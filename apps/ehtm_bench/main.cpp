@@ -26,6 +26,7 @@
 #include "arm/arm_system.h"
 #include "bench_support.h"
 #include "common/units.h"
+#include "common/input_error.h"
 #include "experiment/kistemaker_study.h"
 #include "lsdyna/export_arm.h"
 #include "lsdyna/import_deck.h"
@@ -52,11 +53,11 @@ double medianTimePerCall(int n, int reps, Body body) {
   return median(per_call);
 }
 
-void header(const char* title) {
+void header(const std::string& title) {
   std::printf(
       "\n%s\n\n| case | median wall time | real-time factor | steps | realizations |\n"
       "|---|---|---|---|---|\n",
-      title);
+      title.c_str());
 }
 
 void row(const std::string& label, double wall_s, double simulated_s,
@@ -336,9 +337,8 @@ int runBench(const std::vector<std::string>& only, const std::string& eps_path) 
   if (wanted(only, "accuracy")) benchAccuracy(female, eps, p);
 
   if (wanted(only, "kistemaker")) {
-    header(
-        "Kistemaker protocol (3 s), hybrid (Kistemaker) controller, female arm, "
-        "accuracy 1e-5");
+    header("Kistemaker protocol (3 s), hybrid (Kistemaker) controller, female arm, "
+           "accuracy " + formatNumber(p.integrator.accuracy));
     for (IntegratorKind kind :
          {IntegratorKind::kRungeKuttaMerson, IntegratorKind::kDormandPrince}) {
       for (double dt_out : {0.001, 0.01}) {

@@ -538,6 +538,7 @@ def _apply(values, params, base):
     model = copy.deepcopy(base["model"]) if any(
         q["path"].startswith("muscles.") for q in params) else base["model"]
     protocol = copy.deepcopy(base["protocol"])
+    base_params = {m["id"]: m["params"] for m in base["model"]["muscles"]}
     variation = {"stimulation_scale": 1.0, "elbow_load_N_m": 0.0}
     for v, q in zip(values, params):
         parts = q["path"].split(".")
@@ -547,8 +548,13 @@ def _apply(values, params, base):
                 target, key = (p.setdefault("activation", {}), parts[3]) if len(parts) == 4 \
                     else (p, parts[2])
                 if q["mode"] == "scale":
-                    full = _muscle_defaults(json.dumps(p, sort_keys=True))
-                    current = full["activation"][key] if len(parts) == 4 else full[key]
+                    # A field set in this sample (or in the model) scales from its
+                    # value; one left out from the base muscle's default.
+                    if key in target:
+                        current = target[key]
+                    else:
+                        full = _muscle_defaults(json.dumps(base_params[m["id"]], sort_keys=True))
+                        current = full["activation"][key] if len(parts) == 4 else full[key]
                     target[key] = current * v
                 else:
                     target[key] = v
