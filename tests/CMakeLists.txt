@@ -68,7 +68,8 @@ set_tests_properties(Python.Package PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;EHTM_BINARY=$<TARGET_FILE:ehtm>"
   TIMEOUT 300)
 
-ehtm_test(model_tests SOURCES model/coordinate_function_test.cpp LIBS ehtm_model)
+ehtm_test(model_tests SOURCES model/coordinate_function_test.cpp model/osim_reader_test.cpp
+  LIBS ehtm_model)
 ehtm_test(report_tests SOURCES report/arm_report_test.cpp LIBS ehtm_report)
 
 # The documentation site (docs/, Sphinx): warnings, broken links between
