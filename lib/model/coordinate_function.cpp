@@ -193,4 +193,19 @@ double CoordinateFunction::derivative(double x) const {
   return b_[i] + dx * (2 * c_[i] + 3 * dx * d_[i]);
 }
 
+double CoordinateFunction::secondDerivative(double x) const {
+  switch (kind_) {
+    case Kind::kConstant:
+    case Kind::kLinear:
+      return 0.0;
+    case Kind::kMultiplier:
+      return a_ * inner_->secondDerivative(x);
+    default:
+      break;
+  }
+  if (x < x_.front() || x > x_.back()) return 0.0;  // the linear continuations
+  const std::size_t i = interval(x);
+  return 2 * c_[i] + 6 * d_[i] * (x - x_[i]);
+}
+
 }  // namespace ehtm

@@ -49,6 +49,8 @@ class CoordinateFunction {
   double value(double x) const;
   /// d value / dx.
   double derivative(double x) const;
+  /// d^2 value / dx^2 (0 on the linear continuations outside the knots).
+  double secondDerivative(double x) const;
 
  private:
   CoordinateFunction() = default;

@@ -2,6 +2,7 @@
 
 #include <SimTKcommon.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -78,7 +79,9 @@ class Reader {
   bool v4_{true};
   MultibodyModel model_;
   std::map<std::string, int> ignored_;
-  std::set<int> typed_;  ///< coordinates whose file says their motion type (3.x)
+  std::set<int> typed_;
+  std::vector<std::string>
+      adjusted_;  ///< coordinates whose file says their motion type (3.x)
   /// Constraints and forces are read after the joints, whose coordinates they name.
   std::vector<std::pair<Element, std::string>> constraints_, forces_;
 };
@@ -227,6 +230,24 @@ void Reader::readBody(const Element& e, const std::string& where) {
     const char* tags[] = {"inertia_xx", "inertia_yy", "inertia_zz",
                           "inertia_xy", "inertia_xz", "inertia_yz"};
     for (int k = 0; k < 6; ++k) b.inertia_kg_m2[k] = number(e, tags[k], where, &zero);
+  }
+  auto& I = b.inertia_kg_m2;
+  for (int k = 0; k < 3; ++k)
+    if (I[k] < 0) fail(where + "/inertia", "a moment of inertia is negative");
+  const double largest = std::max({I[0], I[1], I[2]});
+  const bool physical = I[0] + I[1] >= I[2] && I[0] + I[2] >= I[1] && I[1] + I[2] >= I[0];
+  if (!physical) {
+    if (I[3] != 0 || I[4] != 0 || I[5] != 0)
+      fail(where + "/inertia", "its moments break the triangle inequality");
+    const std::string before =
+        formatNumber(I[0]) + " " + formatNumber(I[1]) + " " + formatNumber(I[2]);
+    for (int k = 0; k < 3; ++k)
+      I[k] = I[k] == largest ? I[k] : std::max(I[k], largest / 2);
+    adjusted_.push_back(where + "/inertia: " + before +
+                        " kg m^2 breaks the triangle "
+                        "inequality; used " +
+                        formatNumber(I[0]) + " " + formatNumber(I[1]) + " " +
+                        formatNumber(I[2]));
   }
   model_.bodies.push_back(b);
 }
@@ -671,6 +692,7 @@ OsimModel Reader::read(Element root) {
 
   OsimModel out;
   out.model = std::move(model_);
+  out.adjusted = adjusted_;
   for (const auto& [what, n] : ignored_)
     out.ignored.push_back(n == 1 ? what : what + " x" + std::to_string(n));
   return out;

@@ -30,6 +30,11 @@ struct OsimModel {
   MultibodyModel model;
   /// What was skipped, one entry per kind: "MarkerSet (3 objects)", ...
   std::vector<std::string> ignored;
+  /// What was changed to be physical, one entry each: a diagonal inertia
+  /// whose moments break the triangle inequality (OpenSim's planar models
+  /// give 0 0 I_zz) has its smaller moments raised to half the largest,
+  /// which leaves rotation about the largest moment's axis as it was.
+  std::vector<std::string> adjusted;
 };
 
 /// Reads `path` (at most kMaxInputFileBytes); InputError as the header says.

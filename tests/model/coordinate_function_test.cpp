@@ -39,6 +39,9 @@ void expectDerivativeIsTheCentralDifference(const F& f, double from, double to) 
   const double h = 1e-6;
   for (double x = from; x <= to; x += 0.0371) {
     EXPECT_NEAR(f.derivative(x), (f.value(x + h) - f.value(x - h)) / (2 * h), 1e-7) << x;
+    EXPECT_NEAR(f.secondDerivative(x),
+                (f.derivative(x + h) - f.derivative(x - h)) / (2 * h), 1e-6)
+        << x;
   }
 }
 
@@ -72,8 +75,8 @@ TEST(CoordinateFunction, NaturalSplineHasNoEndCurvatureAndReproducesALine) {
     EXPECT_NEAR(f.value(2 - x), f.value(x), 1e-15) << x;
   }
   EXPECT_NEAR(f.derivative(1), 0, 1e-15);
-  const F line = F::naturalCubicSpline(kX, sampled([](double x) { return 3 * x - 1; }, kX),
-                                       "test");
+  const F line =
+      F::naturalCubicSpline(kX, sampled([](double x) { return 3 * x - 1; }, kX), "test");
   for (double x = -2; x <= 3; x += 0.1) EXPECT_NEAR(line.value(x), 3 * x - 1, 1e-13);
 }
 
@@ -104,6 +107,7 @@ TEST(CoordinateFunction, PiecewiseLinearLinesAndMultipliers) {
   EXPECT_EQ(m.kind(), F::Kind::kMultiplier);
   EXPECT_NEAR(m.value(0.3), -0.5 * cubic(0.3), 1e-12);
   EXPECT_NEAR(m.derivative(0.3), -0.5 * cubicSlope(0.3), 1e-11);
+  expectDerivativeIsTheCentralDifference(m, -1.5, 2.3);
 }
 
 TEST(CoordinateFunction, BadKnotsAreInputErrorsNamingThem) {

@@ -170,6 +170,14 @@ TEST(OsimReader, Leg6Dof9MuscHasItsCouplerAndItsConditionalAndMovingPoints) {
   EXPECT_NEAR(moving->moving[0]->value(0.0), 0.0693987, 1e-15);
   EXPECT_NEAR(moving->moving[2]->value(-1.0), 0.00157322, 1e-15);
   EXPECT_EQ(read.ignored, std::vector<std::string>{"MarkerSet (12 objects)"});
+  // The toes' planar inertia (0 0 I_zz) is made physical, about z unchanged.
+  ASSERT_EQ(read.adjusted.size(), 1u);
+  EXPECT_NE(read.adjusted[0].find("Body 'toes_r'/inertia"), std::string::npos)
+      << read.adjusted[0];
+  const Body& toes = m.bodies[static_cast<std::size_t>(m.bodyIndex("toes_r"))];
+  EXPECT_EQ(toes.inertia_kg_m2[2], 0.00090462);
+  EXPECT_EQ(toes.inertia_kg_m2[0], 0.00090462 / 2);
+  EXPECT_EQ(toes.inertia_kg_m2[1], 0.00090462 / 2);
 }
 
 // The two formats of the same model read to the same model.
