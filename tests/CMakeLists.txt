@@ -13,7 +13,7 @@ function(ehtm_test name)
 endfunction()
 
 ehtm_test(common_tests SOURCES common/cubic_hermite_test.cpp common/piecewise_linear_test.cpp
-          common/csv_table_test.cpp
+          common/csv_table_test.cpp common/unit_vector_test.cpp
           LIBS ehtm_common)
 
 ehtm_test(muscle_tests
@@ -31,7 +31,7 @@ ehtm_test(ode_tests SOURCES ode/dormand_prince_test.cpp ode/rosenbrock_w_test.cp
 ehtm_test(sim_tests SOURCES sim/single_muscle_test.cpp sim/run_simulation_test.cpp LIBS ehtm_sim)
 
 ehtm_test(cli_tests SOURCES apps/ehtm_cli_test.cpp apps/hostile_input_test.cpp apps/lsdyna_cli_test.cpp
-          apps/bounds_test.cpp apps/report_cli_test.cpp
+          apps/bounds_test.cpp apps/report_cli_test.cpp apps/model_cli_test.cpp
           LIBS ehtm_common)
 target_compile_definitions(cli_tests PRIVATE EHTM_BINARY="$<TARGET_FILE:ehtm>")
 add_dependencies(cli_tests ehtm)
@@ -69,6 +69,7 @@ set_tests_properties(Python.Package PROPERTIES
   TIMEOUT 300)
 
 ehtm_test(model_tests SOURCES model/coordinate_function_test.cpp model/osim_reader_test.cpp
+  model/model_muscles_test.cpp
   LIBS ehtm_model)
 ehtm_test(multibody_tests SOURCES multibody/simbody_model_test.cpp LIBS ehtm_multibody)
 ehtm_test(report_tests SOURCES report/arm_report_test.cpp LIBS ehtm_report)

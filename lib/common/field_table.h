@@ -23,6 +23,7 @@
 
 #include "common/enum_names.h"
 #include "common/input_error.h"
+#include "common/unit_vector.h"
 #include "common/output_file.h"
 #include "common/piecewise_linear.h"
 
@@ -332,12 +333,8 @@ class FieldTable {
         if (!unit_vector && !each.contains(out[i]))
           throw outOfRange(ctx, field + "[" + std::to_string(i) + "]", out[i], each.text());
       }
-      if (unit_vector) {
-        const double n = std::sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2]);
-        if (!(n > 1e-9))
-          throw InputError(ctx + ": field '" + field + "' must not be zero");
-        for (double& c : out) c /= n;
-      }
+      if (unit_vector && !normaliseDirection(out))
+        throw InputError(ctx + ": field '" + field + "' must not be zero");
       get(mut(t)) = out;
     };
     f.write = [=](const T& t, nlohmann::json& j) { j[field] = get(mut(t)); };
