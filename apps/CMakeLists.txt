@@ -11,10 +11,12 @@ add_executable(ehtm
   ehtm/formats_command.cpp
   ehtm/lsdyna_commands.cpp
   ehtm/report_command.cpp
+  ehtm/model_command.cpp
   ehtm/options.cpp
 )
 target_include_directories(ehtm PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ehtm PRIVATE ehtm_experiment ehtm_lsdyna_arm CLI11::CLI11 ehtm_warnings)
+target_link_libraries(ehtm PRIVATE ehtm_experiment ehtm_lsdyna_arm ehtm_multibody CLI11::CLI11
+  ehtm_warnings)
 
 add_executable(ehtm_bench ehtm_bench/main.cpp)
 target_link_libraries(ehtm_bench PRIVATE ehtm_experiment ehtm_lsdyna_arm CLI11::CLI11 ehtm_warnings)

@@ -12,6 +12,7 @@ import json
 import math
 import os
 import random
+import re
 import shutil
 import subprocess
 import sys
@@ -90,6 +91,7 @@ def main():
         ("report-csv", None,
          lambda f, o: ["report", f, "--model", os.path.join(DATA, "two_muscle_arm.json"),
                        "--out", o + "/r.html"]),
+        ("model-osim", "osim", lambda f, o: ["model", f]),
     ]
     codes, failures = {}, []
     for i in range(runs):
@@ -108,6 +110,23 @@ def main():
                 lines[row] = ",".join(cells)
                 with open(f, "w") as out_file:
                     out_file.write("\n".join(lines) + "\n")
+            elif fixture == "osim":  # an OpenSim model with one line changed, or cut
+                f = os.path.join(box, "input.osim")
+                lines = open(os.path.join(DATA, "osim", "pendulum_4x.osim")).read().splitlines()
+                k = rng.randrange(len(lines))
+                op = rng.randrange(4)
+                if op == 0:  # a number replaced
+                    lines[k] = re.sub(r"-?\d+(\.\d+)?", lambda m: str(rng.choice(
+                        ["nan", "inf", "-1", "1e999", "0", "x", "1e-320", "3 4"])), lines[k],
+                        count=1)
+                elif op == 1:
+                    del lines[k]
+                elif op == 2:
+                    lines.insert(k, lines[rng.randrange(len(lines))])
+                else:
+                    lines = lines[:k]
+                with open(f, "w") as out_file:
+                    out_file.write("\n".join(lines) + "\n")
             else:
                 f = os.path.join(box, "input.json")
                 write(f, mutate(load(fixture), rng))
@@ -123,6 +142,8 @@ def main():
             codes[r.returncode] = codes.get(r.returncode, 0) + 1
             if r.returncode not in (0, 2, 3):
                 failures.append(f"{name} #{i}: exit {r.returncode}: {r.stderr[-300:]!r}")
+                if keep:
+                    shutil.copy(f, os.path.join(keep, f"{name}_{i}" + os.path.splitext(f)[1]))
             for dirpath, _, files in os.walk(box):
                 for fn in files:
                     p = os.path.join(dirpath, fn)

@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
   ehtm::cli::addFormatsCommand(app);
   ehtm::cli::addLsDynaCommands(app);
   ehtm::cli::addReportCommand(app);
+  ehtm::cli::addModelCommand(app);
   // CLI11 reports an unknown command as "A subcommand is required": name it.
   if (argc > 1 && argv[1][0] != '-') {
     std::string names;

@@ -104,7 +104,7 @@ enum class PathPointKind {
   kMoving,       ///< each component a function of a coordinate
 };
 
-struct PathPoint {
+struct ModelPathPoint {
   std::string name;
   PathPointKind kind{PathPointKind::kFixed};
   std::string body;
@@ -137,7 +137,7 @@ struct ModelMuscle {
   double l_CEopt_m{0};
   double l_SEE0_m{0};
   MuscleSource source;
-  std::vector<PathPoint> points;
+  std::vector<ModelPathPoint> points;
   std::vector<PathWrap> wraps;
 };
 

@@ -10,6 +10,7 @@
 
 #include "common/input_error.h"
 #include "common/input_file.h"
+#include "common/unit_vector.h"
 
 namespace ehtm {
 
@@ -73,7 +74,7 @@ class Reader {
   void readTransform(const Element& spatial, Joint& joint, const std::string& where);
   void readConstraint(const Element& e, const std::string& where);
   void readForce(const Element& e, const std::string& where);
-  PathPoint readPathPoint(const Element& e, const std::string& where) const;
+  ModelPathPoint readPathPoint(const Element& e, const std::string& where) const;
 
   std::string context_;
   bool v4_{true};
@@ -356,10 +357,7 @@ void Reader::readTransform(const Element& spatial, Joint& joint,
       fail(w, "a TransformAxis must be one of rotation1..3, translation1..3, once each");
     TransformAxis& a = joint.transform[k];
     a.axis = vec3(e, "axis", w, &axes[k]);
-    const double n =
-        std::sqrt(a.axis[0] * a.axis[0] + a.axis[1] * a.axis[1] + a.axis[2] * a.axis[2]);
-    if (!(n > 1e-12)) fail(w + "/axis", "is the zero vector");
-    for (double& c : a.axis) c /= n;
+    if (!normaliseDirection(a.axis)) fail(w + "/axis", "is the zero vector");
     const std::string coords = text(e, "coordinates");
     if (coords.find_first_of(" \t\n") != std::string::npos)
       fail(w + "/coordinates", "'" + coords +
@@ -505,9 +503,9 @@ void Reader::readConstraint(const Element& e, const std::string& where) {
   model_.couplers.push_back(std::move(c));
 }
 
-PathPoint Reader::readPathPoint(const Element& e, const std::string& where) const {
+ModelPathPoint Reader::readPathPoint(const Element& e, const std::string& where) const {
   const std::string tag = e.getElementTag();
-  PathPoint p;
+  ModelPathPoint p;
   p.name = e.getOptionalAttributeValue("name");
   const std::string frame = v4_ ? text(e, "socket_parent_frame") : text(e, "body");
   if (frame.empty()) fail(where, v4_ ? "has no <socket_parent_frame>" : "has no <body>");

@@ -152,15 +152,15 @@ TEST(OsimReader, Leg6Dof9MuscHasItsCouplerAndItsConditionalAndMovingPoints) {
   EXPECT_EQ(m.couplers[0].function.value(-0.7), -0.7);  // LinearFunction 1 0, scale 1
   ASSERT_EQ(m.muscles.size(), 9u);
   const ModelMuscle& psoas = muscleNamed(m, "psoas_r");
-  const PathPoint& p3 = psoas.points[2];
+  const ModelPathPoint& p3 = psoas.points[2];
   EXPECT_EQ(p3.name, "psoas_r-P3");
   EXPECT_EQ(p3.kind, PathPointKind::kConditional);
   EXPECT_EQ(p3.coordinate, m.coordinateIndex("hip_flexion_r"));
   EXPECT_EQ(p3.range_min, -1.5708);
   EXPECT_NEAR(p3.range_max, 0.785398, 1e-12);
   const ModelMuscle& rf = muscleNamed(m, "rect_fem_r");
-  const PathPoint* moving = nullptr;
-  for (const PathPoint& p : rf.points)
+  const ModelPathPoint* moving = nullptr;
+  for (const ModelPathPoint& p : rf.points)
     if (p.name == "rect_fem_r-P3") moving = &p;
   ASSERT_NE(moving, nullptr);
   EXPECT_EQ(moving->kind, PathPointKind::kMoving);
@@ -226,7 +226,7 @@ TEST(OsimReader, TheThreeAndFourFormatsOfOneModelReadAlike) {
     EXPECT_EQ(mu.points[1].kind, PathPointKind::kConditional);
     EXPECT_EQ(mu.points[1].coordinate, 0);
     EXPECT_EQ(mu.points[1].range_max, 1.5);
-    const PathPoint& moving = mu.points[2];
+    const ModelPathPoint& moving = mu.points[2];
     EXPECT_EQ(moving.kind, PathPointKind::kMoving);
     EXPECT_NEAR(moving.moving[0]->value(0.5), 2 * 0.025,
                 1e-15);  // 2 x (0.01 + 0.5 x 0.01)
