@@ -47,7 +47,7 @@ target_include_directories(ehtm_ode PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ehtm_ode PUBLIC Eigen3::Eigen PRIVATE ehtm_warnings)
 
 # lib/multibody: the Simbody system of a multibody model (model/).
-add_library(ehtm_multibody multibody/simbody_model.cpp)
+add_library(ehtm_multibody multibody/simbody_model.cpp multibody/model_path.cpp)
 target_include_directories(ehtm_multibody PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ehtm_multibody PUBLIC ehtm_model ehtm_common ehtm_simbody PRIVATE ehtm_warnings)
 

@@ -71,7 +71,8 @@ set_tests_properties(Python.Package PROPERTIES
 ehtm_test(model_tests SOURCES model/coordinate_function_test.cpp model/osim_reader_test.cpp
   model/model_muscles_test.cpp
   LIBS ehtm_model)
-ehtm_test(multibody_tests SOURCES multibody/simbody_model_test.cpp LIBS ehtm_multibody)
+ehtm_test(multibody_tests SOURCES multibody/simbody_model_test.cpp multibody/model_path_test.cpp
+  LIBS ehtm_multibody)
 ehtm_test(report_tests SOURCES report/arm_report_test.cpp LIBS ehtm_report)
 
 # The documentation site (docs/, Sphinx): warnings, broken links between

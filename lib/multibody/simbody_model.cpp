@@ -232,6 +232,13 @@ void SimbodyModel::setSpeed(SimTK::State& s, int c, double value) const {
       .setOneU(s, SimTK::MobilizerUIndex(static_cast<int>(slots_[c].q)), value);
 }
 
+void SimbodyModel::addCoordinateForce(const SimTK::State& s, int c, double force,
+                                      SimTK::Vector& mobility_forces) const {
+  matter_.getMobilizedBody(slots_[c].mobod)
+      .applyOneMobilityForce(s, SimTK::MobilizerUIndex(static_cast<int>(slots_[c].q)),
+                             force, mobility_forces);
+}
+
 const SimTK::MobilizedBody& SimbodyModel::body(const std::string& name) const {
   if (name == kGroundBody) return matter_.getGround();
   const int b = model_.bodyIndex(name);

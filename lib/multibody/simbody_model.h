@@ -47,6 +47,10 @@ class SimbodyModel {
   void setCoordinate(SimTK::State& s, int c, double value) const;
   void setSpeed(SimTK::State& s, int c, double value) const;
 
+  /// Adds a generalized force on coordinate c [N m or N] to `mobility_forces`.
+  void addCoordinateForce(const SimTK::State& s, int c, double force,
+                          SimTK::Vector& mobility_forces) const;
+
   /// The mobilized body of a model body, or of kGroundBody.
   const SimTK::MobilizedBody& body(const std::string& name) const;
 

@@ -1,0 +1,100 @@
+// lib/multibody/model_path: a muscle's path on a read model. Its length
+// against the closed-form points of the pendulum fixture (a conditional point
+// leaving the path, a moving point following its functions); its forces do
+// the virtual work of the tension (generalized force = -T dl/dq, by central
+// differences, for every coordinate of Arm26 and of the leg, moving points
+// and couplers included); its lengthening speed is -r . u and the length's
+// time derivative.
+
+#include "multibody/model_path.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "model/osim_reader.h"
+#include "test_support.h"
+
+namespace ehtm {
+namespace {
+
+MultibodyModel readModel(const std::string& relative) {
+  return readOsim(test::sourcePath(relative)).model;
+}
+
+TEST(ModelPath, ThePendulumsLengthIsItsClosedFormPointsDistances) {
+  const SimbodyModel m(readModel("tests/data/osim/pendulum_4x.osim"));
+  const ModelPath path(m, 0);
+  const CoordinateFunction& z = *m.model().muscles[0].points[2].moving[2];
+  for (double q : {-0.5, 0.2, 1.0, 1.8}) {
+    SimTK::State s = m.defaultState();
+    m.setCoordinate(s, 0, q);
+    m.system().realize(s, SimTK::Stage::Position);
+    const SimTK::Transform X_GB =
+        SimTK::Transform(SimTK::Rotation(0.2, SimTK::ZAxis), SimTK::Vec3(0, 1, 0)) *
+        SimTK::Transform(SimTK::Rotation(q, SimTK::ZAxis),
+                         SimTK::Vec3((q + 1) * (q + 1) / 1000, 0.002, 0)) *
+        ~SimTK::Transform(SimTK::Vec3(0, 0.05, 0));
+    const SimTK::Vec3 origin(0.05, 1.1, 0), via = X_GB * SimTK::Vec3(0.03, -0.1, 0);
+    const SimTK::Vec3 insertion =
+        X_GB * SimTK::Vec3(2 * (0.01 + (q + 1) * 0.01), -0.3, z.value(q));
+    const bool via_active = q >= 0 && q <= 1.5;
+    const double expected = via_active ? (via - origin).norm() + (insertion - via).norm()
+                                       : (insertion - origin).norm();
+    EXPECT_NEAR(path.length(s), expected, 1e-15) << q;
+  }
+}
+
+// The generalized forces of a unit tension, J^T F + the moving points' own.
+SimTK::Vector unitTensionForces(const SimbodyModel& m, const ModelPath& path,
+                                const SimTK::State& s) {
+  SimTK::Vector_<SimTK::SpatialVec> body_forces(
+      m.matter().getNumBodies(), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+  SimTK::Vector mobility(s.getNU(), 0.0), f;
+  path.applyTension(s, 1.0, body_forces, mobility);
+  m.matter().multiplyBySystemJacobianTranspose(s, body_forces, f);
+  return f + mobility;
+}
+
+TEST(ModelPath, ItsForcesDoTheTensionsVirtualWorkAndItsSpeedIsTheLengthsRate) {
+  for (const char* file :
+       {"models/opensim/arm26.osim", "models/opensim/leg6dof9musc.osim"}) {
+    const SimbodyModel m(readModel(file));
+    SimTK::State s = m.defaultState();
+    const int n = static_cast<int>(m.model().coordinates.size());
+    for (int c = 0; c < n; ++c) {
+      const Coordinate& k = m.model().coordinates[static_cast<std::size_t>(c)];
+      if (k.kind == CoordinateKind::kRotational)
+        m.setCoordinate(s, c, k.range_min + 0.37 * (k.range_max - k.range_min));
+      m.setSpeed(s, c, 0.3 + 0.1 * c);
+    }
+    m.system().realize(s, SimTK::Stage::Velocity);
+    for (std::size_t i = 0; i < m.model().muscles.size(); ++i) {
+      SCOPED_TRACE(std::string(file) + " " + m.model().muscles[i].name);
+      const ModelPath path(m, static_cast<int>(i));
+      const SimTK::Vector f = unitTensionForces(m, path, s);
+      double power = 0;
+      for (int c = 0; c < n; ++c) {
+        const double h = 1e-6;
+        SimTK::State t = s;
+        m.setCoordinate(t, c, m.coordinate(s, c) + h);
+        m.system().realize(t, SimTK::Stage::Position);
+        const double up = path.length(t);
+        m.setCoordinate(t, c, m.coordinate(s, c) - h);
+        m.system().realize(t, SimTK::Stage::Position);
+        const double dl_dq = (up - path.length(t)) / (2 * h);
+        // Coordinate c's generalized force: f dotted with the speeds of c
+        // alone at 1 (its u is its q dot on pins and function-based mobilizers).
+        SimTK::State probe = s;
+        for (int c2 = 0; c2 < n; ++c2) m.setSpeed(probe, c2, c2 == c ? 1.0 : 0.0);
+        const double force = ~f * probe.getU();
+        EXPECT_NEAR(force, -dl_dq, 1e-8) << m.model().coordinates[c].name;
+        power += dl_dq * m.speed(s, c);
+      }
+      EXPECT_NEAR(path.lengtheningSpeed(s), power, 1e-8);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ehtm
