@@ -146,7 +146,7 @@ FIELDS = {
             ("estimator", "string", "-", Choice("mauntz_kucherenko", ESTIMATORS),
              "the OpenTURNS estimator of the indices from Saltelli's design (on the bundled "
              "study, Mauntz-Kucherenko's intervals are 3 to 4 times narrower than Saltelli's)"),
-            ("chunk_size", "integer", "-", Num(8, 1, 1e6, integer=True),
+            ("chunk_size", "integer", "-", Num(32, 1, 1e6, integer=True),
              "samples per Dask task (task overhead is a few ms; a chunk should take at "
              "least 0.1 s)"),
             ("reference_ranking", "array of objects", "-", "[]",
