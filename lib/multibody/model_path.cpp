@@ -1,11 +1,21 @@
 #include "multibody/model_path.h"
 
+#include "common/input_error.h"
+
 namespace ehtm {
 
 ModelPath::ModelPath(const SimbodyModel& model, int muscle)
     : model_(model), muscle_(model.model().muscles.at(static_cast<std::size_t>(muscle))) {
-  for (const ModelPathPoint& p : muscle_.points)
+  int moving = 0;
+  for (const ModelPathPoint& p : muscle_.points) {
     bodies_.push_back(model_.body(p.body).getMobilizedBodyIndex());
+    moving += p.kind == PathPointKind::kMoving ? 3 : 0;
+  }
+  if (static_cast<int>(muscle_.points.size()) > PathGeometry::kMaxForces ||
+      moving > PathGeometry::kMaxMobilityForces)
+    throw InputError(model_.model().source + ": muscle '" + muscle_.name + "': at most " +
+                     std::to_string(PathGeometry::kMaxForces) + " path points, of which " +
+                     std::to_string(PathGeometry::kMaxMobilityForces / 3) + " moving");
 }
 
 std::vector<ModelPath::Point> ModelPath::activePoints(const SimTK::State& s) const {
@@ -28,14 +38,6 @@ std::vector<ModelPath::Point> ModelPath::activePoints(const SimTK::State& s) con
 SimTK::Vec3 ModelPath::inGround(const SimTK::State& s, const Point& p) const {
   return model_.matter().getMobilizedBody(p.body).findStationLocationInGround(s,
                                                                               p.station);
-}
-
-double ModelPath::length(const SimTK::State& s) const {
-  const std::vector<Point> points = activePoints(s);
-  double l = 0;
-  for (std::size_t k = 0; k + 1 < points.size(); ++k)
-    l += (inGround(s, points[k + 1]) - inGround(s, points[k])).norm();
-  return l;
 }
 
 double ModelPath::lengtheningSpeed(const SimTK::State& s) const {
@@ -64,32 +66,33 @@ double ModelPath::lengtheningSpeed(const SimTK::State& s) const {
   return ldot;
 }
 
-void ModelPath::applyTension(const SimTK::State& s, double tension,
-                             SimTK::Vector_<SimTK::SpatialVec>& body_forces,
-                             SimTK::Vector& mobility_forces) const {
+PathGeometry ModelPath::geometry(const SimTK::State& s) const {
   const std::vector<Point> points = activePoints(s);
   std::vector<SimTK::Vec3> x;
   for (const Point& p : points) x.push_back(inGround(s, p));
   std::vector<SimTK::Vec3> u(points.size() + 1, SimTK::Vec3(0));  // u[k + 1]: segment k
+  PathGeometry g;
   for (std::size_t k = 0; k + 1 < x.size(); ++k) {
     const SimTK::Vec3 d = x[k + 1] - x[k];
     const double n = d.norm();
+    g.length += n;
     if (n > 0) u[k + 1] = d / n;
   }
   for (std::size_t k = 0; k < points.size(); ++k) {
-    const SimTK::Vec3 F =
-        tension * (u[k + 1] - u[k]);  // along the next, against the last
+    const SimTK::Vec3 F = u[k + 1] - u[k];  // per newton: along the next, against the last
     const SimTK::MobilizedBody& b = model_.matter().getMobilizedBody(points[k].body);
-    b.applyForceToBodyPoint(s, points[k].station, F, body_forces);
+    if (points[k].body != SimTK::GroundIndex)
+      g.addForce(points[k].body, x[k] - b.getBodyOriginLocation(s), F);
     if (points[k].source->kind != PathPointKind::kMoving) continue;
     const SimTK::Vec3 F_B = ~b.getBodyRotation(s) * F;
     for (int d = 0; d < 3; ++d) {
       const int c = points[k].source->moving_coordinates[d];
-      model_.addCoordinateForce(
-          s, c, F_B[d] * points[k].source->moving[d]->derivative(model_.coordinate(s, c)),
-          mobility_forces);
+      g.addMobilityForce(
+          model_.uIndex(s, c),
+          F_B[d] * points[k].source->moving[d]->derivative(model_.coordinate(s, c)));
     }
   }
+  return g;
 }
 
 }  // namespace ehtm

@@ -232,6 +232,11 @@ void SimbodyModel::setSpeed(SimTK::State& s, int c, double value) const {
       .setOneU(s, SimTK::MobilizerUIndex(static_cast<int>(slots_[c].q)), value);
 }
 
+int SimbodyModel::uIndex(const SimTK::State& s, int c) const {
+  return static_cast<int>(matter_.getMobilizedBody(slots_[c].mobod).getFirstUIndex(s)) +
+         static_cast<int>(slots_[c].q);
+}
+
 void SimbodyModel::addCoordinateForce(const SimTK::State& s, int c, double force,
                                       SimTK::Vector& mobility_forces) const {
   matter_.getMobilizedBody(slots_[c].mobod)

@@ -47,6 +47,8 @@ class SimbodyModel {
   void setCoordinate(SimTK::State& s, int c, double value) const;
   void setSpeed(SimTK::State& s, int c, double value) const;
 
+  /// The system's u index of coordinate c (its speed).
+  int uIndex(const SimTK::State& s, int c) const;
   /// Adds a generalized force on coordinate c [N m or N] to `mobility_forces`.
   void addCoordinateForce(const SimTK::State& s, int c, double force,
                           SimTK::Vector& mobility_forces) const;

@@ -148,7 +148,8 @@ MuscleOutputs MuscleForce::evaluate(const SimTK::State& s) const {
 
 void MuscleForce::calcForce(const SimTK::State& s,
                             SimTK::Vector_<SimTK::SpatialVec>& body_forces,
-                            SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
+                            SimTK::Vector_<SimTK::Vec3>&,
+                            SimTK::Vector& mobility_forces) const {
   MuscleOutputs& o = updValueOf<MuscleOutputs>(forces_.updCacheEntry(s, outputs_index_));
   o = evaluate(s);
   if (type_ == MuscleType::kEhtm || has_activation_state_) {
@@ -156,7 +157,7 @@ void MuscleForce::calcForce(const SimTK::State& s,
     if (type_ == MuscleType::kEhtm) zdot[z_] = o.fibre_state_rate;
     if (has_activation_state_) zdot[z_ + activation_offset_] = o.activation_state_rate;
   }
-  o.path.applyTension(o.forces.F_MTU, body_forces);
+  o.path.applyTension(o.forces.F_MTU, body_forces, mobility_forces);
 }
 
 void MuscleForce::realizeAcceleration(const SimTK::State& s) const {

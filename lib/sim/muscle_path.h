@@ -15,13 +15,19 @@
 namespace ehtm {
 
 struct PathGeometry {
-  static constexpr int kMaxForces = 8;
+  static constexpr int kMaxForces = 16;
+  static constexpr int kMaxMobilityForces = 8;
   double length{0.0};  ///< l_MTU [m]
   int n_forces{0};
   std::array<SimTK::MobilizedBodyIndex, kMaxForces> body{};
   std::array<SimTK::Vec3, kMaxForces> r_G{};  ///< station - body origin, in Ground [m]
   std::array<SimTK::Vec3, kMaxForces>
       unit_force{};  ///< force per newton of tension, in Ground
+  /// Generalized forces a path adds beside its body forces (a point that
+  /// moves with a coordinate): the system's u index and the force per newton.
+  int n_mobility{0};
+  std::array<int, kMaxMobilityForces> u_index{};
+  std::array<double, kMaxMobilityForces> unit_mobility_force{};
 
   void addForce(SimTK::MobilizedBodyIndex b, const SimTK::Vec3& r, const SimTK::Vec3& f) {
     body[n_forces] = b;
@@ -29,14 +35,21 @@ struct PathGeometry {
     unit_force[n_forces] = f;
     ++n_forces;
   }
+  void addMobilityForce(int u, double f) {
+    u_index[n_mobility] = u;
+    unit_mobility_force[n_mobility] = f;
+    ++n_mobility;
+  }
   /// Adds tension times each unit force to the body forces (torques about
-  /// the body origins).
-  void applyTension(double tension,
-                    SimTK::Vector_<SimTK::SpatialVec>& body_forces) const {
+  /// the body origins) and to the mobility forces.
+  void applyTension(double tension, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                    SimTK::Vector& mobility_forces) const {
     for (int i = 0; i < n_forces; ++i) {
       const SimTK::Vec3 f = tension * unit_force[i];
       body_forces[body[i]] += SimTK::SpatialVec(r_G[i] % f, f);
     }
+    for (int i = 0; i < n_mobility; ++i)
+      mobility_forces[u_index[i]] += tension * unit_mobility_force[i];
   }
 };
 
