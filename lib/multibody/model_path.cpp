@@ -14,7 +14,8 @@ ModelPath::ModelPath(const SimbodyModel& model, int muscle)
   if (static_cast<int>(muscle_.points.size()) > PathGeometry::kMaxForces ||
       moving > PathGeometry::kMaxMobilityForces)
     throw InputError(model_.model().source + ": muscle '" + muscle_.name + "': at most " +
-                     std::to_string(PathGeometry::kMaxForces) + " path points, of which " +
+                     std::to_string(PathGeometry::kMaxForces) +
+                     " path points, of which " +
                      std::to_string(PathGeometry::kMaxMobilityForces / 3) + " moving");
 }
 
@@ -79,7 +80,8 @@ PathGeometry ModelPath::geometry(const SimTK::State& s) const {
     if (n > 0) u[k + 1] = d / n;
   }
   for (std::size_t k = 0; k < points.size(); ++k) {
-    const SimTK::Vec3 F = u[k + 1] - u[k];  // per newton: along the next, against the last
+    const SimTK::Vec3 F =
+        u[k + 1] - u[k];  // per newton: along the next, against the last
     const SimTK::MobilizedBody& b = model_.matter().getMobilizedBody(points[k].body);
     if (points[k].body != SimTK::GroundIndex)
       g.addForce(points[k].body, x[k] - b.getBodyOriginLocation(s), F);

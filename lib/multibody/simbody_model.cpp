@@ -189,10 +189,11 @@ SimbodyModel::SimbodyModel(const MultibodyModel& model)
                                           slots_[c].q,
                                           model_.coordinates[c].default_value);
   }
-  system_.realizeTopology();
 }
 
 SimTK::State SimbodyModel::defaultState() const {
+  // Forces (the muscles) may be added until the first state is asked for.
+  if (!system_.systemTopologyHasBeenRealized()) system_.realizeTopology();
   SimTK::State s = system_.getDefaultState();
   for (std::size_t c = 0; c < model_.coordinates.size(); ++c)
     setCoordinate(s, static_cast<int>(c), model_.coordinates[c].default_value);

@@ -10,8 +10,9 @@
 // Force::Gravity. The muscles are not part of it: they are forces added by
 // whoever runs the model.
 //
-// Model apart from state: the system is built once; each run makes its own
-// State from defaultState().
+// Model apart from state: the system is built once (forces such as the
+// muscles may be added to forces() until the first defaultState()); each
+// run makes its own State from defaultState().
 
 #include <Simbody.h>
 
