@@ -10,30 +10,6 @@ namespace ehtm {
 
 namespace {
 
-const char* jointKind(JointKind k) {
-  switch (k) {
-    case JointKind::kWeld:
-      return "weld";
-    case JointKind::kPin:
-      return "pin";
-    case JointKind::kCustom:
-      return "custom";
-  }
-  return "?";
-}
-
-const char* wrapKind(WrapKind k) {
-  switch (k) {
-    case WrapKind::kCylinder:
-      return "cylinder";
-    case WrapKind::kSphere:
-      return "sphere";
-    case WrapKind::kEllipsoid:
-      return "ellipsoid";
-  }
-  return "?";
-}
-
 double degrees(double rad) {
   return rad * 180.0 / M_PI;
 }
@@ -49,23 +25,21 @@ std::string modelSummaryMarkdown(const OsimModel& read,
                                  const std::vector<MuscleParameters>& muscles) {
   const MultibodyModel& m = read.model;
   std::ostringstream o;
-  o << "# " << m.name << "\n\nFrom " << m.source << ". Gravity "
-    << num(m.gravity_m_s2[0]) << " " << num(m.gravity_m_s2[1]) << " "
-    << num(m.gravity_m_s2[2])
+  o << "# " << m.name << "\n\nFrom " << m.source << ". Gravity " << num(m.gravity_m_s2[0])
+    << " " << num(m.gravity_m_s2[1]) << " " << num(m.gravity_m_s2[2])
     << " m/s^2.\n\n## Bodies\n\n| body | mass (kg) | centre of mass (m) "
        "|\n|---|---|---|\n";
   for (const Body& b : m.bodies)
-    o << "| " << b.name << " | " << num(b.mass_kg) << " | "
-      << num(b.com_m[0]) << " " << num(b.com_m[1]) << " "
-      << num(b.com_m[2]) << " |\n";
+    o << "| " << b.name << " | " << num(b.mass_kg) << " | " << num(b.com_m[0]) << " "
+      << num(b.com_m[1]) << " " << num(b.com_m[2]) << " |\n";
   o << "\n## Joints\n\n| joint | kind | parent | child | coordinates "
        "|\n|---|---|---|---|---|\n";
   for (const Joint& j : m.joints) {
     std::string coords;
     for (int c : j.coordinates)
       coords += (coords.empty() ? "" : ", ") + m.coordinates[c].name;
-    o << "| " << j.name << " | " << jointKind(j.kind) << " | " << j.parent.body << " | "
-      << j.child.body << " | " << coords << " |\n";
+    o << "| " << j.name << " | " << osimJointTags().name(j.kind) << " | " << j.parent.body
+      << " | " << j.child.body << " | " << coords << " |\n";
   }
   o << "\n## Coordinates\n\nRotations in degrees, translations in metres.\n\n"
        "| coordinate | kind | default | range | locked |\n|---|---|---|---|---|\n";
@@ -86,7 +60,8 @@ std::string modelSummaryMarkdown(const OsimModel& read,
   if (!m.wrap_objects.empty()) {
     o << "\n## Wrap objects\n\n| wrap object | kind | body |\n|---|---|---|\n";
     for (const WrapObject& w : m.wrap_objects)
-      o << "| " << w.name << " | " << wrapKind(w.kind) << " | " << w.frame.body << " |\n";
+      o << "| " << w.name << " | " << osimWrapTags().name(w.kind) << " | " << w.frame.body
+        << " |\n";
   }
   o << "\n## Muscles\n\nEach becomes an EHTM with the source's F_max, l_CEopt and "
        "l_SEE0; the "
@@ -96,10 +71,10 @@ std::string modelSummaryMarkdown(const OsimModel& read,
   for (std::size_t i = 0; i < m.muscles.size(); ++i) {
     const ModelMuscle& x = m.muscles[i];
     const MuscleParameters& p = muscles.at(i);
-    o << "| " << x.name << " | " << x.source.class_name << " | " << num(p.F_max)
-      << " | " << num(p.l_CEopt) << " | " << num(p.l_SEE0) << " | "
-      << num(degrees(x.source.pennation_at_optimal_rad)) << " | "
-      << x.points.size() << " | " << x.wraps.size() << " |\n";
+    o << "| " << x.name << " | " << x.source.class_name << " | " << num(p.F_max) << " | "
+      << num(p.l_CEopt) << " | " << num(p.l_SEE0) << " | "
+      << num(degrees(x.source.pennation_at_optimal_rad)) << " | " << x.points.size()
+      << " | " << x.wraps.size() << " |\n";
   }
   if (!read.ignored.empty() || !read.adjusted.empty()) {
     o << "\n## Skipped and adjusted\n\n";

@@ -67,6 +67,9 @@ class Reader {
   void readBody(const Element& e, const std::string& where);
   void readWrapObjects(const Element& body, const std::string& body_name,
                        const std::string& where);
+  Joint jointHead(const Element& e, const std::string& where) const;
+  void finishJoint(const Element& e, Joint j, const char* coordinate_set,
+                   const std::string& where);
   void readJoint4(const Element& e, const std::string& where);
   void readJoint3(const Element& e, const std::string& child_body,
                   const std::string& where);
@@ -263,19 +266,15 @@ void Reader::readWrapObjects(const Element& body, const std::string& body_name,
     const std::string tag = e.getElementTag(), w = at(where + "/WrapObjectSet", e);
     WrapObject o;
     o.name = e.getOptionalAttributeValue("name");
-    if (tag == "WrapCylinder") {
-      o.kind = WrapKind::kCylinder;
-      o.radius_m = number(e, "radius", w);
-      o.length_m = number(e, "length", w);
-    } else if (tag == "WrapSphere") {
-      o.kind = WrapKind::kSphere;
-      o.radius_m = number(e, "radius", w);
-    } else if (tag == "WrapEllipsoid") {
-      o.kind = WrapKind::kEllipsoid;
+    if (!osimWrapTags().contains(tag))
+      fail(w, "the wrap object " + tag + " is not supported (" + osimWrapTags().list() +
+                  ")");
+    o.kind = osimWrapTags().parse(tag, w, "tag");
+    if (o.kind == WrapKind::kEllipsoid) {
       o.dimensions_m = vec3(e, "dimensions", w);
     } else {
-      fail(w, "the wrap object " + tag +
-                  " is not supported (WrapCylinder, WrapSphere, WrapEllipsoid)");
+      o.radius_m = number(e, "radius", w);
+      if (o.kind == WrapKind::kCylinder) o.length_m = number(e, "length", w);
     }
     const bool bad =
         o.kind == WrapKind::kEllipsoid
@@ -383,20 +382,40 @@ void Reader::readTransform(const Element& spatial, Joint& joint,
   }
 }
 
-// 4.x: frames in the joint, named by its sockets.
-void Reader::readJoint4(const Element& e, const std::string& where) {
+// A joint's name and kind, from its tag.
+Joint Reader::jointHead(const Element& e, const std::string& where) const {
   const std::string tag = e.getElementTag();
+  if (!osimJointTags().contains(tag))
+    fail(where,
+         "the joint " + tag + " is not supported (" + osimJointTags().list() + ")");
   Joint j;
   j.name = e.getOptionalAttributeValue("name");
-  if (tag == "WeldJoint")
-    j.kind = JointKind::kWeld;
-  else if (tag == "PinJoint")
-    j.kind = JointKind::kPin;
-  else if (tag == "CustomJoint")
-    j.kind = JointKind::kCustom;
-  else
-    fail(where,
-         "the joint " + tag + " is not supported (WeldJoint, PinJoint, CustomJoint)");
+  j.kind = osimJointTags().parse(tag, where, "tag");
+  return j;
+}
+
+// Its coordinates (in the element `coordinate_set`), their number, and a
+// custom joint's transform; then the joint joins the model.
+void Reader::finishJoint(const Element& e, Joint j, const char* coordinate_set,
+                         const std::string& where) {
+  if (Element cs = const_cast<Element&>(e).getOptionalElement(coordinate_set);
+      cs.isValid())
+    readCoordinates(cs, j, where + "/" + coordinate_set);
+  if (j.kind == JointKind::kWeld && !j.coordinates.empty())
+    fail(where, "a WeldJoint has no coordinates");
+  if (j.kind == JointKind::kPin && j.coordinates.size() != 1)
+    fail(where, "a PinJoint has exactly one coordinate");
+  if (j.kind == JointKind::kCustom) {
+    Element st = const_cast<Element&>(e).getOptionalElement("SpatialTransform");
+    if (!st.isValid()) fail(where, "a CustomJoint without a SpatialTransform");
+    readTransform(st, j, where + "/SpatialTransform");
+  }
+  model_.joints.push_back(std::move(j));
+}
+
+// 4.x: frames in the joint, named by its sockets.
+void Reader::readJoint4(const Element& e, const std::string& where) {
+  Joint j = jointHead(e, where);
   std::map<std::string, BodyFrame> frames;
   if (Element fs = const_cast<Element&>(e).getOptionalElement("frames"); fs.isValid()) {
     for (Element f : fs.getAllElements()) {
@@ -424,37 +443,14 @@ void Reader::readJoint4(const Element& e, const std::string& where) {
   };
   j.parent = frame("socket_parent_frame");
   j.child = frame("socket_child_frame");
-  if (Element cs = const_cast<Element&>(e).getOptionalElement("coordinates");
-      cs.isValid())
-    readCoordinates(cs, j, where + "/coordinates");
-  if (j.kind == JointKind::kWeld && !j.coordinates.empty())
-    fail(where, "a WeldJoint has no coordinates");
-  if (j.kind == JointKind::kPin && j.coordinates.size() != 1)
-    fail(where, "a PinJoint has exactly one coordinate");
-  if (j.kind == JointKind::kCustom) {
-    Element st = const_cast<Element&>(e).getOptionalElement("SpatialTransform");
-    if (!st.isValid()) fail(where, "a CustomJoint without a SpatialTransform");
-    readTransform(st, j, where + "/SpatialTransform");
-  }
-  model_.joints.push_back(std::move(j));
+  finishJoint(e, std::move(j), "coordinates", where);
 }
 
 // 3.x: <Joint><CustomJoint> inside the child body, with parent_body and the
 // frames' locations and orientations as fields.
 void Reader::readJoint3(const Element& e, const std::string& child_body,
                         const std::string& where) {
-  const std::string tag = e.getElementTag();
-  Joint j;
-  j.name = e.getOptionalAttributeValue("name");
-  if (tag == "WeldJoint")
-    j.kind = JointKind::kWeld;
-  else if (tag == "PinJoint")
-    j.kind = JointKind::kPin;
-  else if (tag == "CustomJoint")
-    j.kind = JointKind::kCustom;
-  else
-    fail(where,
-         "the joint " + tag + " is not supported (WeldJoint, PinJoint, CustomJoint)");
+  Joint j = jointHead(e, where);
   const Vec3 zero{0, 0, 0};
   j.parent.body = bodyOfPath(text(e, "parent_body"), where + "/parent_body");
   j.parent.translation_m = vec3(e, "location_in_parent", where, &zero);
@@ -462,19 +458,7 @@ void Reader::readJoint3(const Element& e, const std::string& child_body,
   j.child.body = child_body;
   j.child.translation_m = vec3(e, "location", where, &zero);
   j.child.orientation_rad = vec3(e, "orientation", where, &zero);
-  if (Element cs = const_cast<Element&>(e).getOptionalElement("CoordinateSet");
-      cs.isValid())
-    readCoordinates(cs, j, where + "/CoordinateSet");
-  if (j.kind == JointKind::kPin && j.coordinates.size() != 1)
-    fail(where, "a PinJoint has exactly one coordinate");
-  if (j.kind == JointKind::kWeld && !j.coordinates.empty())
-    fail(where, "a WeldJoint has no coordinates");
-  if (j.kind == JointKind::kCustom) {
-    Element st = const_cast<Element&>(e).getOptionalElement("SpatialTransform");
-    if (!st.isValid()) fail(where, "a CustomJoint without a SpatialTransform");
-    readTransform(st, j, where + "/SpatialTransform");
-  }
-  model_.joints.push_back(std::move(j));
+  finishJoint(e, std::move(j), "CoordinateSet", where);
 }
 
 void Reader::readConstraint(const Element& e, const std::string& where) {
@@ -697,6 +681,20 @@ OsimModel Reader::read(Element root) {
 }
 
 }  // namespace
+
+const EnumNames<JointKind>& osimJointTags() {
+  static const EnumNames<JointKind> tags{{"WeldJoint", JointKind::kWeld},
+                                         {"PinJoint", JointKind::kPin},
+                                         {"CustomJoint", JointKind::kCustom}};
+  return tags;
+}
+
+const EnumNames<WrapKind>& osimWrapTags() {
+  static const EnumNames<WrapKind> tags{{"WrapCylinder", WrapKind::kCylinder},
+                                        {"WrapSphere", WrapKind::kSphere},
+                                        {"WrapEllipsoid", WrapKind::kEllipsoid}};
+  return tags;
+}
 
 OsimModel parseOsim(const std::string& text, const std::string& context) {
   SimTK::Xml::Document doc;

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "common/enum_names.h"
 #include "model/multibody_model.h"
 
 namespace ehtm {
@@ -36,6 +37,10 @@ struct OsimModel {
   /// which leaves rotation about the largest moment's axis as it was.
   std::vector<std::string> adjusted;
 };
+
+/// OpenSim's element tags of the joints and wrap objects it reads.
+const EnumNames<JointKind>& osimJointTags();
+const EnumNames<WrapKind>& osimWrapTags();
 
 /// Reads `path` (at most kMaxInputFileBytes); InputError as the header says.
 OsimModel readOsim(const std::string& path);
