@@ -23,9 +23,9 @@
 
 #include "common/enum_names.h"
 #include "common/input_error.h"
-#include "common/unit_vector.h"
 #include "common/output_file.h"
 #include "common/piecewise_linear.h"
+#include "common/unit_vector.h"
 
 namespace ehtm {
 

@@ -30,7 +30,7 @@ namespace {
 
 using Element = SimTK::Xml::Element;
 
-/// Where an element sits: its ancestors' tags, each with its name.
+/// One step of where an element sits: its tag, with its name if it has one.
 std::string describe(const Element& e) {
   const std::string name = e.getOptionalAttributeValue("name");
   return e.getElementTag() + (name.empty() ? "" : " '" + name + "'");
@@ -83,9 +83,8 @@ class Reader {
   bool v4_{true};
   MultibodyModel model_;
   std::map<std::string, int> ignored_;
-  std::set<int> typed_;
-  std::vector<std::string>
-      adjusted_;  ///< coordinates whose file says their motion type (3.x)
+  std::set<int> typed_;  ///< coordinates whose file says their motion type (3.x)
+  std::vector<std::string> adjusted_;
   /// Constraints and forces are read after the joints, whose coordinates they name.
   std::vector<std::pair<Element, std::string>> constraints_, forces_;
 };

@@ -31,10 +31,11 @@ enum class IntegratorKind {
 
 struct IntegratorSettings {
   IntegratorKind kind{IntegratorKind::kDormandPrince};
-  /// Relative accuracy of the error control [-]. The default holds every row
-  /// of the Kistemaker protocol on both arms within 0.01 deg of the converged
-  /// solution with a 25 ms delay (docs/performance.md: the delayed loops'
-  /// phase error follows the accuracy, not the method).
+  /// Relative accuracy of the error control [-]. The default keeps every row
+  /// of the Kistemaker protocol on both arms within the documented bounds of
+  /// the converged solution, 0.01 deg without delay and 0.02 deg with a 25 ms
+  /// delay (docs/performance.md: the delayed loops' phase error follows the
+  /// accuracy, not the method).
   double accuracy{kDefaultAccuracy};
   double max_step_s{0.0};    ///< largest step [s]; 0: no limit
   double fixed_step_s{0.0};  ///< > 0: take fixed steps of this size [s]
