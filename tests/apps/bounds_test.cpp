@@ -42,10 +42,12 @@ std::string simulate(const std::string& protocol, const std::string& out) {
   return "simulate --model " + kTwoArm + " --protocol " + protocol + " --out " + out;
 }
 
-std::string relaxed(const json& changes) {
+// The relaxed protocol with `changes`, in its own file `name` (the tests of
+// this binary run in parallel: no two share a file).
+std::string relaxed(const json& changes, const std::string& name) {
   json p = ehtm::readJsonFile(sourcePath("experiments/examples/relaxed_3s.json"));
   p.merge_patch(changes);
-  return writeText("bounds_protocol.json", p.dump());
+  return writeText(name, p.dump());
 }
 
 TEST(Bounds, AnOutputNeverReplacesASymlinkAFifoOrAFolder) {
@@ -98,13 +100,16 @@ TEST(Bounds, InputFilesThatAreNotRegularOrAreHugeOrMalformedExitTwo) {
 
 TEST(Bounds, RunsAreBoundedInWorkAndOutputUpFrontOrFailWithExitThree) {
   expectExit(
-      simulate(relaxed({{"integrator", {{"fixed_step_s", 1e-12}}}}), tempPath("o.csv")),
+      simulate(relaxed({{"integrator", {{"fixed_step_s", 1e-12}}}}, "bounds_tiny_step.json"),
+               tempPath("bounds_tiny_step.csv")),
       2, {"fixed_step_s", "1e-12", "max_steps"});
-  expectExit(simulate(relaxed({{"dt_out_s", 1e-9}}), tempPath("o.csv")), 2,
+  expectExit(simulate(relaxed({{"dt_out_s", 1e-9}}, "bounds_rows.json"),
+                      tempPath("bounds_rows.csv")),
+             2,
              {"dt_out_s", "3000000001 rows", "more than the 100000000"});
   const std::string out = tempPath("bounded.csv");
   const test::Result r =
-      runEhtm(simulate(relaxed({{"integrator", {{"max_steps", 50}}}}), out));
+      runEhtm(simulate(relaxed({{"integrator", {{"max_steps", 50}}}}, "bounds_steps.json"), out));
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_TRUE(containsAll(r.output, {"max_steps = 50", "simulation failed at t ="}));
   EXPECT_TRUE(fs::is_regular_file(out));  // the rows up to then are kept
@@ -140,7 +145,8 @@ TEST(Bounds, ALabelInAProtocolNeverNamesAFileOutsideOut) {
 TEST(Bounds, EveryMuscleIsAGroupInAProtocolsControllers) {
   const std::string protocol =
       relaxed({{"duration_s", 0.05},
-               {"controllers", {{"*", {{"type", "alpha"}, {"stim_open", 0.2}}}}}});
+               {"controllers", {{"*", {{"type", "alpha"}, {"stim_open", 0.2}}}}}},
+              "bounds_every_muscle.json");
   const std::string out = tempPath("every_muscle.csv");
   const test::Result r = runEhtm(simulate(protocol, out));
   ASSERT_EQ(r.exit_code, 0) << r.output;
