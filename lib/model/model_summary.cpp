@@ -5,13 +5,14 @@
 
 #include "common/format_cell.h"
 #include "common/input_error.h"
+#include "common/units.h"
 
 namespace ehtm {
 
 namespace {
 
 double degrees(double rad) {
-  return rad * 180.0 / M_PI;
+  return rad * kDegPerRad;
 }
 
 // Six significant digits: a summary, not a round trip.

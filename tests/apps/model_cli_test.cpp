@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <sstream>
 
+#include "common/input_file.h"
 #include "run_ehtm.h"
 #include "test_support.h"
 
@@ -25,10 +25,7 @@ TEST(ModelCli, PrintsArm26sCoordinatesAndItsMusclesAsEhtms) {
 }
 
 TEST(ModelCli, AnUnsupportedElementOrAMissingFileExitsTwoNamingIt) {
-  std::ifstream in(test::sourcePath("tests/data/osim/pendulum_4x.osim"));
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string s = text.str();
+  std::string s = readInputFile(test::sourcePath("tests/data/osim/pendulum_4x.osim"));
   s.replace(s.find("<WrapSphere name=\"knob\">"), 24, "<WrapTorus name=\"knob\">");
   s.replace(s.find("</WrapSphere>"), 13, "</WrapTorus>");
   const std::string path = test::tempPath("model_cli_torus.osim");

@@ -13,11 +13,10 @@
 
 #include <cmath>
 #include <cstdint>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "common/input_error.h"
+#include "common/input_file.h"
 #include "test_support.h"
 
 namespace ehtm {
@@ -27,12 +26,6 @@ std::string arm26Path() {
   return test::sourcePath("models/opensim/arm26.osim");
 }
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 const Joint& jointNamed(const MultibodyModel& m, const std::string& name) {
   for (const Joint& j : m.joints)
@@ -47,7 +40,6 @@ const ModelMuscle& muscleNamed(const MultibodyModel& m, const std::string& name)
 }
 
 TEST(OsimReader, Arm26HasItsBodiesJointsCoordinatesWrapsAndMuscles) {
-  if (!std::ifstream(arm26Path())) GTEST_SKIP() << "no " << arm26Path();
   const OsimModel read = readOsim(arm26Path());
   const MultibodyModel& m = read.model;
   EXPECT_EQ(m.name, "arm26");
@@ -243,7 +235,7 @@ TEST(OsimReader, TheThreeAndFourFormatsOfOneModelReadAlike) {
 
 // The 4.x pendulum with edits (each text replaced once, in turn).
 std::string pendulumWith(const std::vector<std::pair<std::string, std::string>>& edits) {
-  std::string s = readText(test::sourcePath("tests/data/osim/pendulum_4x.osim"));
+  std::string s = readInputFile(test::sourcePath("tests/data/osim/pendulum_4x.osim"));
   for (const auto& [from, to] : edits) {
     const auto at = s.find(from);
     if (at == std::string::npos)
@@ -315,7 +307,7 @@ TEST(OsimReader, WhatCannotBeModelledIsAnInputErrorNamingTheElementAndWhereItSit
 
 // A model without muscles is a model: passive dynamics under gravity.
 TEST(OsimReader, AModelWithoutMusclesIsValid) {
-  std::string s = readText(test::sourcePath("tests/data/osim/pendulum_4x.osim"));
+  std::string s = readInputFile(test::sourcePath("tests/data/osim/pendulum_4x.osim"));
   const auto begin = s.find("<ForceSet"), end = s.find("</ForceSet>") + 11;
   s.erase(begin, end - begin);
   const OsimModel m = parseOsim(s, "no_muscles.osim");
@@ -326,7 +318,7 @@ TEST(OsimReader, AModelWithoutMusclesIsValid) {
 // Arm26 cut short at many places, and with bytes overwritten (seeded): an
 // InputError or a model, never a crash or another exception.
 TEST(OsimReader, CutAndCorruptedFilesAreInputErrorsAtWorst) {
-  const std::string text = readText(test::sourcePath("models/opensim/arm26.osim"));
+  const std::string text = readInputFile(test::sourcePath("models/opensim/arm26.osim"));
   ASSERT_GT(text.size(), 10000u);
   int errors = 0;
   const auto tryParse = [&](const std::string& t) {
