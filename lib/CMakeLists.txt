@@ -29,10 +29,10 @@ target_link_libraries(ehtm_muscle PUBLIC ehtm_common)
 # lib/model: models as data (plain structs, no Simbody): OpenSim's functions
 # of a coordinate, the multibody model, and the .osim reader (which parses
 # with SimTKcommon's Xml, privately: the structs stay free of it).
-add_library(ehtm_model model/coordinate_function.cpp model/osim_reader.cpp model/model_muscles.cpp
+add_library(ehtm_model model/coordinate_function.cpp model/wrap_surface.cpp model/osim_reader.cpp model/model_muscles.cpp
   model/model_summary.cpp)
 target_include_directories(ehtm_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ehtm_model PUBLIC ehtm_common ehtm_muscle PRIVATE ehtm_simbody ehtm_warnings)
+target_link_libraries(ehtm_model PUBLIC ehtm_common ehtm_muscle Eigen3::Eigen PRIVATE ehtm_simbody ehtm_warnings)
 
 # lib/control: the controllers inside the muscle, and a muscle with its
 # controller, pure functions (no Simbody).

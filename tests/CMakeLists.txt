@@ -69,6 +69,7 @@ set_tests_properties(Python.Package PROPERTIES
   TIMEOUT 300)
 
 ehtm_test(model_tests SOURCES model/coordinate_function_test.cpp model/osim_reader_test.cpp
+  model/wrap_surface_test.cpp
   model/model_muscles_test.cpp
   LIBS ehtm_model)
 ehtm_test(multibody_tests SOURCES multibody/simbody_model_test.cpp multibody/model_path_test.cpp

@@ -1,6 +1,9 @@
 #include "multibody/model_path.h"
 
+#include <algorithm>
+
 #include "common/input_error.h"
+#include "model/wrap_surface.h"
 
 namespace ehtm {
 
@@ -11,11 +14,19 @@ ModelPath::ModelPath(const SimbodyModel& model, int muscle)
     bodies_.push_back(model_.body(p.body).getMobilizedBodyIndex());
     moving += p.kind == PathPointKind::kMoving ? 3 : 0;
   }
-  if (static_cast<int>(muscle_.points.size()) > PathGeometry::kMaxForces ||
+  const int n_points = static_cast<int>(muscle_.points.size());
+  for (const PathWrap& w : muscle_.wraps) {
+    const WrapObject& o =
+        model_.model().wrap_objects.at(static_cast<std::size_t>(w.wrap_object));
+    wraps_.push_back({&o, model_.body(o.frame.body).getMobilizedBodyIndex(),
+                      frameTransform(o.frame), w.range_begin < 1 ? 0 : w.range_begin - 1,
+                      w.range_end < 1 ? n_points - 1 : w.range_end - 1});
+  }
+  if (n_points + 2 * static_cast<int>(wraps_.size()) > PathGeometry::kMaxForces ||
       moving > PathGeometry::kMaxMobilityForces)
     throw InputError(model_.model().source + ": muscle '" + muscle_.name + "': at most " +
                      std::to_string(PathGeometry::kMaxForces) +
-                     " path points, of which " +
+                     " path points and tangent points (two per wrap), of which " +
                      std::to_string(PathGeometry::kMaxMobilityForces / 3) + " moving");
 }
 
@@ -31,61 +42,154 @@ std::vector<ModelPath::Point> ModelPath::activePoints(const SimTK::State& s) con
       for (int d = 0; d < 3; ++d)
         station[d] = p.moving[d]->value(model_.coordinate(s, p.moving_coordinates[d]));
     }
-    out.push_back({bodies_[i], station, &p});
+    const SimTK::Vec3 x = model_.matter()
+                              .getMobilizedBody(bodies_[i])
+                              .findStationLocationInGround(s, station);
+    out.push_back({bodies_[i], station, &p, static_cast<int>(i), x});
   }
   return out;
 }
 
-SimTK::Vec3 ModelPath::inGround(const SimTK::State& s, const Point& p) const {
-  return model_.matter().getMobilizedBody(p.body).findStationLocationInGround(s,
-                                                                              p.station);
+namespace {
+
+Eigen::Vector3d eigen(const SimTK::Vec3& v) {
+  return {v[0], v[1], v[2]};
+}
+SimTK::Vec3 simtk(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
 }
 
-double ModelPath::lengtheningSpeed(const SimTK::State& s) const {
-  const std::vector<Point> points = activePoints(s);
-  std::vector<SimTK::Vec3> x, v;
-  for (const Point& p : points) {
-    const SimTK::MobilizedBody& b = model_.matter().getMobilizedBody(p.body);
-    x.push_back(b.findStationLocationInGround(s, p.station));
-    SimTK::Vec3 vp = b.findStationVelocityInGround(s, p.station);
-    if (p.source->kind == PathPointKind::kMoving) {  // the station's own motion
-      for (int d = 0; d < 3; ++d) {
-        const int c = p.source->moving_coordinates[d];
-        const double rate =
-            p.source->moving[d]->derivative(model_.coordinate(s, c)) * model_.speed(s, c);
-        vp += b.getBodyRotation(s) * (rate * SimTK::Vec3(d == 0, d == 1, d == 2));
+template <class P>
+bool isArc(const P& a, const P& b) {
+  return a.wrap >= 0 && a.wrap == b.wrap;
+}
+
+}  // namespace
+
+std::optional<double> ModelPath::tryWrap(const SimTK::State& s, int w, const Point& a,
+                                         const Point& b, Point& t1, Point& t2) const {
+  const Wrap& wrap = wraps_[static_cast<std::size_t>(w)];
+  const SimTK::Transform X_GW =
+      model_.matter().getMobilizedBody(wrap.body).getBodyTransform(s) * wrap.X_BW;
+  const SurfaceWrap r =
+      wrapOverSurface(*wrap.object, eigen(~X_GW * a.x), eigen(~X_GW * b.x));
+  if (!r.wrapped) return std::nullopt;
+  t1 = {wrap.body, wrap.X_BW * simtk(r.t1), nullptr, -1, X_GW * simtk(r.t1), w, r.arc_m,
+        r.geodesic};
+  t2 = {wrap.body, wrap.X_BW * simtk(r.t2), nullptr, -1, X_GW * simtk(r.t2), w, 0.0,
+        r.geodesic};
+  return r.length_m - (b.x - a.x).norm();
+}
+
+void ModelPath::applyWraps(const SimTK::State& s, std::vector<Point>& path) const {
+  if (wraps_.empty()) return;
+  const int passes = wraps_.size() > 1 ? 32 : 1;
+  double last_length = SimTK::Infinity;
+  for (int pass = 0; pass < passes; ++pass) {
+    for (int w = 0; w < static_cast<int>(wraps_.size()); ++w) {
+      path.erase(std::remove_if(path.begin(), path.end(),
+                                [w](const Point& p) { return p.wrap == w; }),
+                 path.end());
+      const Wrap& wrap = wraps_[static_cast<std::size_t>(w)];
+      std::ptrdiff_t begin = -1, end = -1;
+      for (std::size_t k = 0; k < path.size(); ++k) {
+        if (path[k].index < wrap.first || path[k].index > wrap.last) continue;
+        if (begin < 0) begin = static_cast<std::ptrdiff_t>(k);
+        end = static_cast<std::ptrdiff_t>(k);
       }
+      double best = SimTK::Infinity;
+      std::ptrdiff_t at = -1;
+      Point best1, best2;
+      for (std::ptrdiff_t k = begin; k >= 0 && k < end; ++k) {
+        const Point &a = path[static_cast<std::size_t>(k)],
+                    &b = path[static_cast<std::size_t>(k + 1)];
+        if (isArc(a, b)) continue;  // another wrap's arc
+        Point t1, t2;
+        const std::optional<double> added = tryWrap(s, w, a, b, t1, t2);
+        if (added && *added < best) {
+          best = *added;
+          at = k;
+          best1 = t1;
+          best2 = t2;
+        }
+      }
+      if (at >= 0) path.insert(path.begin() + at + 1, {best1, best2});
     }
-    v.push_back(vp);
+    double length = 0;
+    for (std::size_t k = 0; k + 1 < path.size(); ++k)
+      length += isArc(path[k], path[k + 1]) ? path[k].arc_m
+                                            : (path[k + 1].x - path[k].x).norm();
+    if (std::abs(length - last_length) < 1e-12) break;
+    last_length = length;
   }
-  double ldot = 0;
-  for (std::size_t k = 0; k + 1 < x.size(); ++k) {
-    const SimTK::Vec3 d = x[k + 1] - x[k];
-    const double n = d.norm();
-    if (n > 0) ldot += ~(d / n) * (v[k + 1] - v[k]);
+}
+
+double ModelPath::speed(const SimTK::State& s, const PathGeometry& g) const {
+  double power = 0;
+  for (int i = 0; i < g.n_forces; ++i) {
+    const SimTK::MobilizedBody& b = model_.matter().getMobilizedBody(g.body[i]);
+    const SimTK::Vec3 v =
+        b.getBodyOriginVelocity(s) + b.getBodyAngularVelocity(s) % g.r_G[i];
+    power += ~g.unit_force[i] * v;
   }
-  return ldot;
+  for (int i = 0; i < g.n_mobility; ++i)
+    power += g.unit_mobility_force[i] * s.getU()[g.u_index[i]];
+  return -power;
 }
 
 PathGeometry ModelPath::geometry(const SimTK::State& s) const {
-  const std::vector<Point> points = activePoints(s);
-  std::vector<SimTK::Vec3> x;
-  for (const Point& p : points) x.push_back(inGround(s, p));
-  std::vector<SimTK::Vec3> u(points.size() + 1, SimTK::Vec3(0));  // u[k + 1]: segment k
+  std::vector<Point> points = activePoints(s);
+  applyWraps(s, points);
+  const std::size_t n = points.size();
+  std::vector<SimTK::Vec3> u(n + 1, SimTK::Vec3(0));  // u[k + 1]: segment k (0 on an arc)
+  std::vector<SimTK::Vec3> at(n);                     // where each point's force acts
   PathGeometry g;
-  for (std::size_t k = 0; k + 1 < x.size(); ++k) {
-    const SimTK::Vec3 d = x[k + 1] - x[k];
-    const double n = d.norm();
-    g.length += n;
-    if (n > 0) u[k + 1] = d / n;
+  for (std::size_t k = 0; k < n; ++k) at[k] = points[k].x;
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    if (isArc(points[k], points[k + 1])) {
+      g.length += points[k].arc_m;
+      continue;
+    }
+    const SimTK::Vec3 d = points[k + 1].x - points[k].x;
+    const double norm = d.norm();
+    g.length += norm;
+    if (norm > 0) u[k + 1] = d / norm;
   }
-  for (std::size_t k = 0; k < points.size(); ++k) {
+  // Off the geodesic, the ends of a wrap are pulled by the wrapped length's
+  // gradient, and the object takes the opposite forces where the ends are.
+  for (std::size_t k = 1; k + 2 < n; ++k) {
+    if (!isArc(points[k], points[k + 1]) || points[k].geodesic) continue;
+    const Wrap& wrap = wraps_[static_cast<std::size_t>(points[k].wrap)];
+    const SimTK::Transform X_GW =
+        model_.matter().getMobilizedBody(wrap.body).getBodyTransform(s) * wrap.X_BW;
+    const Eigen::Vector3d P = eigen(~X_GW * points[k - 1].x),
+                          S = eigen(~X_GW * points[k + 2].x);
+    const WrapObject& o = *wrap.object;
+    const double h =
+        1e-4 * std::max({o.dimensions_m[0], o.dimensions_m[1], o.dimensions_m[2]});
+    Eigen::Vector3d g_P, g_S;
+    for (int d = 0; d < 3; ++d) {
+      const Eigen::Vector3d e = h * Eigen::Vector3d::Unit(d);
+      g_P[d] = (wrapOverSurface(o, P + e, S).length_m -
+                wrapOverSurface(o, P - e, S).length_m) /
+               (2 * h);
+      g_S[d] = (wrapOverSurface(o, P, S + e).length_m -
+                wrapOverSurface(o, P, S - e).length_m) /
+               (2 * h);
+    }
+    u[k] = -(X_GW.R() * simtk(g_P));
+    u[k + 2] = X_GW.R() * simtk(g_S);
+    at[k] = points[k - 1].x;
+    at[k + 1] = points[k + 2].x;
+  }
+  for (std::size_t k = 0; k < n; ++k) {
     const SimTK::Vec3 F =
         u[k + 1] - u[k];  // per newton: along the next, against the last
     const SimTK::MobilizedBody& b = model_.matter().getMobilizedBody(points[k].body);
     if (points[k].body != SimTK::GroundIndex)
-      g.addForce(points[k].body, x[k] - b.getBodyOriginLocation(s), F);
-    if (points[k].source->kind != PathPointKind::kMoving) continue;
+      g.addForce(points[k].body, at[k] - b.getBodyOriginLocation(s), F);
+    if (points[k].source == nullptr || points[k].source->kind != PathPointKind::kMoving)
+      continue;
     const SimTK::Vec3 F_B = ~b.getBodyRotation(s) * F;
     for (int d = 0; d < 3; ++d) {
       const int c = points[k].source->moving_coordinates[d];

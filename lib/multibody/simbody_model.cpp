@@ -12,14 +12,6 @@ SimTK::Vec3 vec(const Vec3& v) {
   return {v[0], v[1], v[2]};
 }
 
-// OpenSim's frame: a translation and body-fixed X-Y-Z rotations.
-SimTK::Transform transform(const BodyFrame& f) {
-  const SimTK::Rotation R(SimTK::BodyRotationSequence, f.orientation_rad[0], SimTK::XAxis,
-                          f.orientation_rad[1], SimTK::YAxis, f.orientation_rad[2],
-                          SimTK::ZAxis);
-  return {R, vec(f.translation_m)};
-}
-
 // A CoordinateFunction of the mobilizer's coordinate as Simbody's Function:
 // no argument for a constant axis, one for a coordinate's.
 class AxisFunction final : public SimTK::Function {
@@ -87,6 +79,13 @@ SimTK::Transform constantTransform(const Joint& j) {
 
 }  // namespace
 
+SimTK::Transform frameTransform(const BodyFrame& f) {
+  const SimTK::Rotation R(SimTK::BodyRotationSequence, f.orientation_rad[0], SimTK::XAxis,
+                          f.orientation_rad[1], SimTK::YAxis, f.orientation_rad[2],
+                          SimTK::ZAxis);
+  return {R, vec(f.translation_m)};
+}
+
 SimbodyModel::SimbodyModel(const MultibodyModel& model)
     : model_(model), matter_(system_), forces_(system_) {
   const std::string& ctx = model_.source.empty() ? model_.name : model_.source;
@@ -132,7 +131,8 @@ SimbodyModel::SimbodyModel(const MultibodyModel& model)
       } catch (const std::exception& e) {  // Simbody's check of the mass properties
         throw InputError(ctx + ": body '" + model_.bodies[child].name + "': " + e.what());
       }
-      const SimTK::Transform X_PF = transform(j.parent), X_BM = transform(j.child);
+      const SimTK::Transform X_PF = frameTransform(j.parent),
+                             X_BM = frameTransform(j.child);
       SimTK::MobilizedBody mobod;
       if (j.kind == JointKind::kWeld ||
           (j.kind == JointKind::kCustom && j.coordinates.empty())) {

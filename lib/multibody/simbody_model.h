@@ -24,6 +24,10 @@
 
 namespace ehtm {
 
+/// A BodyFrame as the transform from its body: OpenSim's translation and
+/// body-fixed X-Y-Z rotations.
+SimTK::Transform frameTransform(const BodyFrame& f);
+
 class SimbodyModel {
  public:
   /// InputError (naming model.source) for a model that is not a tree from
