@@ -47,9 +47,10 @@ target_include_directories(ehtm_ode PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ehtm_ode PUBLIC Eigen3::Eigen PRIVATE ehtm_warnings)
 
 # lib/multibody: the Simbody system of a multibody model (model/).
-add_library(ehtm_multibody multibody/simbody_model.cpp multibody/model_path.cpp)
+add_library(ehtm_multibody multibody/simbody_model.cpp multibody/model_path.cpp
+  multibody/model_protocol.cpp multibody/model_run.cpp multibody/model_geometry.cpp)
 target_include_directories(ehtm_multibody PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ehtm_multibody PUBLIC ehtm_model ehtm_sim ehtm_common ehtm_simbody PRIVATE ehtm_warnings)
+target_link_libraries(ehtm_multibody PUBLIC ehtm_model ehtm_sim ehtm_arm ehtm_common ehtm_simbody PRIVATE ehtm_warnings)
 
 # lib/sim: the thin Simbody layer (forces with state, schedules, running).
 add_library(ehtm_sim

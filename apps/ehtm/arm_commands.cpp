@@ -6,17 +6,26 @@
 
 #include "arm/arm_outputs.h"
 #include "ehtm/commands.h"
+#include "model/model_muscles.h"
+#include "model/osim_reader.h"
+#include "multibody/model_run.h"
 
 namespace ehtm::cli {
 
 namespace {
+bool isOsimFile(const std::string& path) {
+  return path.size() > 5 && path.compare(path.size() - 5, 5, ".osim") == 0;
+}
+
 struct ArmOptions {
   std::string model, protocol, out;
 };
 
 CLI::App* withModel(CLI::App* cmd, ArmOptions& o) {
   cmd->add_option("--model", o.model,
-                  "arm model file (JSON), e.g. models/viva_female_arm.json")
+                  "arm model file (JSON), e.g. models/viva_female_arm.json; for "
+                  "simulate also an OpenSim model (.osim), e.g. "
+                  "models/opensim/arm26.osim")
       ->required()
       ->check(CLI::ExistingFile);
   return cmd;
@@ -27,8 +36,9 @@ void addArmCommands(CLI::App& app) {
   auto o = std::make_shared<ArmOptions>();
   CLI::App* sim =
       withModel(app.add_subcommand("simulate",
-                                   "Simulate the arm under a protocol. Writes a "
-                                   "CSV (columns: docs/formats.md, Arm run columns) and a "
+                                   "Simulate the arm, or an OpenSim model, under a "
+                                   "protocol. Writes a CSV (columns: docs/formats.md, Arm "
+                                   "run columns; docs/opensim.md for a model) and a "
                                    "summary line on stderr."),
                 *o);
   sim->add_option("--protocol", o->protocol,
@@ -37,6 +47,15 @@ void addArmCommands(CLI::App& app) {
       ->check(CLI::ExistingFile);
   sim->add_option("--out", o->out, "output CSV file")->required();
   sim->callback([o] {
+    if (isOsimFile(o->model)) {
+      const OsimModel read = readOsim(o->model);
+      const ModelProtocol protocol = readModelProtocol(o->protocol, read.model);
+      reportRun("ehtm simulate",
+                simulateModelCsv(read.model, ehtmMuscles(read.model, o->model), protocol,
+                                 o->out),
+                o->out);
+      return;
+    }
     const ArmModel model = readArmModel(o->model);
     const ArmProtocol protocol = readArmProtocol(o->protocol, model);
     reportRun("ehtm simulate", simulateArmCsv(model, protocol, o->out), o->out);

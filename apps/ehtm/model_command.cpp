@@ -1,6 +1,6 @@
-// `ehtm model MODEL.osim`: what ehtm-arm reads from an OpenSim model, as
-// Markdown (bodies, joints, coordinates, wrap objects, the muscles as EHTMs,
-// what was skipped or adjusted), after building its Simbody system.
+// The commands on OpenSim models: `ehtm model MODEL.osim` (what ehtm-arm
+// reads from it, as Markdown, after building its Simbody system) and
+// `ehtm geometry` (lengths and moment arms over postures).
 
 #include <cstdio>
 #include <memory>
@@ -9,6 +9,7 @@
 #include "model/model_muscles.h"
 #include "model/model_summary.h"
 #include "model/osim_reader.h"
+#include "multibody/model_geometry.h"
 #include "multibody/simbody_model.h"
 
 namespace ehtm::cli {
@@ -32,6 +33,28 @@ void addModelCommand(CLI::App& app) {
     for (const std::string& s : read.adjusted)
       std::fprintf(stderr, "ehtm model: adjusted %s\n", s.c_str());
     std::printf("%s", modelSummaryMarkdown(read, muscles).c_str());
+  });
+
+  struct GeometryOptions {
+    std::string model, postures, out;
+  };
+  auto g = std::make_shared<GeometryOptions>();
+  CLI::App* geo = app.add_subcommand(
+      "geometry",
+      "Each muscle's l_MTU [m] and moment arms r = -dl_MTU/dq [m] over postures of an "
+      "OpenSim model (columns: docs/opensim.md).");
+  geo->add_option("--model", g->model, "the .osim file")->required()->check(CLI::ExistingFile);
+  geo->add_option("--at", g->postures,
+                  "postures CSV: a column per coordinate, named as in the model, in "
+                  "radians or metres; the others at their default")
+      ->required()
+      ->check(CLI::ExistingFile);
+  geo->add_option("--out", g->out, "output CSV file")->required();
+  geo->callback([g] {
+    const OsimModel read = readOsim(g->model);
+    writeGeometryCsv(read.model, g->postures, g->out);
+    std::printf("ehtm geometry: %zu muscles (%s)\n", read.model.muscles.size(),
+                g->out.c_str());
   });
 }
 

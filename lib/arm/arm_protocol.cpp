@@ -16,11 +16,6 @@ namespace {
 
 using nlohmann::json;
 
-const EnumNames<InitialActivation>& initialActivationNames() {
-  static const EnumNames<InitialActivation> names{{"rest", InitialActivation::kRest},
-                                                  {"steady", InitialActivation::kSteady}};
-  return names;
-}
 
 const EnumNames<ExternalLoad::Kind>& loadKindNames() {
   static const EnumNames<ExternalLoad::Kind> names{
@@ -179,6 +174,12 @@ void forEachNamedMuscle(const std::map<std::string, V>& named, const char* field
 }
 
 }  // namespace
+
+const EnumNames<InitialActivation>& initialActivationNames() {
+  static const EnumNames<InitialActivation> names{{"rest", InitialActivation::kRest},
+                                                  {"steady", InitialActivation::kSteady}};
+  return names;
+}
 
 std::string armProtocolFormatMarkdown() {
   return protocolTable().markdown() + "\n" + loadTable().markdown();

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "arm/arm_model.h"
+#include "common/enum_names.h"
 #include "arm/arm_system.h"
 #include "nlohmann/json_fwd.hpp"
 #include "sim/integrator_settings.h"
@@ -17,6 +18,8 @@
 namespace ehtm {
 
 enum class InitialActivation { kRest, kSteady };
+/// "rest", "steady".
+const EnumNames<InitialActivation>& initialActivationNames();
 
 struct ArmProtocol {
   double start_angle_rad{M_PI / 2};

@@ -37,13 +37,13 @@ double ellipseArc(const Section& c, double th0, double sweep) {
   const int pieces =
       std::max(1, static_cast<int>(std::ceil(std::abs(sweep) / (M_PI / 8))));
   const double h = sweep / pieces;
+  const double a2 = c.a * c.a, b2 = c.b * c.b;
   double sum = 0;
   for (int k = 0; k < pieces; ++k) {
     const double mid = th0 + (k + 0.5) * h;
-    for (int i = 0; i < 8; ++i) {
-      const double th = mid + 0.5 * h * x[i];
-      const double sx = c.a * std::sin(th), cy = c.b * std::cos(th);
-      sum += w[i] * std::sqrt(sx * sx + cy * cy);
+    for (int i = 0; i < 8; ++i) {  // a^2 sin^2 + b^2 cos^2 = (a^2 + b^2 - (a^2 - b^2) cos 2th) / 2
+      const double c2 = std::cos(2 * (mid + 0.5 * h * x[i]));
+      sum += w[i] * std::sqrt(0.5 * (a2 + b2 - (a2 - b2) * c2));
     }
   }
   return 0.5 * std::abs(h) * sum;
@@ -67,7 +67,7 @@ struct Plan {
 };
 
 Plan planarPlan(const Section& c, const Eigen::Vector2d& p, const Eigen::Vector2d& s,
-                bool ccw) {
+                bool ccw, bool with_arc = true) {
   const Eigen::Vector2d P(p.x() / c.a, p.y() / c.b), S(s.x() / c.a, s.y() / c.b);
   const double phi_p = std::atan2(P.y(), P.x()), phi_s = std::atan2(S.y(), S.x());
   const double al_p = std::acos(1 / P.norm()), al_s = std::acos(1 / S.norm());
@@ -84,7 +84,7 @@ Plan planarPlan(const Section& c, const Eigen::Vector2d& p, const Eigen::Vector2
   }
   w.tan_p = (onEllipse(c, w.th1) - p).norm();
   w.tan_s = (s - onEllipse(c, th2)).norm();
-  w.arc = ellipseArc(c, w.th1, w.sweep);
+  w.arc = with_arc ? ellipseArc(c, w.th1, w.sweep) : 0.0;
   return w;
 }
 
@@ -213,17 +213,26 @@ std::optional<Solved> solve(const WrapObject& o, const Eigen::Vector3d& P,
     if (!cuts && !wrong_side) return std::nullopt;
   }
 
-  const Plan ccw = planarPlan(c, p, s, true), cw = planarPlan(c, p, s, false);
+  // With a quadrant the side decides, and only its arc is needed.
+  const bool by_side = k >= 0;
+  Plan ccw = planarPlan(c, p, s, true, !by_side), cw = planarPlan(c, p, s, false, !by_side);
   bool use_ccw = ccw.total() <= cw.total();
-  if (k >= 0) {
+  if (by_side) {
     const auto reach = [&](const Plan& w) {
       const Eigen::Vector2d m = onEllipse(c, w.th1 + 0.5 * w.sweep);
       return sign * (c.o + m.x() * c.e1 + m.y() * c.e2)[k];
     };
     const double r_ccw = reach(ccw), r_cw = reach(cw);
-    if (r_ccw != r_cw) use_ccw = r_ccw > r_cw;
+    if (r_ccw != r_cw) {
+      use_ccw = r_ccw > r_cw;
+    } else {  // a tie: the shorter
+      ccw.arc = ellipseArc(c, ccw.th1, ccw.sweep);
+      cw.arc = ellipseArc(c, cw.th1, cw.sweep);
+      use_ccw = ccw.total() <= cw.total();
+    }
   }
   out.plan = use_ccw ? ccw : cw;
+  if (by_side) out.plan.arc = ellipseArc(c, out.plan.th1, out.plan.sweep);
   if (out.cylinder) {
     out.z_p = P.z();
     out.dz = S.z() - P.z();

@@ -1,0 +1,126 @@
+#include "multibody/model_run.h"
+
+#include <memory>
+
+#include "common/output_file.h"
+#include "common/units.h"
+#include "control/muscle_columns.h"
+#include "multibody/model_path.h"
+#include "multibody/simbody_model.h"
+#include "muscle/activation_dynamics.h"
+#include "sim/muscle_force.h"
+#include "sim/schedule_clock.h"
+
+namespace ehtm {
+
+namespace {
+
+// The protocol's loads: each schedule's value as a generalized force on its
+// coordinate.
+class CoordinateLoads final : public SimTK::Force::Custom::Implementation {
+ public:
+  CoordinateLoads(const SimbodyModel& model, std::vector<CoordinateLoad> loads,
+                  const ScheduleClock& clock)
+      : model_(model), loads_(std::move(loads)), clock_(clock) {}
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
+                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobility) const override {
+    const double t_active = clock_.activeTime(s);
+    for (const CoordinateLoad& l : loads_)
+      model_.addCoordinateForce(s, l.coordinate, l.schedule.valueOnPiece(t_active, s.getTime()),
+                                mobility);
+  }
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+
+ private:
+  const SimbodyModel& model_;
+  std::vector<CoordinateLoad> loads_;
+  const ScheduleClock& clock_;
+};
+
+bool rotational(const Coordinate& c) { return c.kind == CoordinateKind::kRotational; }
+
+}  // namespace
+
+std::vector<std::string> modelRunColumns(const MultibodyModel& model) {
+  std::vector<std::string> cols{"t"};
+  for (const Coordinate& c : model.coordinates) {
+    const std::string unit = rotational(c) ? "_deg" : "_m";
+    cols.push_back(c.name + unit);
+    cols.push_back(c.name + unit + "_s");
+  }
+  for (const ModelMuscle& m : model.muscles) appendMuscleColumnNames(muscleColumns(), m.name, &cols);
+  return cols;
+}
+
+SimulationStats runModel(const MultibodyModel& source,
+                         const std::vector<MuscleParameters>& params,
+                         const ModelProtocol& protocol,
+                         const std::function<void(const std::vector<double>&)>& row) {
+  MultibodyModel model = source;
+  if (!protocol.gravity) model.gravity_m_s2 = {0, 0, 0};
+  SimbodyModel m(model);
+  ScheduleClock clock(m.forces());
+  std::vector<const MuscleForce*> muscles;
+  for (std::size_t i = 0; i < params.size(); ++i)
+    muscles.push_back(&MuscleForce::add(m.forces(), model.muscles[i].name, MuscleModel(params[i]),
+                                        std::make_unique<ModelPath>(m, static_cast<int>(i)),
+                                        protocol.controllers.at(i), clock));
+  std::vector<double> load_times;
+  for (const CoordinateLoad& l : protocol.loads)
+    for (double t : l.schedule.breakpoints()) load_times.push_back(t);
+  clock.addBreakpoints(load_times);
+  SimTK::Force::Custom(m.forces(), new CoordinateLoads(m, protocol.loads, clock));
+
+  SimTK::State s = m.defaultState();
+  s.setTime(0.0);
+  for (std::size_t c = 0; c < model.coordinates.size(); ++c)
+    m.setCoordinate(s, static_cast<int>(c), protocol.start_posture.at(c));
+  for (std::size_t i = 0; i < muscles.size(); ++i) {
+    const ActivationParameters& a = params[i].activation;
+    const ControllerParameters& c = protocol.controllers[i];
+    muscles[i]->setActivationState(
+        s, protocol.initial_activation == InitialActivation::kSteady
+               ? steadyActivationState(a, clamp01(c.stim_open.value(0.0) + c.external.value(0.0)))
+               : restingActivationState(a));
+  }
+  m.system().realize(s, SimTK::Stage::Position);
+  for (const MuscleForce* f : muscles) {
+    try {
+      f->equilibrateFibre(s);
+    } catch (const InputError& err) {
+      throw InputError(model.source + " at the start posture: " + err.what());
+    }
+  }
+
+  RunHooks hooks;
+  hooks.sync_scratch = [&](const SimTK::State& from, SimTK::State& to) {
+    for (const MuscleForce* f : muscles) f->copyHistory(from, to);
+  };
+  std::vector<double> values;
+  return runSimulation(
+      m.system(), s, clock, protocol.integrator, protocol.duration_s, protocol.dt_out_s,
+      [&](const SimTK::State& x) {
+        values = {x.getTime()};
+        for (std::size_t c = 0; c < model.coordinates.size(); ++c) {
+          const double scale = rotational(model.coordinates[c]) ? kDegPerRad : 1.0;
+          values.push_back(m.coordinate(x, static_cast<int>(c)) * scale);
+          values.push_back(m.speed(x, static_cast<int>(c)) * scale);
+        }
+        for (const MuscleForce* f : muscles)
+          appendMuscleColumnValues(muscleColumns(), f->outputs(x), &values);
+        row(values);
+      },
+      hooks);
+}
+
+SimulationStats simulateModelCsv(const MultibodyModel& model,
+                                 const std::vector<MuscleParameters>& muscles,
+                                 const ModelProtocol& protocol, const std::string& path) {
+  CsvFile csv(path, modelRunColumns(model));
+  const SimulationStats stats =
+      runModel(model, muscles, protocol, [&](const std::vector<double>& r) { csv.row(r); });
+  csv.commit();  // every row whole, also when the run failed part way
+  return stats;
+}
+
+}  // namespace ehtm
