@@ -34,13 +34,13 @@ CLI::App* withModel(CLI::App* cmd, ArmOptions& o) {
 
 void addArmCommands(CLI::App& app) {
   auto o = std::make_shared<ArmOptions>();
-  CLI::App* sim =
-      withModel(app.add_subcommand("simulate",
-                                   "Simulate the arm, or an OpenSim model, under a "
-                                   "protocol. Writes a CSV (columns: docs/formats.md, Arm "
-                                   "run columns; docs/opensim.md for a model) and a "
-                                   "summary line on stderr."),
-                *o);
+  CLI::App* sim = withModel(
+      app.add_subcommand("simulate",
+                         "Simulate the arm, or an OpenSim model, under a "
+                         "protocol. Writes a CSV (columns: docs/formats.md, Arm "
+                         "run columns; docs/opensim.md for a model) and a "
+                         "summary line on stderr."),
+      *o);
   sim->add_option("--protocol", o->protocol,
                   "protocol file (JSON), e.g. experiments/examples/")
       ->required()

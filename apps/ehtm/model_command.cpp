@@ -43,7 +43,9 @@ void addModelCommand(CLI::App& app) {
       "geometry",
       "Each muscle's l_MTU [m] and moment arms r = -dl_MTU/dq [m] over postures of an "
       "OpenSim model (columns: docs/opensim.md).");
-  geo->add_option("--model", g->model, "the .osim file")->required()->check(CLI::ExistingFile);
+  geo->add_option("--model", g->model, "the .osim file")
+      ->required()
+      ->check(CLI::ExistingFile);
   geo->add_option("--at", g->postures,
                   "postures CSV: a column per coordinate, named as in the model, in "
                   "radians or metres; the others at their default")

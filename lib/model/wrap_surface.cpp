@@ -41,7 +41,8 @@ double ellipseArc(const Section& c, double th0, double sweep) {
   double sum = 0;
   for (int k = 0; k < pieces; ++k) {
     const double mid = th0 + (k + 0.5) * h;
-    for (int i = 0; i < 8; ++i) {  // a^2 sin^2 + b^2 cos^2 = (a^2 + b^2 - (a^2 - b^2) cos 2th) / 2
+    for (int i = 0; i < 8;
+         ++i) {  // a^2 sin^2 + b^2 cos^2 = (a^2 + b^2 - (a^2 - b^2) cos 2th) / 2
       const double c2 = std::cos(2 * (mid + 0.5 * h * x[i]));
       sum += w[i] * std::sqrt(0.5 * (a2 + b2 - (a2 - b2) * c2));
     }
@@ -186,6 +187,16 @@ std::optional<Section> planeCut(const WrapObject& o, const Eigen::Vector3d& P,
 std::optional<Solved> solve(const WrapObject& o, const Eigen::Vector3d& P,
                             const Eigen::Vector3d& S) {
   if (!o.active) return std::nullopt;
+  if (o.kind != WrapKind::kCylinder) {
+    // A segment that passes outside the bounding sphere cannot cut it.
+    const double r =
+        o.kind == WrapKind::kSphere
+            ? o.radius_m
+            : std::max({o.dimensions_m[0], o.dimensions_m[1], o.dimensions_m[2]});
+    const Eigen::Vector3d d = S - P;
+    const double t = std::clamp(-P.dot(d) / d.squaredNorm(), 0.0, 1.0);
+    if ((P + t * d).squaredNorm() >= r * r) return std::nullopt;
+  }
   Solved out;
   out.cylinder = o.kind == WrapKind::kCylinder;
   const auto [k, sign] = quadrantAxis(o.quadrant);
@@ -215,7 +226,8 @@ std::optional<Solved> solve(const WrapObject& o, const Eigen::Vector3d& P,
 
   // With a quadrant the side decides, and only its arc is needed.
   const bool by_side = k >= 0;
-  Plan ccw = planarPlan(c, p, s, true, !by_side), cw = planarPlan(c, p, s, false, !by_side);
+  Plan ccw = planarPlan(c, p, s, true, !by_side),
+       cw = planarPlan(c, p, s, false, !by_side);
   bool use_ccw = ccw.total() <= cw.total();
   if (by_side) {
     const auto reach = [&](const Plan& w) {
@@ -264,6 +276,7 @@ SurfaceWrap wrapOverSurface(const WrapObject& o, const Eigen::Vector3d& P,
   const Solved& w = *solved;
   out.wrapped = true;
   out.geodesic = w.geodesic;
+  out.normal = w.section.e1.cross(w.section.e2);
   out.t1 = surfacePoint(w, 0.0);
   out.t2 = surfacePoint(w, 1.0);
   const Plan& pl = w.plan;

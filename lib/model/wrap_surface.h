@@ -48,6 +48,10 @@ struct SurfaceWrap {
   /// and t2 along the free segments exactly: cylinders, spheres, ellipsoids
   /// with three equal semi-axes or in a principal plane.
   bool geodesic{true};
+  /// The plane of the wrap (unit normal). Moving P or S within it keeps the
+  /// cut, so that the length's gradient there is the free segments'
+  /// direction (the envelope theorem); only moves along the normal turn it.
+  Eigen::Vector3d normal{Eigen::Vector3d::UnitZ()};
 };
 
 /// P and S in the wrap object's frame [m]; `o` as read (its frame is not used).

@@ -43,7 +43,8 @@ std::vector<std::vector<int>> crossedCoordinates(const MultibodyModel& model) {
         if (c >= 0) coords.insert(c);
     }
     for (const PathWrap& w : m.wraps)
-      bodies.insert(model.wrap_objects[static_cast<std::size_t>(w.wrap_object)].frame.body);
+      bodies.insert(
+          model.wrap_objects[static_cast<std::size_t>(w.wrap_object)].frame.body);
     // The joints between the bodies: those on some body's way to the ground
     // but not on every body's (above the common ancestor).
     std::vector<std::set<int>> chains;
@@ -53,10 +54,12 @@ std::vector<std::vector<int>> crossedCoordinates(const MultibodyModel& model) {
     }
     for (const std::set<int>& chain : chains)
       for (int j : chain) {
-        const bool shared = std::all_of(chains.begin(), chains.end(),
-                                        [&](const std::set<int>& c) { return c.count(j) > 0; });
+        const bool shared =
+            std::all_of(chains.begin(), chains.end(),
+                        [&](const std::set<int>& c) { return c.count(j) > 0; });
         if (shared) continue;
-        for (int c : model.joints[static_cast<std::size_t>(j)].coordinates) coords.insert(c);
+        for (int c : model.joints[static_cast<std::size_t>(j)].coordinates)
+          coords.insert(c);
       }
     std::vector<int> list;
     for (int c : coords)
@@ -88,8 +91,9 @@ GeometryTable modelGeometry(const MultibodyModel& model,
       const Coordinate& k = model.coordinates[c];
       if (!(q.at(c) >= k.range_min && q.at(c) <= k.range_max))
         throw outOfRange("posture " + std::to_string(row + 1), k.name, q[c],
-                         "[" + formatNumber(k.range_min) + ", " + formatNumber(k.range_max) +
-                             "] (its range in " + model.source + ")");
+                         "[" + formatNumber(k.range_min) + ", " +
+                             formatNumber(k.range_max) + "] (its range in " +
+                             model.source + ")");
       m.setCoordinate(s, static_cast<int>(c), q[c]);
     }
     m.system().realize(s, SimTK::Stage::Position);
@@ -116,8 +120,8 @@ std::vector<std::vector<double>> readPostures(const std::string& path,
                                               const MultibodyModel& model) {
   const CsvTable csv = readCsvTable(path);
   if (csv.rows.size() > kMaxPostures)
-    throw InputError(path + ": " + std::to_string(csv.rows.size()) + " postures, at most " +
-                     std::to_string(kMaxPostures));
+    throw InputError(path + ": " + std::to_string(csv.rows.size()) +
+                     " postures, at most " + std::to_string(kMaxPostures));
   std::vector<int> index;
   for (const std::string& name : csv.columns) {
     const int c = model.coordinateIndex(name);
@@ -144,8 +148,8 @@ std::vector<std::vector<double>> readPostures(const std::string& path,
       const Coordinate& c = model.coordinates[static_cast<std::size_t>(index[k])];
       if (!(v >= c.range_min && v <= c.range_max))
         throw outOfRange(path + ": row " + std::to_string(r + 1), csv.columns[k], v,
-                         "[" + formatNumber(c.range_min) + ", " + formatNumber(c.range_max) +
-                             "] (its range in the model)");
+                         "[" + formatNumber(c.range_min) + ", " +
+                             formatNumber(c.range_max) + "] (its range in the model)");
       if (c.locked && v != c.default_value)
         throw InputError(where + ": the coordinate is locked at " +
                          formatNumber(c.default_value));

@@ -30,7 +30,26 @@ ModelPath::ModelPath(const SimbodyModel& model, int muscle)
                      std::to_string(PathGeometry::kMaxMobilityForces / 3) + " moving");
 }
 
-std::vector<ModelPath::Point> ModelPath::activePoints(const SimTK::State& s) const {
+class ModelPath::Frames {
+ public:
+  Frames(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s)
+      : matter_(matter),
+        s_(s),
+        X_(static_cast<std::size_t>(matter.getNumBodies()), nullptr) {}
+  const SimTK::Transform& operator()(SimTK::MobilizedBodyIndex b) {
+    const SimTK::Transform*& X = X_[static_cast<std::size_t>(static_cast<int>(b))];
+    if (!X) X = &matter_.getMobilizedBody(b).getBodyTransform(s_);
+    return *X;
+  }
+
+ private:
+  const SimTK::SimbodyMatterSubsystem& matter_;
+  const SimTK::State& s_;
+  std::vector<const SimTK::Transform*> X_;
+};
+
+std::vector<ModelPath::Point> ModelPath::activePoints(const SimTK::State& s,
+                                                      Frames& X) const {
   std::vector<Point> out;
   for (std::size_t i = 0; i < muscle_.points.size(); ++i) {
     const ModelPathPoint& p = muscle_.points[i];
@@ -42,9 +61,7 @@ std::vector<ModelPath::Point> ModelPath::activePoints(const SimTK::State& s) con
       for (int d = 0; d < 3; ++d)
         station[d] = p.moving[d]->value(model_.coordinate(s, p.moving_coordinates[d]));
     }
-    const SimTK::Vec3 x = model_.matter()
-                              .getMobilizedBody(bodies_[i])
-                              .findStationLocationInGround(s, station);
+    const SimTK::Vec3 x = X(bodies_[i]) * station;
     out.push_back({bodies_[i], station, &p, static_cast<int>(i), x});
   }
   return out;
@@ -66,11 +83,10 @@ bool isArc(const P& a, const P& b) {
 
 }  // namespace
 
-std::optional<double> ModelPath::tryWrap(const SimTK::State& s, int w, const Point& a,
-                                         const Point& b, Point& t1, Point& t2) const {
+std::optional<double> ModelPath::tryWrap(Frames& X, int w, const Point& a, const Point& b,
+                                         Point& t1, Point& t2) const {
   const Wrap& wrap = wraps_[static_cast<std::size_t>(w)];
-  const SimTK::Transform X_GW =
-      model_.matter().getMobilizedBody(wrap.body).getBodyTransform(s) * wrap.X_BW;
+  const SimTK::Transform X_GW = X(wrap.body) * wrap.X_BW;
   const SurfaceWrap r =
       wrapOverSurface(*wrap.object, eigen(~X_GW * a.x), eigen(~X_GW * b.x));
   if (!r.wrapped) return std::nullopt;
@@ -81,7 +97,7 @@ std::optional<double> ModelPath::tryWrap(const SimTK::State& s, int w, const Poi
   return r.length_m - (b.x - a.x).norm();
 }
 
-void ModelPath::applyWraps(const SimTK::State& s, std::vector<Point>& path) const {
+void ModelPath::applyWraps(Frames& X, std::vector<Point>& path) const {
   if (wraps_.empty()) return;
   const int passes = wraps_.size() > 1 ? 32 : 1;
   double last_length = SimTK::Infinity;
@@ -105,7 +121,7 @@ void ModelPath::applyWraps(const SimTK::State& s, std::vector<Point>& path) cons
                     &b = path[static_cast<std::size_t>(k + 1)];
         if (isArc(a, b)) continue;  // another wrap's arc
         Point t1, t2;
-        const std::optional<double> added = tryWrap(s, w, a, b, t1, t2);
+        const std::optional<double> added = tryWrap(X, w, a, b, t1, t2);
         if (added && *added < best) {
           best = *added;
           at = k;
@@ -126,11 +142,14 @@ void ModelPath::applyWraps(const SimTK::State& s, std::vector<Point>& path) cons
 
 double ModelPath::speed(const SimTK::State& s, const PathGeometry& g) const {
   double power = 0;
+  SimTK::MobilizedBodyIndex last;  // forces come grouped by body: look each up once
+  SimTK::SpatialVec V;
   for (int i = 0; i < g.n_forces; ++i) {
-    const SimTK::MobilizedBody& b = model_.matter().getMobilizedBody(g.body[i]);
-    const SimTK::Vec3 v =
-        b.getBodyOriginVelocity(s) + b.getBodyAngularVelocity(s) % g.r_G[i];
-    power += ~g.unit_force[i] * v;
+    if (!last.isValid() || g.body[i] != last) {
+      last = g.body[i];
+      V = model_.matter().getMobilizedBody(last).getBodyVelocity(s);
+    }
+    power += ~g.unit_force[i] * (V[1] + V[0] % g.r_G[i]);
   }
   for (int i = 0; i < g.n_mobility; ++i)
     power += g.unit_mobility_force[i] * s.getU()[g.u_index[i]];
@@ -138,8 +157,9 @@ double ModelPath::speed(const SimTK::State& s, const PathGeometry& g) const {
 }
 
 PathGeometry ModelPath::geometry(const SimTK::State& s) const {
-  std::vector<Point> points = activePoints(s);
-  applyWraps(s, points);
+  Frames X(model_.matter(), s);
+  std::vector<Point> points = activePoints(s, X);
+  applyWraps(X, points);
   const std::size_t n = points.size();
   std::vector<SimTK::Vec3> u(n + 1, SimTK::Vec3(0));  // u[k + 1]: segment k (0 on an arc)
   std::vector<SimTK::Vec3> at(n);                     // where each point's force acts
@@ -160,23 +180,25 @@ PathGeometry ModelPath::geometry(const SimTK::State& s) const {
   for (std::size_t k = 1; k + 2 < n; ++k) {
     if (!isArc(points[k], points[k + 1]) || points[k].geodesic) continue;
     const Wrap& wrap = wraps_[static_cast<std::size_t>(points[k].wrap)];
-    const SimTK::Transform X_GW =
-        model_.matter().getMobilizedBody(wrap.body).getBodyTransform(s) * wrap.X_BW;
+    const SimTK::Transform X_GW = X(wrap.body) * wrap.X_BW;
     const Eigen::Vector3d P = eigen(~X_GW * points[k - 1].x),
                           S = eigen(~X_GW * points[k + 2].x);
     const WrapObject& o = *wrap.object;
+    // Within the wrap's plane the gradient is the free segments' direction;
+    // along its normal, a central difference of the length.
+    const SurfaceWrap base = wrapOverSurface(o, P, S);
+    const Eigen::Vector3d n = base.normal;
     const double h =
         1e-4 * std::max({o.dimensions_m[0], o.dimensions_m[1], o.dimensions_m[2]});
-    Eigen::Vector3d g_P, g_S;
-    for (int d = 0; d < 3; ++d) {
-      const Eigen::Vector3d e = h * Eigen::Vector3d::Unit(d);
-      g_P[d] = (wrapOverSurface(o, P + e, S).length_m -
-                wrapOverSurface(o, P - e, S).length_m) /
-               (2 * h);
-      g_S[d] = (wrapOverSurface(o, P, S + e).length_m -
-                wrapOverSurface(o, P, S - e).length_m) /
-               (2 * h);
-    }
+    const auto length = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& s) {
+      return wrapOverSurface(o, p, s).length_m;
+    };
+    const Eigen::Vector3d g_P =
+        (P - base.t1).normalized() +
+        n * (length(P + h * n, S) - length(P - h * n, S)) / (2 * h);
+    const Eigen::Vector3d g_S =
+        (S - base.t2).normalized() +
+        n * (length(P, S + h * n) - length(P, S - h * n)) / (2 * h);
     u[k] = -(X_GW.R() * simtk(g_P));
     u[k + 2] = X_GW.R() * simtk(g_S);
     at[k] = points[k - 1].x;
@@ -185,12 +207,11 @@ PathGeometry ModelPath::geometry(const SimTK::State& s) const {
   for (std::size_t k = 0; k < n; ++k) {
     const SimTK::Vec3 F =
         u[k + 1] - u[k];  // per newton: along the next, against the last
-    const SimTK::MobilizedBody& b = model_.matter().getMobilizedBody(points[k].body);
     if (points[k].body != SimTK::GroundIndex)
-      g.addForce(points[k].body, at[k] - b.getBodyOriginLocation(s), F);
+      g.addForce(points[k].body, at[k] - X(points[k].body).p(), F);
     if (points[k].source == nullptr || points[k].source->kind != PathPointKind::kMoving)
       continue;
-    const SimTK::Vec3 F_B = ~b.getBodyRotation(s) * F;
+    const SimTK::Vec3 F_B = ~X(points[k].body).R() * F;
     for (int d = 0; d < 3; ++d) {
       const int c = points[k].source->moving_coordinates[d];
       g.addMobilityForce(

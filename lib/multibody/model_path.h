@@ -65,14 +65,15 @@ class ModelPath final : public MusclePath {
     SimTK::Transform X_BW;  ///< the wrap object's frame on its body
     int first{0}, last{0};  ///< the range of path points, 0-based
   };
+  class Frames;  // the bodies' transforms at a state, each looked up once
   /// The active points at s, with their stations where they move.
-  std::vector<Point> activePoints(const SimTK::State& s) const;
+  std::vector<Point> activePoints(const SimTK::State& s, Frames& X) const;
   /// Puts each wrap's tangent points into the path.
-  void applyWraps(const SimTK::State& s, std::vector<Point>& path) const;
+  void applyWraps(Frames& X, std::vector<Point>& path) const;
   /// Where wrap w would put its tangent points on the segment a -> b: the
   /// length it adds, or nothing if it does not wrap.
-  std::optional<double> tryWrap(const SimTK::State& s, int w, const Point& a,
-                                const Point& b, Point& t1, Point& t2) const;
+  std::optional<double> tryWrap(Frames& X, int w, const Point& a, const Point& b,
+                                Point& t1, Point& t2) const;
 
   const SimbodyModel& model_;
   const ModelMuscle& muscle_;

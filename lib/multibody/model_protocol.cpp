@@ -41,12 +41,11 @@ struct ProtocolFile {
   std::vector<LoadFile> loads;
 };
 
-FieldTable<ProtocolFile>::Field byMuscle(const char* name, const char* type,
-                                         std::map<std::string, json> ProtocolFile::*member,
-                                         const char* doc) {
-  auto f = FieldTable<ProtocolFile>::describe(name, type, "-",
-                                              "keys: muscle names of the model, or \"all\"",
-                                              "{}", doc);
+FieldTable<ProtocolFile>::Field byMuscle(
+    const char* name, const char* type, std::map<std::string, json> ProtocolFile::*member,
+    const char* doc) {
+  auto f = FieldTable<ProtocolFile>::describe(
+      name, type, "-", "keys: muscle names of the model, or \"all\"", "{}", doc);
   f.read = [=](const json& v, ProtocolFile& p, const std::string& ctx) {
     if (!v.is_object()) throw wrongType(ctx, name, "an object", v);
     for (const auto& [key, value] : v.items()) (p.*member)[key] = value;
@@ -135,7 +134,8 @@ ModelProtocol modelProtocolFromJson(const json& j, const MultibodyModel& model,
     throw outOfRange(ctx, "dt_out_s", p.dt_out_s, "(0, duration_s] s");
   validate(p.integrator, ctx + ": integrator");
 
-  for (const Coordinate& c : model.coordinates) p.start_posture.push_back(c.default_value);
+  for (const Coordinate& c : model.coordinates)
+    p.start_posture.push_back(c.default_value);
   for (const auto& [name, value] : file.start_posture) {
     const int c = coordinateIndex(model, name, ctx, "start_posture_deg");
     const Coordinate& k = model.coordinates[static_cast<std::size_t>(c)];
@@ -144,12 +144,14 @@ ModelProtocol modelProtocolFromJson(const json& j, const MultibodyModel& model,
     const std::string field = "start_posture_deg." + name;
     if (k.locked && q != k.default_value)
       throw InputError(ctx + ": field '" + field + "': " + name +
-                       " is locked in the model at " + formatNumber(k.default_value / scale));
+                       " is locked in the model at " +
+                       formatNumber(k.default_value / scale));
     if (!(q >= k.range_min && q <= k.range_max))
       throw outOfRange(ctx, field, value,
                        "[" + formatNumber(k.range_min / scale) + ", " +
                            formatNumber(k.range_max / scale) +
-                           (scale == 1.0 ? "] m" : "] deg") + " (its range in the model)");
+                           (scale == 1.0 ? "] m" : "] deg") +
+                           " (its range in the model)");
     p.start_posture[static_cast<std::size_t>(c)] = q;
   }
 
@@ -165,25 +167,26 @@ ModelProtocol modelProtocolFromJson(const json& j, const MultibodyModel& model,
                   p.controllers[m].stim_open = c;
                   stimulated[m] = true;
                 });
-  forEachMuscle(file.controllers, "controllers", model, ctx,
-                [&](std::size_t m, const json& v, const std::string& sctx) {
-                  if (stimulated[m])
-                    throw InputError(sctx + ": muscle " + model.muscles[m].name +
-                                     " has both a 'stimulation' and a 'controllers' entry");
-                  ControllerParameters c = controllerTable().read(v, sctx);
-                  if (c.type != ControllerType::kAlpha && c.type != ControllerType::kReflex &&
-                      !v.contains("lambda_m"))
-                    throw InputError(sctx + ": required field 'lambda_m' is missing");
-                  p.controllers[m] = c;
-                });
+  forEachMuscle(
+      file.controllers, "controllers", model, ctx,
+      [&](std::size_t m, const json& v, const std::string& sctx) {
+        if (stimulated[m])
+          throw InputError(sctx + ": muscle " + model.muscles[m].name +
+                           " has both a 'stimulation' and a 'controllers' entry");
+        ControllerParameters c = controllerTable().read(v, sctx);
+        if (c.type != ControllerType::kAlpha && c.type != ControllerType::kReflex &&
+            !v.contains("lambda_m"))
+          throw InputError(sctx + ": required field 'lambda_m' is missing");
+        p.controllers[m] = c;
+      });
   for (std::size_t m = 0; m < model.muscles.size(); ++m)
     validate(p.controllers[m], ctx + ": muscle " + model.muscles[m].name);
 
   for (std::size_t i = 0; i < file.loads.size(); ++i)
-    p.loads.push_back({coordinateIndex(model, file.loads[i].coordinate,
-                                       ctx + ": loads[" + std::to_string(i) + "]",
-                                       "coordinate"),
-                       file.loads[i].schedule});
+    p.loads.push_back(
+        {coordinateIndex(model, file.loads[i].coordinate,
+                         ctx + ": loads[" + std::to_string(i) + "]", "coordinate"),
+         file.loads[i].schedule});
   return p;
 }
 

@@ -26,8 +26,8 @@ class CoordinateLoads final : public SimTK::Force::Custom::Implementation {
                  SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobility) const override {
     const double t_active = clock_.activeTime(s);
     for (const CoordinateLoad& l : loads_)
-      model_.addCoordinateForce(s, l.coordinate, l.schedule.valueOnPiece(t_active, s.getTime()),
-                                mobility);
+      model_.addCoordinateForce(s, l.coordinate,
+                                l.schedule.valueOnPiece(t_active, s.getTime()), mobility);
   }
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
 
@@ -37,7 +37,9 @@ class CoordinateLoads final : public SimTK::Force::Custom::Implementation {
   const ScheduleClock& clock_;
 };
 
-bool rotational(const Coordinate& c) { return c.kind == CoordinateKind::kRotational; }
+bool rotational(const Coordinate& c) {
+  return c.kind == CoordinateKind::kRotational;
+}
 
 }  // namespace
 
@@ -48,7 +50,8 @@ std::vector<std::string> modelRunColumns(const MultibodyModel& model) {
     cols.push_back(c.name + unit);
     cols.push_back(c.name + unit + "_s");
   }
-  for (const ModelMuscle& m : model.muscles) appendMuscleColumnNames(muscleColumns(), m.name, &cols);
+  for (const ModelMuscle& m : model.muscles)
+    appendMuscleColumnNames(muscleColumns(), m.name, &cols);
   return cols;
 }
 
@@ -62,9 +65,10 @@ SimulationStats runModel(const MultibodyModel& source,
   ScheduleClock clock(m.forces());
   std::vector<const MuscleForce*> muscles;
   for (std::size_t i = 0; i < params.size(); ++i)
-    muscles.push_back(&MuscleForce::add(m.forces(), model.muscles[i].name, MuscleModel(params[i]),
-                                        std::make_unique<ModelPath>(m, static_cast<int>(i)),
-                                        protocol.controllers.at(i), clock));
+    muscles.push_back(
+        &MuscleForce::add(m.forces(), model.muscles[i].name, MuscleModel(params[i]),
+                          std::make_unique<ModelPath>(m, static_cast<int>(i)),
+                          protocol.controllers.at(i), clock));
   std::vector<double> load_times;
   for (const CoordinateLoad& l : protocol.loads)
     for (double t : l.schedule.breakpoints()) load_times.push_back(t);
@@ -80,7 +84,8 @@ SimulationStats runModel(const MultibodyModel& source,
     const ControllerParameters& c = protocol.controllers[i];
     muscles[i]->setActivationState(
         s, protocol.initial_activation == InitialActivation::kSteady
-               ? steadyActivationState(a, clamp01(c.stim_open.value(0.0) + c.external.value(0.0)))
+               ? steadyActivationState(
+                     a, clamp01(c.stim_open.value(0.0) + c.external.value(0.0)))
                : restingActivationState(a));
   }
   m.system().realize(s, SimTK::Stage::Position);
@@ -117,8 +122,8 @@ SimulationStats simulateModelCsv(const MultibodyModel& model,
                                  const std::vector<MuscleParameters>& muscles,
                                  const ModelProtocol& protocol, const std::string& path) {
   CsvFile csv(path, modelRunColumns(model));
-  const SimulationStats stats =
-      runModel(model, muscles, protocol, [&](const std::vector<double>& r) { csv.row(r); });
+  const SimulationStats stats = runModel(
+      model, muscles, protocol, [&](const std::vector<double>& r) { csv.row(r); });
   csv.commit();  // every row whole, also when the run failed part way
   return stats;
 }
