@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """A hostile round against the `ehtm` program: mutated inputs (the Python fuzz
 test's mutations, written as files) for simulate, muscle, kistemaker, export,
-import and report (a mutated model, or a run CSV with one cell replaced), each run in an empty folder with its outputs in out/. Counts the
+import and report (a mutated model, or a run CSV with one cell replaced), and
+for OpenSim models (a mutated .osim under model, simulate and geometry, a
+mutated model protocol), each run in an empty folder with its outputs in out/. Counts the
 exit codes and fails on a signal, an exit code outside 0-3, a run past its
 time limit, a NaN or inf in an output, or a file outside out/.
 
@@ -92,6 +94,17 @@ def main():
          lambda f, o: ["report", f, "--model", os.path.join(DATA, "two_muscle_arm.json"),
                        "--out", o + "/r.html"]),
         ("model-osim", "osim", lambda f, o: ["model", f]),
+        ("simulate-osim", "osim",
+         lambda f, o: ["simulate", "--model", f, "--protocol",
+                       os.path.join(DATA, "osim", "pendulum_protocol.json"), "--out",
+                       o + "/run.csv"]),
+        ("simulate-osim-protocol", "arm26_protocol.json",
+         lambda f, o: ["simulate", "--model", os.path.join(ROOT, "models", "opensim", "arm26.osim"),
+                       "--protocol", f, "--out", o + "/run.csv"]),
+        ("geometry-osim", "osim",
+         lambda f, o: ["geometry", "--model", f, "--at",
+                       os.path.join(DATA, "osim", "pendulum_postures.csv"), "--out",
+                       o + "/g.csv"]),
     ]
     codes, failures = {}, []
     for i in range(runs):

@@ -83,10 +83,10 @@ const FieldTable<ProtocolFile>& protocolTable() {
         "rest: q0 / gamma = 0; steady: what each muscle's STIM(0) settles to");
     t.custom(byMuscle("stimulation", "object of schedules", &F::stimulation,
                       "open-loop (alpha) STIM in [0, 1] per muscle; others get 0; a "
-                      "muscle's own entry overrides \"all\""));
+                      "muscle's own entry (here or in controllers) overrides \"all\""));
     t.custom(byMuscle("controllers", "object of controllers", &F::controllers,
                       "a controller per muscle (see Controller); a muscle may not "
-                      "appear in both stimulation and controllers"));
+                      "be named in both stimulation and controllers"));
     t.objects("loads", &F::loads, loadTable(), "generalized forces on coordinates");
     return t;
   }();
@@ -102,21 +102,24 @@ int coordinateIndex(const MultibodyModel& model, const std::string& name,
   return c;
 }
 
-// Calls f(muscle index, value, context) for "all" first, then each muscle.
+// Calls f(muscle index, value, context, named) for each muscle an entry
+// covers: "all" (named false) or the muscle's own (named true).
 template <class F>
-void forEachMuscle(const std::map<std::string, json>& named, const char* field,
-                   const MultibodyModel& model, const std::string& ctx, F f) {
-  if (auto all = named.find("all"); all != named.end())
-    for (std::size_t m = 0; m < model.muscles.size(); ++m)
-      f(m, all->second, ctx + ": " + field + ".all");
-  for (const auto& [key, value] : named) {
-    if (key == "all") continue;
+void forEachMuscle(const std::map<std::string, json>& entries, const char* field,
+                   const MultibodyModel& model, const std::string& ctx, bool all, F f) {
+  for (const auto& [key, value] : entries) {
+    if ((key == "all") != all) continue;
+    const std::string sctx = ctx + ": " + field + "." + key;
+    if (all) {
+      for (std::size_t m = 0; m < model.muscles.size(); ++m) f(m, value, sctx, false);
+      continue;
+    }
     std::size_t m = 0;
     while (m < model.muscles.size() && model.muscles[m].name != key) ++m;
     if (m == model.muscles.size())
       throw InputError(ctx + ": field '" + field + "' names \"" + key +
                        "\", which is not a muscle of " + model.source);
-    f(m, value, ctx + ": " + field + "." + key);
+    f(m, value, sctx, true);
   }
 }
 
@@ -155,30 +158,36 @@ ModelProtocol modelProtocolFromJson(const json& j, const MultibodyModel& model,
     p.start_posture[static_cast<std::size_t>(c)] = q;
   }
 
+  // "all" first, then each muscle's own entries over it; a muscle named in
+  // both stimulation and controllers is an error.
   p.controllers.assign(model.muscles.size(), ControllerParameters{});
-  std::vector<bool> stimulated(model.muscles.size(), false);
-  forEachMuscle(file.stimulation, "stimulation", model, ctx,
-                [&](std::size_t m, const json& v, const std::string& sctx) {
-                  PiecewiseLinear c = jsonSchedule(v, sctx, "stimulation");
-                  if (!(c.minValue() >= 0 && c.maxValue() <= 1))
-                    throw outOfRange(sctx, "stimulation",
-                                     c.minValue() < 0 ? c.minValue() : c.maxValue(),
-                                     "[0, 1]");
-                  p.controllers[m].stim_open = c;
-                  stimulated[m] = true;
-                });
-  forEachMuscle(
-      file.controllers, "controllers", model, ctx,
-      [&](std::size_t m, const json& v, const std::string& sctx) {
-        if (stimulated[m])
-          throw InputError(sctx + ": muscle " + model.muscles[m].name +
-                           " has both a 'stimulation' and a 'controllers' entry");
-        ControllerParameters c = controllerTable().read(v, sctx);
-        if (c.type != ControllerType::kAlpha && c.type != ControllerType::kReflex &&
-            !v.contains("lambda_m"))
-          throw InputError(sctx + ": required field 'lambda_m' is missing");
-        p.controllers[m] = c;
-      });
+  std::vector<bool> named_stimulation(model.muscles.size(), false);
+  const auto stimulation = [&](std::size_t m, const json& v, const std::string& sctx,
+                               bool named) {
+    PiecewiseLinear c = jsonSchedule(v, sctx, "stimulation");
+    if (!(c.minValue() >= 0 && c.maxValue() <= 1))
+      throw outOfRange(sctx, "stimulation", c.minValue() < 0 ? c.minValue() : c.maxValue(),
+                       "[0, 1]");
+    p.controllers[m] = ControllerParameters{};
+    p.controllers[m].stim_open = c;
+    named_stimulation[m] = named_stimulation[m] || named;
+  };
+  const auto controller = [&](std::size_t m, const json& v, const std::string& sctx,
+                              bool named) {
+    if (named && named_stimulation[m])
+      throw InputError(sctx + ": muscle " + model.muscles[m].name +
+                       " has both a 'stimulation' and a 'controllers' entry");
+    if (!named && named_stimulation[m]) return;
+    ControllerParameters c = controllerTable().read(v, sctx);
+    if (c.type != ControllerType::kAlpha && c.type != ControllerType::kReflex &&
+        !v.contains("lambda_m"))
+      throw InputError(sctx + ": required field 'lambda_m' is missing");
+    p.controllers[m] = c;
+  };
+  forEachMuscle(file.stimulation, "stimulation", model, ctx, true, stimulation);
+  forEachMuscle(file.controllers, "controllers", model, ctx, true, controller);
+  forEachMuscle(file.stimulation, "stimulation", model, ctx, false, stimulation);
+  forEachMuscle(file.controllers, "controllers", model, ctx, false, controller);
   for (std::size_t m = 0; m < model.muscles.size(); ++m)
     validate(p.controllers[m], ctx + ": muscle " + model.muscles[m].name);
 

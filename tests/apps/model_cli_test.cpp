@@ -1,8 +1,11 @@
-// `ehtm model`: an OpenSim model's summary, and its bad inputs (exit 2,
-// naming the file and the element).
+// The commands on OpenSim models: `ehtm model` (the summary), `ehtm simulate
+// --model X.osim` (the bundled Arm26 protocol, columns per coordinate) and
+// `ehtm geometry` (a table per posture), and their bad inputs (exit 2,
+// naming the file and the element, field, row or column).
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 
 #include "common/input_file.h"
@@ -33,6 +36,57 @@ TEST(ModelCli, AnUnsupportedElementOrAMissingFileExitsTwoNamingIt) {
   test::expectExit("model " + path, 2, {path, "WrapTorus 'knob'", "not supported"});
   test::expectExit("model " + test::tempPath("model_cli_missing.osim"), 2,
                    {"model_cli_missing.osim"});
+}
+
+TEST(ModelCli, SimulatesArm26UnderTheBundledProtocol) {
+  const std::string out = test::tempPath("model_cli_arm26_run.csv");
+  const test::Result r = test::runEhtm(
+      "simulate --model " + test::sourcePath("models/opensim/arm26.osim") + " --protocol " +
+      test::sourcePath("experiments/arm26/cocontraction_hold.json") + " --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string csv = readInputFile(out);
+  EXPECT_EQ(csv.rfind("t,r_shoulder_elev_deg,r_shoulder_elev_deg_s,r_elbow_flex_deg,"
+                      "r_elbow_flex_deg_s,TRIlong_stim,",
+                      0),
+            0u)
+      << csv.substr(0, 200);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3002);  // header + 0..3 s by 1 ms
+}
+
+TEST(ModelCli, GeometryWritesEachMusclesLengthAndMomentArms) {
+  const std::string at = test::tempPath("model_cli_postures.csv"),
+                    out = test::tempPath("model_cli_geometry.csv");
+  std::ofstream(at) << "r_elbow_flex,r_shoulder_elev\n0.5,0.1\n1.5,0.2\n";
+  const test::Result r = test::runEhtm("geometry --model " +
+                                       test::sourcePath("models/opensim/arm26.osim") +
+                                       " --at " + at + " --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string csv = readInputFile(out);
+  EXPECT_TRUE(test::containsAll(csv, {"r_shoulder_elev,r_elbow_flex,TRIlong_l_MTU_m,"
+                                      "TRIlong_r_r_shoulder_elev_m,TRIlong_r_r_elbow_flex_m,",
+                                      "BRA_l_MTU_m,BRA_r_r_elbow_flex_m\n", "\n0.1,0.5,",
+                                      "\n0.2,1.5,"}))
+      << csv;
+}
+
+TEST(ModelCli, BadPosturesAndProtocolsExitTwoNamingThem) {
+  const std::string model = test::sourcePath("models/opensim/arm26.osim");
+  const std::string at = test::tempPath("model_cli_bad_postures.csv"),
+                    out = test::tempPath("model_cli_bad_geometry.csv");
+  std::ofstream(at) << "r_elbow_flex,knee\n0.5,0.1\n";
+  test::expectExit("geometry --model " + model + " --at " + at + " --out " + out, 2,
+                   {at, "'knee'", "not a coordinate"});
+  std::ofstream(at) << "r_elbow_flex\n0.5\nnan\n";
+  test::expectExit("geometry --model " + model + " --at " + at + " --out " + out, 2,
+                   {at, "row 2", "'r_elbow_flex'", "not a finite number"});
+  std::ofstream(at) << "r_elbow_flex\n3\n";
+  test::expectExit("geometry --model " + model + " --at " + at + " --out " + out, 2,
+                   {at, "row 1", "r_elbow_flex", "3"});
+  const std::string protocol = test::tempPath("model_cli_bad_protocol.json");
+  std::ofstream(protocol) << R"({"duration_s": 1, "stimulation": {"biceps": 0.2}})";
+  test::expectExit("simulate --model " + model + " --protocol " + protocol + " --out " +
+                       test::tempPath("model_cli_bad_run.csv"),
+                   2, {protocol, "stimulation", "biceps", "not a muscle"});
 }
 
 }  // namespace

@@ -98,8 +98,9 @@ TEST(ModelPath, WrapObjectsChangeTheLengthsOfTheMusclesThatNameThem) {
         ++wrapped_muscles;
       }
     }
-    if (std::string(file).find("arm26") != std::string::npos)
+    if (std::string(file).find("arm26") != std::string::npos) {
       EXPECT_EQ(wrapped_muscles, 5);
+    }
   }
 }
 

@@ -1,5 +1,5 @@
 // EHTMs on a read model: Arm26's six muscles as MuscleForces over their
-// ModelPaths (wraps not applied yet) at a constant STIM of 0.3. The arm comes
+// ModelPaths (with their wrap objects) at a constant STIM of 0.3. The arm comes
 // to rest where, in each coordinate, the muscles' generalized forces (their
 // tensions through the path's virtual work) balance gravity's (minus the
 // potential energy's slope, by central differences).
