@@ -37,6 +37,10 @@
 #include "experiment/reflex_study.h"
 #include "experiment/scores.h"
 #include "experiment/tuning.h"
+#include "model/model_muscles.h"
+#include "model/osim_reader.h"
+#include "multibody/model_geometry.h"
+#include "multibody/model_run.h"
 #include "muscle/contraction_dynamics.h"
 #include "muscle/muscle_file.h"
 #include "muscle/muscle_model.h"
@@ -205,6 +209,13 @@ py::array_t<double> column(const TimeSeries& s, std::size_t c) {
 }
 
 // A time series as {column: array}, with the run's stats.
+// An OpenSim model as read, with its muscles as EHTMs (MODEL.ehtm.json's
+// overrides applied).
+struct ReadModel {
+  OsimModel read;
+  std::vector<MuscleParameters> muscles;
+};
+
 py::dict seriesDict(const TimeSeries& s, const SimulationStats& stats) {
   py::dict columns;
   for (std::size_t c = 0; c < s.columns.size(); ++c)
@@ -370,6 +381,88 @@ PYBIND11_MODULE(_ehtm, m) {
       writeReportPage(doc, path);
     }
   });
+
+  py::class_<ReadModel>(m, "OsimModel")
+      .def_static("from_file",
+                  [](const std::string& path) {
+                    ReadModel r{readOsim(path), {}};
+                    r.muscles = ehtmMuscles(r.read.model, path);
+                    return r;
+                  })
+      .def_property_readonly("source", [](const ReadModel& r) { return r.read.model.source; })
+      .def_property_readonly("coordinates",
+                             [](const ReadModel& r) {
+                               py::list out;
+                               for (const Coordinate& c : r.read.model.coordinates) {
+                                 py::dict d;
+                                 d["name"] = c.name;
+                                 d["kind"] = c.kind == CoordinateKind::kRotational
+                                                 ? "rotational"
+                                                 : "translational";
+                                 d["default"] = c.default_value;
+                                 d["range"] = py::make_tuple(c.range_min, c.range_max);
+                                 d["locked"] = c.locked;
+                                 out.append(d);
+                               }
+                               return out;
+                             })
+      .def_property_readonly("muscle_names",
+                             [](const ReadModel& r) {
+                               std::vector<std::string> names;
+                               for (const ModelMuscle& mu : r.read.model.muscles)
+                                 names.push_back(mu.name);
+                               return names;
+                             })
+      .def("geometry",
+           [](const ReadModel& r,
+              const py::array_t<double, py::array::c_style | py::array::forcecast>& postures) {
+             const std::size_t n = r.read.model.coordinates.size();
+             if (postures.ndim() != 2 || static_cast<std::size_t>(postures.shape(1)) != n)
+               throw InputError("Model.geometry: postures: expected one value per coordinate (" +
+                                std::to_string(n) + ") in each row");
+             if (static_cast<std::size_t>(postures.shape(0)) > kMaxPostures)
+               throw InputError("Model.geometry: at most " + std::to_string(kMaxPostures) +
+                                " postures");
+             std::vector<std::vector<double>> q(static_cast<std::size_t>(postures.shape(0)));
+             for (std::size_t i = 0; i < q.size(); ++i)
+               for (std::size_t c = 0; c < n; ++c) {
+                 const double v = postures.at(static_cast<py::ssize_t>(i), static_cast<py::ssize_t>(c));
+                 if (!std::isfinite(v))
+                   throw InputError("Model.geometry: posture " + std::to_string(i + 1) + ", " +
+                                    r.read.model.coordinates[c].name + ": not a finite number");
+                 q[i].push_back(v);
+               }
+             GeometryTable t;
+             {
+               CppCall cpp;
+               t = modelGeometry(r.read.model, q);
+             }
+             py::dict out;
+             for (std::size_t c = 0; c < t.columns.size(); ++c) {
+               py::array_t<double> a(static_cast<py::ssize_t>(t.rows.size()));
+               auto v = a.mutable_unchecked<1>();
+               for (std::size_t i = 0; i < t.rows.size(); ++i)
+                 v(static_cast<py::ssize_t>(i)) = t.rows[i][c];
+               out[py::str(t.columns[c])] = a;
+             }
+             return out;
+           })
+      .def("simulate", [](const ReadModel& r, const py::object& protocol_source) {
+        std::string context;
+        const json j = inputJson(protocol_source, "protocol", &context);
+        const ModelProtocol protocol = modelProtocolFromJson(j, r.read.model, context);
+        TimeSeries series;
+        series.columns = modelRunColumns(r.read.model);
+        SimulationStats stats;
+        {
+          CppCall cpp;
+          stats = runModel(r.read.model, r.muscles, protocol, [&](const std::vector<double>& row) {
+            requireFinite(row, series.columns, "the run of " + r.read.model.source);
+            series.rows.push_back(row);
+          });
+        }
+        return seriesDict(series, stats);
+      });
 
   py::class_<ArmModel>(m, "ArmModel")
       .def_static("from_source",

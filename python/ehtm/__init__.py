@@ -23,7 +23,7 @@ from . import _ehtm
 from ._ehtm import InputError  # a ValueError: bad input, named by file or key and field
 
 __all__ = [
-    "Arm", "InputError", "Muscle", "MuscleRun", "Run", "SimulationError", "find_equilibria",
+    "Arm", "InputError", "Model", "ModelRun", "Muscle", "MuscleRun", "Run", "SimulationError", "find_equilibria",
     "formats", "isometric", "kistemaker", "mse", "muscle_columns", "peak_velocity", "reflex",
     "settling_time",
     "simulate_muscle", "transfer", "tune", "Tuning",
@@ -309,6 +309,99 @@ class Arm(_Model):
         """Isometric torque at full activation over 0-150 deg: numpy arrays
         angle_deg, flexor_torque_N_m, extensor_torque_N_m."""
         return self._model.torque_angle()
+
+
+class ModelRun(_Series):
+    """A run of an OpenSim model: t [s], coordinates[name] and speeds[name]
+    (degrees and deg/s for rotations, metres and m/s for translations, as the
+    CSV's <name>_deg / <name>_m columns) and muscles[name] (MuscleSeries)."""
+
+    def __init__(self, result, model):
+        super().__init__(result)
+        self.t = self["t"]
+        self.coordinates, self.speeds = {}, {}
+        for c in model.coordinates:
+            unit = "_deg" if c["kind"] == "rotational" else "_m"
+            self.coordinates[c["name"]] = self[c["name"] + unit]
+            self.speeds[c["name"]] = self[c["name"] + unit + "_s"]
+        self.muscles = {m: MuscleSeries(self, m) for m in model.muscle_names}
+
+
+class Model:
+    """A multibody model read from a file: `Model.from_file("arm26.osim")`
+    reads an OpenSim model (4.x or 3.x; its muscles as EHTMs, with
+    MODEL.ehtm.json's overrides beside it). The bundled elbow format
+    (arm model JSON) is read as an `Arm`."""
+
+    def __init__(self, cpp):
+        if not isinstance(cpp, _ehtm.OsimModel):
+            raise InputError("Model: use Model.from_file(path)")
+        self._model = cpp
+
+    @classmethod
+    def from_file(cls, path):
+        if not isinstance(path, (str, os.PathLike)):
+            raise InputError(f"Model.from_file: expected a file path, got a {_got(path)}")
+        path = os.fspath(path)
+        if not path.endswith(".osim"):
+            return Arm.from_file(path)
+        return cls(_ehtm.OsimModel.from_file(path))
+
+    @property
+    def source(self):
+        return self._model.source
+
+    @property
+    def coordinates(self):
+        """Each coordinate as a dict: name, kind ("rotational" or
+        "translational"), default and range (radians or metres), locked."""
+        return self._model.coordinates
+
+    @property
+    def muscle_names(self):
+        return list(self._model.muscle_names)
+
+    def geometry(self, postures):
+        """Lengths and moment arms, as `ehtm geometry`: `postures` a dict of
+        coordinate name -> values (radians or metres; the others at their
+        default) or an array with a column per coordinate in the model's
+        order. Returns a dict of numpy arrays: the coordinates, then
+        <muscle>_l_MTU_m and <muscle>_r_<coordinate>_m (r = -dl_MTU/dq)."""
+        names = [c["name"] for c in self.coordinates]
+        if isinstance(postures, dict):
+            unknown = [k for k in postures if k not in names]
+            if unknown:
+                raise InputError(f"Model.geometry: postures: {unknown[0]!r} is not a coordinate "
+                                 f"of {self.source} (coordinates: {', '.join(names)})")
+            try:
+                columns = {k: np.atleast_1d(np.asarray(v, dtype=float)) for k, v in postures.items()}
+                n = np.broadcast_shapes(*(c.shape for c in columns.values())) if columns else (1,)
+            except (TypeError, ValueError) as e:
+                raise InputError("Model.geometry: postures: each value must be a number or a "
+                                 "1-d array of one length (" + str(e) + ")") from None
+            if len(n) != 1:
+                raise InputError("Model.geometry: postures: each value must be a number or a "
+                                 "1-d array")
+            q = np.empty((n[0], len(names)))
+            for j, c in enumerate(self.coordinates):
+                q[:, j] = np.broadcast_to(columns[c["name"]], n) if c["name"] in columns else \
+                    c["default"]
+        else:
+            try:
+                q = np.asarray(postures, dtype=float)
+            except (TypeError, ValueError) as e:
+                raise InputError(f"Model.geometry: postures: expected numbers ({e})") from None
+            if q.ndim != 2 or q.shape[1] != len(names):
+                raise InputError(f"Model.geometry: postures: expected an array of shape (n, "
+                                 f"{len(names)}) or a dict, got shape {q.shape}")
+        return self._model.geometry(np.ascontiguousarray(q))
+
+    def simulate(self, protocol):
+        """Runs a model protocol (a path or a dict with its fields, as
+        `ehtm simulate --model MODEL.osim`); returns a ModelRun.
+        SimulationError (with the partial run) if it fails part way."""
+        return _checked(self._model.simulate(_path_or_dict(protocol, "Model.simulate: protocol")),
+                        lambda r: ModelRun(r, self))
 
 
 def find_equilibria(arm, angles_deg, threads=2, **options):

@@ -1,0 +1,111 @@
+"""`ehtm.Model` on OpenSim models: the same numbers as `ehtm geometry` and
+`ehtm simulate --model`, moment arms that are -dl/dq of the lengths, and bad
+arguments as InputError.
+
+Run by CTest with PYTHONPATH=<build>/python and EHTM_BINARY set.
+"""
+
+import csv
+import os
+import subprocess
+import tempfile
+
+import numpy as np
+import pytest
+
+import ehtm
+
+ROOT = os.path.normpath(os.path.join(os.path.dirname(__file__), "..", ".."))
+BINARY = os.environ.get("EHTM_BINARY", os.path.join(ROOT, "build", "apps", "ehtm"))
+ARM26 = os.path.join(ROOT, "models", "opensim", "arm26.osim")
+LEG = os.path.join(ROOT, "models", "opensim", "leg6dof9musc.osim")
+PROTOCOL = os.path.join(ROOT, "experiments", "arm26", "cocontraction_hold.json")
+
+
+def test_reads_arm26s_coordinates_and_muscles():
+    m = ehtm.Model.from_file(ARM26)
+    assert [c["name"] for c in m.coordinates] == ["r_shoulder_elev", "r_elbow_flex"]
+    assert m.coordinates[1]["kind"] == "rotational"
+    assert m.coordinates[1]["range"][1] == pytest.approx(2.26892803)
+    assert m.muscle_names == ["TRIlong", "TRIlat", "TRImed", "BIClong", "BICshort", "BRA"]
+
+
+@pytest.mark.parametrize("path", [ARM26, LEG])
+def test_moment_arms_are_minus_the_slope_of_the_lengths(path):
+    m = ehtm.Model.from_file(path)
+    free = [c for c in m.coordinates if not c["locked"]]
+    q0 = {c["name"]: c["range"][0] + 0.45 * (c["range"][1] - c["range"][0]) for c in free}
+    h = 1e-6
+    for c in free:
+        name = c["name"]
+        postures = {k: np.full(3, v) for k, v in q0.items()}
+        postures[name] = q0[name] + np.array([0.0, h, -h])
+        g = m.geometry(postures)
+        for muscle in m.muscle_names:
+            r = g.get(f"{muscle}_r_{name}_m")
+            if r is None:
+                continue
+            l = g[f"{muscle}_l_MTU_m"]
+            tol = 1e-3 if muscle == "TRIlong" else 1e-8  # docs/opensim.md
+            assert r[0] == pytest.approx(-(l[1] - l[2]) / (2 * h), abs=tol), (muscle, name)
+
+
+def test_geometry_is_the_commands_table():
+    m = ehtm.Model.from_file(ARM26)
+    q = np.array([[0.1, 0.5], [0.2, 1.5]])
+    g = m.geometry(q)
+    with tempfile.TemporaryDirectory() as d:
+        at, out = os.path.join(d, "at.csv"), os.path.join(d, "g.csv")
+        with open(at, "w") as f:
+            f.write("r_shoulder_elev,r_elbow_flex\n0.1,0.5\n0.2,1.5\n")
+        subprocess.run([BINARY, "geometry", "--model", ARM26, "--at", at, "--out", out],
+                       check=True, capture_output=True, timeout=60)
+        with open(out) as f:
+            rows = list(csv.reader(f))
+    assert rows[0] == list(g)
+    for i, row in enumerate(rows[1:]):
+        for name, cell in zip(rows[0], row):
+            assert float(cell) == float("%.10g" % g[name][i]), name
+
+
+def test_a_run_is_the_commands_run():
+    m = ehtm.Model.from_file(ARM26)
+    run = m.simulate(PROTOCOL)
+    with tempfile.TemporaryDirectory() as d:
+        out = os.path.join(d, "run.csv")
+        subprocess.run([BINARY, "simulate", "--model", ARM26, "--protocol", PROTOCOL, "--out",
+                        out], check=True, capture_output=True, timeout=60)
+        with open(out) as f:
+            rows = list(csv.reader(f))
+    last = dict(zip(rows[0], rows[-1]))
+    assert float(last["r_elbow_flex_deg"]) == float("%.10g" % run.coordinates["r_elbow_flex"][-1])
+    assert float(last["BRA_F_MTU"]) == float("%.10g" % run.muscles["BRA"].F_MTU[-1])
+    assert abs(run.speeds["r_elbow_flex"][-1]) < 1e-2  # at rest
+
+
+def test_the_elbow_format_reads_as_an_arm():
+    assert isinstance(ehtm.Model.from_file(os.path.join(ROOT, "models", "viva_female_arm.json")),
+                      ehtm.Arm)
+
+
+@pytest.mark.parametrize("postures, words", [
+    ({"knee": 0.1}, ["knee", "not a coordinate"]),
+    ({"r_elbow_flex": 3.0}, ["r_elbow_flex", "3"]),
+    ({"r_elbow_flex": float("nan")}, ["r_elbow_flex", "finite"]),
+    (np.zeros((2, 3)), ["shape"]),
+    ("x", ["postures"]),
+])
+def test_bad_postures_are_input_errors(postures, words):
+    m = ehtm.Model.from_file(ARM26)
+    with pytest.raises(ehtm.InputError) as e:
+        m.geometry(postures)
+    for w in words:
+        assert w in str(e.value)
+
+
+def test_bad_files_and_protocols_are_input_errors():
+    with pytest.raises(ehtm.InputError, match="missing.osim"):
+        ehtm.Model.from_file(os.path.join(ROOT, "missing.osim"))
+    m = ehtm.Model.from_file(ARM26)
+    with pytest.raises(ehtm.InputError, match="stimulation.*biceps"):
+        m.simulate({"duration_s": 0.1, "stimulation": {"biceps": 0.2}})
