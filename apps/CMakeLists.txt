@@ -19,7 +19,7 @@ target_link_libraries(ehtm PRIVATE ehtm_experiment ehtm_lsdyna_arm ehtm_multibod
   ehtm_warnings)
 
 add_executable(ehtm_bench ehtm_bench/main.cpp)
-target_link_libraries(ehtm_bench PRIVATE ehtm_experiment ehtm_lsdyna_arm CLI11::CLI11 ehtm_warnings)
+target_link_libraries(ehtm_bench PRIVATE ehtm_multibody ehtm_experiment ehtm_lsdyna_arm CLI11::CLI11 ehtm_warnings)
 
 # The tuner's algorithms against pagmo's CMA-ES (scripts/bench.sh installs
 # libpagmo-dev); only a benchmark, so only where pagmo is found.

@@ -9,8 +9,9 @@
 // with a 25 ms delay, 1 and 10 ms outputs); the same with 1, 9, 36 and 90
 // muscles; each integrator (Simbody's, rosenbrock_w, dormand_prince) at a few
 // accuracies with its largest angle error against a tight reference; the optimisation of
-// the three equilibria on 1 and 2 threads. `--only SECTION...` runs some of them (muscle,
-// kistemaker, count, integrators, optimise); `--eps FILE` takes the female arm's
+// the three equilibria on 1 and 2 threads; read OpenSim models (Arm26, the
+// leg) beside the elbow. `--only SECTION...` runs some of them (muscle,
+// kistemaker, count, integrators, optimise, lsdyna, accuracy, models); `--eps FILE` takes the female arm's
 // equilibria from a file instead of optimising them.
 
 #include <CLI/CLI.hpp>
@@ -19,6 +20,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <tuple>
 #include <string>
 #include <vector>
 
@@ -30,6 +34,10 @@
 #include "experiment/kistemaker_study.h"
 #include "lsdyna/export_arm.h"
 #include "lsdyna/import_deck.h"
+#include "arm/arm_outputs.h"
+#include "model/model_muscles.h"
+#include "model/osim_reader.h"
+#include "multibody/model_run.h"
 #include "muscle/contraction_dynamics.h"
 #include "optimise/equilibrium_search.h"
 #include "sim/single_muscle.h"
@@ -193,6 +201,50 @@ KistemakerRun timedHybrid(const ArmModel& model, const EquilibriumSet& eps,
                                 reps);
 }
 
+// Read models against the elbow: 3 s under a constant co-contraction from
+// rest (experiments/arm26/cocontraction_hold.json; the leg from its default
+// posture at STIM 0.1; the female elbow's co-contraction example stretched
+// to 3 s), each the median of 5 runs without output files.
+void benchModels() {
+  header("Read models (3 s, co-contraction, dormand_prince at the default accuracy), "
+         "beside the elbow");
+  const auto timed = [](const std::function<SimulationStats()>& run, double* wall) {
+    std::vector<double> walls;
+    SimulationStats stats;
+    for (int rep = 0; rep < 5; ++rep) {
+      const auto t0 = std::chrono::steady_clock::now();
+      stats = run();
+      walls.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    *wall = median(walls);
+    return stats;
+  };
+  const auto none = [](const std::vector<double>&) {};
+  {
+    const ArmModel female = readArmModel("models/viva_female_arm.json");
+    ArmProtocol p = readArmProtocol("experiments/examples/cocontraction_hold_90deg_viva.json", female);
+    p.duration_s = 3.0;
+    double wall = 0;
+    const SimulationStats s = timed([&] { return simulateArm(female, p).stats; }, &wall);
+    row("female elbow, 9 EHTMs (baseline: direct right-hand side)", wall, 3.0, s);
+  }
+  for (const auto& [label, file, protocol] :
+       {std::tuple<const char*, const char*, const char*>{
+            "Arm26, 6 EHTMs over wraps", "models/opensim/arm26.osim",
+            R"({"start_posture_deg": {"r_shoulder_elev": 0, "r_elbow_flex": 90},
+                "duration_s": 3, "initial_activation": "steady", "stimulation": {"all": 0.3}})"},
+        {"Leg6Dof9Musc, 9 EHTMs", "models/opensim/leg6dof9musc.osim",
+         R"({"duration_s": 3, "initial_activation": "steady", "stimulation": {"all": 0.1}})"}}) {
+    const OsimModel read = readOsim(file);
+    const std::vector<MuscleParameters> muscles = ehtmMuscles(read.model, file);
+    const ModelProtocol p =
+        modelProtocolFromJson(nlohmann::json::parse(protocol), read.model, "bench");
+    double wall = 0;
+    const SimulationStats s = timed([&] { return runModel(read.model, muscles, p, none); }, &wall);
+    row(std::string(label) + (s.failed ? " (failed: " + s.failure + ")" : ""), wall, 3.0, s);
+  }
+}
+
 bool wanted(const std::vector<std::string>& only, const char* section) {
   return only.empty() || std::find(only.begin(), only.end(), section) != only.end();
 }
@@ -310,6 +362,7 @@ void benchAccuracy(const ArmModel& female, const EquilibriumSet& eps,
 }
 
 int runBench(const std::vector<std::string>& only, const std::string& eps_path) {
+  if (wanted(only, "models")) benchModels();
   if (wanted(only, "muscle")) {
     header("Muscle");
     benchContractionDynamics();
@@ -486,7 +539,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> only;
   app.add_option("--only", only, "sections to run (default: all)")
       ->check(CLI::IsMember({"muscle", "kistemaker", "count", "integrators", "optimise",
-                             "lsdyna", "accuracy"}));
+                             "lsdyna", "accuracy", "models"}));
   std::string eps_path;
   app.add_option("--eps", eps_path,
                  "the female arm's equilibria (eps.json) for the simulation cases, "
