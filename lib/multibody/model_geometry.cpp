@@ -31,6 +31,17 @@ std::vector<int> jointsToGround(const MultibodyModel& model, const std::string& 
 
 }  // namespace
 
+std::pair<double, double> postureRange(const Coordinate& c) {
+  if (c.clamped) return {c.range_min, c.range_max};
+  return {-kMaxUnclampedPosture, kMaxUnclampedPosture};
+}
+
+std::string postureRangeText(const Coordinate& c) {
+  return c.clamped ? "its range, clamped in the model"
+                   : "unclamped in the model: any value up to " +
+                         formatNumber(kMaxUnclampedPosture) + " in size";
+}
+
 std::vector<std::vector<int>> crossedCoordinates(const MultibodyModel& model) {
   std::vector<std::vector<int>> out;
   for (const ModelMuscle& m : model.muscles) {
@@ -89,11 +100,11 @@ GeometryTable modelGeometry(const MultibodyModel& model,
     const std::vector<double>& q = postures[row];
     for (std::size_t c = 0; c < model.coordinates.size(); ++c) {
       const Coordinate& k = model.coordinates[c];
-      if (!(q.at(c) >= k.range_min && q.at(c) <= k.range_max))
+      const auto [lo, hi] = postureRange(k);
+      if (!(q.at(c) >= lo && q.at(c) <= hi))
         throw outOfRange("posture " + std::to_string(row + 1), k.name, q[c],
-                         "[" + formatNumber(k.range_min) + ", " +
-                             formatNumber(k.range_max) + "] (its range in " +
-                             model.source + ")");
+                         "[" + formatNumber(lo) + ", " + formatNumber(hi) + "] (" +
+                             postureRangeText(k) + " in " + model.source + ")");
       m.setCoordinate(s, static_cast<int>(c), q[c]);
     }
     m.system().realize(s, SimTK::Stage::Position);
@@ -146,10 +157,11 @@ std::vector<std::vector<double>> readPostures(const std::string& path,
       if (cell.empty() || *end != '\0' || !std::isfinite(v))
         throw InputError(where + ": '" + cell + "' is not a finite number");
       const Coordinate& c = model.coordinates[static_cast<std::size_t>(index[k])];
-      if (!(v >= c.range_min && v <= c.range_max))
+      const auto [lo, hi] = postureRange(c);
+      if (!(v >= lo && v <= hi))
         throw outOfRange(path + ": row " + std::to_string(r + 1), csv.columns[k], v,
-                         "[" + formatNumber(c.range_min) + ", " +
-                             formatNumber(c.range_max) + "] (its range in the model)");
+                         "[" + formatNumber(lo) + ", " + formatNumber(hi) + "] (" +
+                             postureRangeText(c) + ")");
       if (c.locked && v != c.default_value)
         throw InputError(where + ": the coordinate is locked at " +
                          formatNumber(c.default_value));

@@ -11,6 +11,7 @@
 // conditional points follow.
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "model/multibody_model.h"
@@ -22,11 +23,19 @@ struct GeometryTable {
   std::vector<std::vector<double>> rows;
 };
 
+/// The values a posture may give a coordinate: its range if the model clamps
+/// it (OpenSim's `clamped`), else any value up to kMaxUnclampedPosture in
+/// size (as OpenSim's analyses evaluate an unclamped coordinate anywhere,
+/// e.g. an inverse kinematics result past the range), and what that means.
+inline constexpr double kMaxUnclampedPosture = 1e3;  ///< [rad or m]
+std::pair<double, double> postureRange(const Coordinate& c);
+std::string postureRangeText(const Coordinate& c);
+
 /// For each muscle, the coordinates it crosses (indices, ascending).
 std::vector<std::vector<int>> crossedCoordinates(const MultibodyModel& model);
 
 /// `postures`: per row, a value per model coordinate [rad or m]. InputError
-/// naming the row and coordinate for a value outside its range.
+/// naming the row and coordinate for a value outside postureRange.
 GeometryTable modelGeometry(const MultibodyModel& model,
                             const std::vector<std::vector<double>>& postures);
 

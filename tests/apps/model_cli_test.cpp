@@ -79,9 +79,9 @@ TEST(ModelCli, BadPosturesAndProtocolsExitTwoNamingThem) {
   std::ofstream(at) << "r_elbow_flex\n0.5\nnan\n";
   test::expectExit("geometry --model " + model + " --at " + at + " --out " + out, 2,
                    {at, "row 2", "'r_elbow_flex'", "not a finite number"});
-  std::ofstream(at) << "r_elbow_flex\n3\n";
+  std::ofstream(at) << "r_elbow_flex\n1e4\n";
   test::expectExit("geometry --model " + model + " --at " + at + " --out " + out, 2,
-                   {at, "row 1", "r_elbow_flex", "3"});
+                   {at, "row 1", "r_elbow_flex", "10000", "unclamped"});
   const std::string protocol = test::tempPath("model_cli_bad_protocol.json");
   std::ofstream(protocol) << R"({"duration_s": 1, "stimulation": {"biceps": 0.2}})";
   test::expectExit("simulate --model " + model + " --protocol " + protocol + " --out " +

@@ -90,7 +90,7 @@ def test_the_elbow_format_reads_as_an_arm():
 
 @pytest.mark.parametrize("postures, words", [
     ({"knee": 0.1}, ["knee", "not a coordinate"]),
-    ({"r_elbow_flex": 3.0}, ["r_elbow_flex", "3"]),
+    ({"r_elbow_flex": 1e4}, ["r_elbow_flex", "10000", "unclamped"]),
     ({"r_elbow_flex": float("nan")}, ["r_elbow_flex", "finite"]),
     (np.zeros((2, 3)), ["shape"]),
     ("x", ["postures"]),
@@ -109,3 +109,39 @@ def test_bad_files_and_protocols_are_input_errors():
     m = ehtm.Model.from_file(ARM26)
     with pytest.raises(ehtm.InputError, match="stimulation.*biceps"):
         m.simulate({"duration_s": 0.1, "stimulation": {"biceps": 0.2}})
+
+
+def read_sto(path):
+    """An OpenSim storage or motion file: its column names and numbers."""
+    with open(path) as f:
+        lines = f.read().splitlines()
+    start = next(k for k, line in enumerate(lines) if line.strip() == "endheader") + 1
+    return lines[start].split(), np.array([[float(x) for x in line.split()]
+                                           for line in lines[start + 1:] if line.strip()])
+
+
+def test_opensims_static_optimization_balances_through_our_moment_arms():
+    """OpenSim's static optimization of Arm26 (opensim-core's test reference)
+    found muscle forces whose torques through OpenSim's moment arms equal the
+    inverse dynamics. Through ours they must too: the residual per newton of
+    force is a force-weighted moment-arm difference. Measured: 0.10 mm at
+    the elbow, 0.26 mm at the shoulder (the optimisation's 6 Hz filtering of
+    the coordinates included)."""
+    d = os.path.join(ROOT, "tests", "data", "opensim", "arm26_static_optimization")
+    names, force = read_sto(os.path.join(d, "std_arm26_StaticOptimization_force.sto"))
+    _, torque = read_sto(os.path.join(d, "std_arm26_InverseDynamics.sto"))
+    q_names, q = read_sto(os.path.join(d, "arm26_InverseKinematics.mot"))
+    assert len(force) == len(torque) == len(q) == 121
+    m = ehtm.Model.from_file(ARM26)
+    g = m.geometry({n: np.radians(q[:, q_names.index(n)])  # the file is in degrees
+                    for n in ("r_shoulder_elev", "r_elbow_flex")})
+    for j, c in enumerate(("r_shoulder_elev", "r_elbow_flex")):
+        total, weight = np.zeros(len(force)), np.zeros(len(force))
+        for i, muscle in enumerate(names[1:]):
+            r = g.get(f"{muscle}_r_{c}_m")
+            if r is not None:
+                total += force[:, 1 + i] * r
+                weight += np.abs(force[:, 1 + i])
+        residual = total - torque[:, 1 + j]
+        assert np.abs(torque[:, 1 + j]).max() > 2.5  # N m: a motion that loads both joints
+        assert (np.abs(residual) / weight).max() < 0.5e-3, c  # m
