@@ -38,6 +38,7 @@ add_dependencies(cli_tests ehtm)
 
 ehtm_test(arm_tests
   SOURCES arm/arm_controllers_test.cpp arm/arm_dynamics_test.cpp arm/arm_model_test.cpp
+  arm/arm_setup_test.cpp
           arm/arm_system_test.cpp
           arm/calibration_test.cpp
           arm/cylinder_wrap_test.cpp arm/arm_figure_test.cpp

@@ -107,19 +107,8 @@ double ArmDynamics::passiveTorque(const ArmStepContext& context, double t, doubl
           (R * (toEigen(load.point_m) - elbow_m_)).cross(size * toEigen(load.direction)));
     }
   }
-  const JointLock& lock = setup_.joint_lock;
-  if (lock.enabled) {
-    tau += -lock.stiffness_N_m_per_rad * (q - lock.angle_rad) -
-           lock.damping_N_m_s_per_rad * u;
-  }
-  const ForearmSupport& support = setup_.support;
-  if (support.enabled && context.t_active_s < support.release_s) {
-    const double penetration = support.angle_rad - q;
-    if (penetration > 0) {
-      tau += std::max(0.0, support.stiffness_N_m_per_rad * penetration -
-                               support.damping_N_m_s_per_rad * u);
-    }
-  }
+  if (setup_.joint_lock.enabled) tau += lockTorque(setup_.joint_lock, q, u);
+  if (setup_.support.enabled) tau += supportTorque(setup_.support, q, u, context.t_active_s);
   return tau;
 }
 

@@ -4,6 +4,7 @@
 // forearm. No Simbody here: the Simbody system (arm/arm_system.h) and the
 // arm's direct right-hand side (arm/arm_dynamics.h) both read it.
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -42,6 +43,27 @@ struct ForearmSupport {
   double stiffness_N_m_per_rad{500.0};
   double damping_N_m_s_per_rad{2.0};
 };
+
+/// The lock's torque on the elbow at angle q [rad] and speed u [rad/s]
+/// [N m]; 0 when it is off. One formula for the Simbody force and the direct
+/// right-hand side.
+inline double lockTorque(const JointLock& lock, double q, double u) {
+  if (!lock.enabled) return 0.0;
+  return -lock.stiffness_N_m_per_rad * (q - lock.angle_rad) -
+         lock.damping_N_m_s_per_rad * u;
+}
+
+/// The support's torque [N m] at angle q, speed u and the clock's active
+/// time: in force until the release (the active time, so that no integrator
+/// stage sees it vanish mid-step), only below its angle, and never pulling.
+inline double supportTorque(const ForearmSupport& support, double q, double u,
+                            double t_active_s) {
+  if (!support.enabled || t_active_s >= support.release_s) return 0.0;
+  const double penetration = support.angle_rad - q;
+  if (penetration <= 0) return 0.0;
+  return std::max(0.0, support.stiffness_N_m_per_rad * penetration -
+                           support.damping_N_m_s_per_rad * u);
+}
 
 /// What drives the arm in one simulation.
 struct ArmSetup {

@@ -72,18 +72,11 @@ class JointRestraints : public SimTK::Force::Custom::Implementation {
     forearm_.applyOneMobilityForce(s, 0, torque(s), mobility_forces);
   }
   double lockTorque(const SimTK::State& s) const {
-    if (!lock_.enabled) return 0.0;
-    return -lock_.stiffness_N_m_per_rad * (forearm_.getOneQ(s, 0) - lock_.angle_rad) -
-           lock_.damping_N_m_s_per_rad * forearm_.getOneU(s, 0);
+    return ehtm::lockTorque(lock_, forearm_.getOneQ(s, 0), forearm_.getOneU(s, 0));
   }
   double supportTorque(const SimTK::State& s) const {
-    // In force while the clock has not passed the release (so that no
-    // integrator stage sees the support vanish mid-step).
-    if (!support_.enabled || clock_.activeTime(s) >= support_.release_s) return 0.0;
-    const double penetration = support_.angle_rad - forearm_.getOneQ(s, 0);
-    if (penetration <= 0) return 0.0;
-    return std::max(0.0, support_.stiffness_N_m_per_rad * penetration -
-                             support_.damping_N_m_s_per_rad * forearm_.getOneU(s, 0));
+    return ehtm::supportTorque(support_, forearm_.getOneQ(s, 0), forearm_.getOneU(s, 0),
+                               clock_.activeTime(s));
   }
   double torque(const SimTK::State& s) const { return lockTorque(s) + supportTorque(s); }
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
@@ -226,7 +219,7 @@ SimulationStats ArmSystem::runAngles(
   // y = [q, u, z]: the elbow's one q and one u, where the state puts them.
   const int q = forearm_.getFirstQIndex(initial);
   const int u = initial.getNQ() + forearm_.getFirstUIndex(initial);
-  RunHooks hooks = runHooks(integrator.kind);
+  RunHooks hooks = runHooks();
   hooks.state_output_indices = {q, u};
   hooks.output_values = 3;
   hooks.state_output = [&](double t, const std::vector<double>& y) {
@@ -237,7 +230,7 @@ SimulationStats ArmSystem::runAngles(
       [](const SimTK::State&) {}, hooks);
 }
 
-RunHooks ArmSystem::runHooks(IntegratorKind kind) const {
+RunHooks ArmSystem::runHooks() const {
   const double hold = setup_.hold_until_s;
   RunHooks hooks;
   hooks.on_breakpoint = [this, hold](SimTK::State& s, double t) {
@@ -250,8 +243,8 @@ RunHooks ArmSystem::runHooks(IntegratorKind kind) const {
   hooks.sync_scratch = [this](const SimTK::State& from, SimTK::State& to) {
     for (const MuscleForce* m : muscles_) m->copyHistory(from, to);
   };
-  if (kind == IntegratorKind::kRosenbrockW) addJacobianHooks(hooks);
-  if (kind == IntegratorKind::kDormandPrince) addDirectHooks(hooks);
+  addJacobianHooks(hooks);
+  addDirectHooks(hooks);
   return hooks;
 }
 
@@ -349,7 +342,7 @@ SimulationStats ArmSystem::run(const SimTK::State& initial,
                                const IntegratorSettings& integrator, double end_time_s,
                                double dt_out_s, const OutputCallback& out,
                                SimTK::Stage output_stage) const {
-  RunHooks hooks = runHooks(integrator.kind);
+  RunHooks hooks = runHooks();
   hooks.output_stage = output_stage;
   // The fullest row a caller writes: the arm's and every muscle's columns.
   hooks.output_values = 3 + static_cast<long>(muscleColumns().size() * muscles_.size());

@@ -83,9 +83,10 @@ class ArmSystem {
  private:
   /// The hooks of every run: the elbow unlocked at hold_until_s, the
   /// controllers' histories copied into interpolated output states; and
-  /// what the integrator uses of the arm's structure: the Rosenbrock-W
-  /// method's matrix groups, dormand_prince's direct right-hand side.
-  RunHooks runHooks(IntegratorKind kind) const;
+  /// what the arm can give an integrator, whichever runs (each takes what it
+  /// uses): the Jacobian's structure (groups for the Rosenbrock-W method's
+  /// matrix) and a direct right-hand side (for dormand_prince).
+  RunHooks runHooks() const;
   void addJacobianHooks(RunHooks& hooks) const;
   void addDirectHooks(RunHooks& hooks) const;
   ArmModel model_;
