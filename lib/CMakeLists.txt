@@ -146,7 +146,7 @@ add_library(ehtm_experiment
   experiment/tuning_settings.cpp
 )
 target_include_directories(ehtm_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ehtm_experiment PUBLIC ehtm_optimise ehtm_report PRIVATE ehtm_lsdyna ehtm_warnings)
+target_link_libraries(ehtm_experiment PUBLIC ehtm_optimise ehtm_report PRIVATE ehtm_lsdyna ehtm_multibody ehtm_warnings)
 
 # An arm's rows as umat41 cards (lsdyna/export_arm.h), above the study.
 add_library(ehtm_lsdyna_arm lsdyna/export_arm.cpp)

@@ -389,7 +389,8 @@ PYBIND11_MODULE(_ehtm, m) {
                     r.muscles = ehtmMuscles(r.read.model, path);
                     return r;
                   })
-      .def_property_readonly("source", [](const ReadModel& r) { return r.read.model.source; })
+      .def_property_readonly("source",
+                             [](const ReadModel& r) { return r.read.model.source; })
       .def_property_readonly("coordinates",
                              [](const ReadModel& r) {
                                py::list out;
@@ -415,21 +416,26 @@ PYBIND11_MODULE(_ehtm, m) {
                              })
       .def("geometry",
            [](const ReadModel& r,
-              const py::array_t<double, py::array::c_style | py::array::forcecast>& postures) {
+              const py::array_t<double, py::array::c_style | py::array::forcecast>&
+                  postures) {
              const std::size_t n = r.read.model.coordinates.size();
              if (postures.ndim() != 2 || static_cast<std::size_t>(postures.shape(1)) != n)
-               throw InputError("Model.geometry: postures: expected one value per coordinate (" +
-                                std::to_string(n) + ") in each row");
+               throw InputError(
+                   "Model.geometry: postures: expected one value per coordinate (" +
+                   std::to_string(n) + ") in each row");
              if (static_cast<std::size_t>(postures.shape(0)) > kMaxPostures)
-               throw InputError("Model.geometry: at most " + std::to_string(kMaxPostures) +
-                                " postures");
-             std::vector<std::vector<double>> q(static_cast<std::size_t>(postures.shape(0)));
+               throw InputError("Model.geometry: at most " +
+                                std::to_string(kMaxPostures) + " postures");
+             std::vector<std::vector<double>> q(
+                 static_cast<std::size_t>(postures.shape(0)));
              for (std::size_t i = 0; i < q.size(); ++i)
                for (std::size_t c = 0; c < n; ++c) {
-                 const double v = postures.at(static_cast<py::ssize_t>(i), static_cast<py::ssize_t>(c));
+                 const double v = postures.at(static_cast<py::ssize_t>(i),
+                                              static_cast<py::ssize_t>(c));
                  if (!std::isfinite(v))
-                   throw InputError("Model.geometry: posture " + std::to_string(i + 1) + ", " +
-                                    r.read.model.coordinates[c].name + ": not a finite number");
+                   throw InputError("Model.geometry: posture " + std::to_string(i + 1) +
+                                    ", " + r.read.model.coordinates[c].name +
+                                    ": not a finite number");
                  q[i].push_back(v);
                }
              GeometryTable t;
@@ -456,10 +462,11 @@ PYBIND11_MODULE(_ehtm, m) {
         SimulationStats stats;
         {
           CppCall cpp;
-          stats = runModel(r.read.model, r.muscles, protocol, [&](const std::vector<double>& row) {
-            requireFinite(row, series.columns, "the run of " + r.read.model.source);
-            series.rows.push_back(row);
-          });
+          stats = runModel(
+              r.read.model, r.muscles, protocol, [&](const std::vector<double>& row) {
+                requireFinite(row, series.columns, "the run of " + r.read.model.source);
+                series.rows.push_back(row);
+              });
         }
         return seriesDict(series, stats);
       });

@@ -11,8 +11,8 @@
 // accuracies with its largest angle error against a tight reference; the optimisation of
 // the three equilibria on 1 and 2 threads; read OpenSim models (Arm26, the
 // leg) beside the elbow. `--only SECTION...` runs some of them (muscle,
-// kistemaker, count, integrators, optimise, lsdyna, accuracy, models); `--eps FILE` takes the female arm's
-// equilibria from a file instead of optimising them.
+// kistemaker, count, integrators, optimise, lsdyna, accuracy, models); `--eps FILE` takes
+// the female arm's equilibria from a file instead of optimising them.
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -22,19 +22,19 @@
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
-#include <tuple>
 #include <string>
+#include <tuple>
 #include <vector>
 
+#include "arm/arm_outputs.h"
 #include "arm/arm_protocol.h"
 #include "arm/arm_system.h"
 #include "bench_support.h"
-#include "common/units.h"
 #include "common/input_error.h"
+#include "common/units.h"
 #include "experiment/kistemaker_study.h"
 #include "lsdyna/export_arm.h"
 #include "lsdyna/import_deck.h"
-#include "arm/arm_outputs.h"
 #include "model/model_muscles.h"
 #include "model/osim_reader.h"
 #include "multibody/model_run.h"
@@ -206,15 +206,17 @@ KistemakerRun timedHybrid(const ArmModel& model, const EquilibriumSet& eps,
 // posture at STIM 0.1; the female elbow's co-contraction example stretched
 // to 3 s), each the median of 5 runs without output files.
 void benchModels() {
-  header("Read models (3 s, co-contraction, dormand_prince at the default accuracy), "
-         "beside the elbow");
+  header(
+      "Read models (3 s, co-contraction, dormand_prince at the default accuracy), "
+      "beside the elbow");
   const auto timed = [](const std::function<SimulationStats()>& run, double* wall) {
     std::vector<double> walls;
     SimulationStats stats;
     for (int rep = 0; rep < 5; ++rep) {
       const auto t0 = std::chrono::steady_clock::now();
       stats = run();
-      walls.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      walls.push_back(
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }
     *wall = median(walls);
     return stats;
@@ -222,26 +224,30 @@ void benchModels() {
   const auto none = [](const std::vector<double>&) {};
   {
     const ArmModel female = readArmModel("models/viva_female_arm.json");
-    ArmProtocol p = readArmProtocol("experiments/examples/cocontraction_hold_90deg_viva.json", female);
+    ArmProtocol p = readArmProtocol(
+        "experiments/examples/cocontraction_hold_90deg_viva.json", female);
     p.duration_s = 3.0;
     double wall = 0;
     const SimulationStats s = timed([&] { return simulateArm(female, p).stats; }, &wall);
     row("female elbow, 9 EHTMs (baseline: direct right-hand side)", wall, 3.0, s);
   }
-  for (const auto& [label, file, protocol] :
-       {std::tuple<const char*, const char*, const char*>{
-            "Arm26, 6 EHTMs over wraps", "models/opensim/arm26.osim",
-            R"({"start_posture_deg": {"r_shoulder_elev": 0, "r_elbow_flex": 90},
+  for (
+      const auto& [label, file, protocol] :
+      {std::tuple<const char*, const char*, const char*>{
+           "Arm26, 6 EHTMs over wraps", "models/opensim/arm26.osim",
+           R"({"start_posture_deg": {"r_shoulder_elev": 0, "r_elbow_flex": 90},
                 "duration_s": 3, "initial_activation": "steady", "stimulation": {"all": 0.3}})"},
-        {"Leg6Dof9Musc, 9 EHTMs", "models/opensim/leg6dof9musc.osim",
-         R"({"duration_s": 3, "initial_activation": "steady", "stimulation": {"all": 0.1}})"}}) {
+       {"Leg6Dof9Musc, 9 EHTMs", "models/opensim/leg6dof9musc.osim",
+        R"({"duration_s": 3, "initial_activation": "steady", "stimulation": {"all": 0.1}})"}}) {
     const OsimModel read = readOsim(file);
     const std::vector<MuscleParameters> muscles = ehtmMuscles(read.model, file);
     const ModelProtocol p =
         modelProtocolFromJson(nlohmann::json::parse(protocol), read.model, "bench");
     double wall = 0;
-    const SimulationStats s = timed([&] { return runModel(read.model, muscles, p, none); }, &wall);
-    row(std::string(label) + (s.failed ? " (failed: " + s.failure + ")" : ""), wall, 3.0, s);
+    const SimulationStats s =
+        timed([&] { return runModel(read.model, muscles, p, none); }, &wall);
+    row(std::string(label) + (s.failed ? " (failed: " + s.failure + ")" : ""), wall, 3.0,
+        s);
   }
 }
 
@@ -354,9 +360,8 @@ void benchAccuracy(const ArmModel& female, const EquilibriumSet& eps,
       const bool is_default = c.kind == IntegratorSettings{}.kind &&
                               c.accuracy == IntegratorSettings{}.accuracy;
       std::printf("| %.0f ms | %s | %g%s | %.3g | %s | %.3g %% | %ld |\n", delay * 1e3,
-                  integratorName(c.kind), c.accuracy, is_default ? " (default)" : "", worst,
-                  where.c_str(),
-                  100 * worst_mse, evaluations);
+                  integratorName(c.kind), c.accuracy, is_default ? " (default)" : "",
+                  worst, where.c_str(), 100 * worst_mse, evaluations);
     }
   }
 }
@@ -390,8 +395,10 @@ int runBench(const std::vector<std::string>& only, const std::string& eps_path) 
   if (wanted(only, "accuracy")) benchAccuracy(female, eps, p);
 
   if (wanted(only, "kistemaker")) {
-    header("Kistemaker protocol (3 s), hybrid (Kistemaker) controller, female arm, "
-           "accuracy " + formatNumber(p.integrator.accuracy));
+    header(
+        "Kistemaker protocol (3 s), hybrid (Kistemaker) controller, female arm, "
+        "accuracy " +
+        formatNumber(p.integrator.accuracy));
     for (IntegratorKind kind :
          {IntegratorKind::kRungeKuttaMerson, IntegratorKind::kDormandPrince}) {
       for (double dt_out : {0.001, 0.01}) {

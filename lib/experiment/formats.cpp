@@ -8,6 +8,7 @@
 #include "experiment/kistemaker_study.h"
 #include "experiment/reflex_study.h"
 #include "lsdyna/umat41_card.h"
+#include "multibody/model_protocol.h"
 #include "muscle/muscle_file.h"
 #include "optimise/eps_file.h"
 #include "optimise/equilibrium_search.h"
@@ -29,7 +30,7 @@ std::string allFormatsMarkdown() {
       "Python, a dict is read through the same tables.\n\n";
   for (const std::string& part :
        {muscleFormatMarkdown(), armModelFormatMarkdown(), armProtocolFormatMarkdown(),
-        controllerTable().markdown(), integratorTable().markdown(),
+        modelProtocolFormatMarkdown(), controllerTable().markdown(), integratorTable().markdown(),
         kistemakerProtocolFormatMarkdown(), searchTable().markdown(), epsFormatMarkdown(),
         transferTable().markdown(), singleMuscleTable().markdown(),
         isometricTable().markdown(), reflexTable().markdown()}) {

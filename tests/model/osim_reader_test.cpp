@@ -26,7 +26,6 @@ std::string arm26Path() {
   return test::sourcePath("models/opensim/arm26.osim");
 }
 
-
 const Joint& jointNamed(const MultibodyModel& m, const std::string& name) {
   for (const Joint& j : m.joints)
     if (j.name == name) return j;
@@ -299,6 +298,24 @@ TEST(OsimReader, WhatCannotBeModelledIsAnInputErrorNamingTheElementAndWhereItSit
                    {"length_units", "millimeters"});
   expectInputError(pendulumWith("<quadrant>+x</quadrant>", "<quadrant>up</quadrant>"),
                    {"WrapSphere 'knob'/quadrant", "'up'"});
+  // The list: a missing body, a dangling socket, a NaN inertia, a
+  // zero radius, a spline of one point, a range with min > max.
+  expectInputError(pendulumWith("<socket_parent>/bodyset/link</socket_parent>",
+                                "<socket_parent>/bodyset/arm</socket_parent>"),
+                   {"'/bodyset/arm'"});
+  expectInputError(
+      pendulumWith("<socket_parent_frame>ground_offset</socket_parent_frame>",
+                   "<socket_parent_frame>nowhere</socket_parent_frame>"),
+      {"CustomJoint 'hinge'", "'nowhere'"});
+  expectInputError(pendulumWith("<inertia>0.01 0.002", "<inertia>nan 0.002"),
+                   {"Body 'link'/inertia", "nan"});
+  expectInputError(pendulumWith("<radius>0.03</radius>", "<radius>0</radius>"),
+                   {"WrapSphere 'knob'", "positive"});
+  expectInputError(
+      pendulumWith("<x>-1 0 1 2</x><y>0 0.001 0.004 0.009</y>", "<x>-1</x><y>0</y>"),
+      {"SimmSpline", "point"});
+  expectInputError(pendulumWith("<range>-1 2</range>", "<range>2 -1</range>"),
+                   {"Coordinate 'swing'", "range"});
   expectInputError(
       pendulumWith("<Model name=\"pendulum\">", "<Model name=\"pendulum\"><oops>"),
       {"not a readable XML document"});

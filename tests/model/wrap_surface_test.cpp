@@ -1,9 +1,9 @@
-// Wrapping over OpenSim's wrap objects (model/wrap_surface.h) against closed
-// forms: a cylinder's straight and wrapped cases with their tangent lengths
-// and arcs, the helix's unrolled length, each quadrant, the far-side wrap, a
-// cylinder's length; a sphere's great circle; an ellipsoid equal to the
-// sphere; an ellipsoid's principal-plane cut against a brute-force
-// shortest path round the ellipse; a path that only touches.
+// Wrapping over OpenSim's wrap objects (model/wrap_surface.h) against
+// OpenSim 4.5's own cylinder test cases and closed forms: a cylinder's straight and
+// wrapped cases with their tangent lengths and arcs, the helix's unrolled length, each
+// quadrant, the far-side wrap, a cylinder's length; a sphere's great circle; an ellipsoid
+// equal to the sphere; an ellipsoid's principal-plane cut against a brute-force shortest
+// path round the ellipse; a path that only touches.
 
 #include "model/wrap_surface.h"
 
@@ -92,6 +92,38 @@ TEST(WrapSurface, ACylinderLiftsThePlanarPathIntoAHelixOfTheUnrolledLength) {
   const double slope = dz / planar;
   EXPECT_NEAR((w.t1.z() - P.z()) / (w.t1 - P).head<2>().norm(), slope, 1e-12);
   EXPECT_NEAR((S.z() - w.t2.z()) / (S - w.t2).head<2>().norm(), slope, 1e-12);
+}
+
+TEST(WrapSurface, ACylinderAgreesWithOpenSimsOwnTestCases) {
+  // opensim-core's OpenSim/Tests/Wrapping/testWrapCylinder.cpp: its
+  // perpendicular cases (unit radius, length 10, quadrant all), the tangent
+  // points and the wrapped arc's length as OpenSim 4.5 computes them, each
+  // also with the ends swapped.
+  struct Case {
+    V P, S, t1, t2;
+    double arc;
+  };
+  for (const Case& c : {Case{{2, 0.9, 0},
+                             {-2, 1.0, 0},
+                             {0.0505759009075089, 0.998720220205536, 0},
+                             {0, 1, 0},
+                             0.0505974872969326},
+                        Case{{2, -2, 0},
+                             {-2, 2.1, 0},
+                             {0.911437827766147, 0.411437827766148, 0},
+                             {0.441911556159668, 0.897058624913969, 0},
+                             0.689036814042993}}) {
+    for (bool swapped : {false, true}) {
+      const V& P = swapped ? c.S : c.P;
+      const V& S = swapped ? c.P : c.S;
+      const SurfaceWrap w =
+          wrapOverSurface(cylinder(1.0, WrapQuadrant::kAll, 10.0), P, S);
+      ASSERT_TRUE(w.wrapped);
+      EXPECT_NEAR((w.t1 - (swapped ? c.t2 : c.t1)).norm(), 0.0, 1e-14);
+      EXPECT_NEAR((w.t2 - (swapped ? c.t1 : c.t2)).norm(), 0.0, 1e-14);
+      EXPECT_NEAR(w.arc_m, c.arc, 1e-14);
+    }
+  }
 }
 
 TEST(WrapSurface, EachQuadrantSendsThePathRoundItsOwnSide) {

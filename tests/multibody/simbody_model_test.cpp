@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <map>
 
 #include "common/input_error.h"
 #include "model/osim_reader.h"
@@ -126,6 +128,84 @@ TEST(SimbodyModel, ACompoundPendulumSwingsWithItsAnalyticPeriod) {
 
 // Passive runs under gravity: Arm26 from a raised posture, the leg falling
 // with its pelvis free and its patella coupled to the knee.
+// Arm26 without muscles is a two-link pendulum: the same arm built by hand
+// from the file's numbers with Simbody's Pin mobilizers (the read model's
+// joints are FunctionBased) has the same accelerations at every state.
+TEST(SimbodyModel, Arm26IsTheTwoLinkPendulumItsNumbersDescribe) {
+  const MultibodyModel model = readModel("models/opensim/arm26.osim");
+  const SimbodyModel m(model);
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter(system);
+  SimTK::GeneralForceSubsystem forces(system);
+  SimTK::Force::Gravity(
+      forces, matter,
+      SimTK::Vec3(model.gravity_m_s2[0], model.gravity_m_s2[1], model.gravity_m_s2[2]));
+  const auto massOf = [&](const std::string& name) {
+    const Body& b = model.bodies[static_cast<std::size_t>(model.bodyIndex(name))];
+    const SimTK::Vec3 com(b.com_m[0], b.com_m[1], b.com_m[2]);
+    const auto& I = b.inertia_kg_m2;
+    const SimTK::Inertia about_com(SimTK::Vec3(I[0], I[1], I[2]),
+                                   SimTK::Vec3(I[3], I[4], I[5]));
+    return SimTK::MassProperties(b.mass_kg, com,
+                                 about_com.shiftFromMassCenter(com, b.mass_kg));
+  };
+  std::map<std::string, SimTK::MobilizedBody> built{{"ground", matter.Ground()}};
+  std::vector<SimTK::MobilizedBody::Pin> pins;
+  for (const Joint& j : model.joints) {
+    const SimTK::Body::Rigid body(massOf(j.child.body));
+    const SimTK::Transform X_PF = frameTransform(j.parent),
+                           X_BM = frameTransform(j.child);
+    if (j.kind == JointKind::kWeld) {
+      built.emplace(j.child.body, SimTK::MobilizedBody::Weld(built.at(j.parent.body),
+                                                             X_PF, body, X_BM));
+      continue;
+    }
+    // One rotation about an axis of the parent frame, the rest constant 0:
+    // a pin about that axis (frames turned so that their z is the axis).
+    ASSERT_EQ(j.kind, JointKind::kCustom);
+    for (int k = 1; k < 6; ++k)
+      ASSERT_FALSE(j.transform[static_cast<std::size_t>(k)].coordinate);
+    const Vec3& a = j.transform[0].axis;
+    const SimTK::Rotation R_z(SimTK::UnitVec3(a[0], a[1], a[2]), SimTK::ZAxis);
+    pins.emplace_back(built.at(j.parent.body), X_PF * SimTK::Transform(R_z), body,
+                      X_BM * SimTK::Transform(R_z));
+    built.emplace(j.child.body, pins.back());
+  }
+  ASSERT_EQ(pins.size(), 2u);
+  system.realizeTopology();
+  SimTK::State hand = system.getDefaultState();
+  SimTK::State read = m.defaultState();
+  std::uint64_t x = 20261218;
+  const auto uniform = [&](double lo, double hi) {
+    x = x * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * static_cast<double>(x >> 11) / 9007199254740992.0;
+  };
+  for (int trial = 0; trial < 20; ++trial) {
+    for (int c = 0; c < 2; ++c) {
+      const Coordinate& k = model.coordinates[static_cast<std::size_t>(c)];
+      const double q = uniform(k.range_min, k.range_max), u = uniform(-5, 5);
+      m.setCoordinate(read, c, q);
+      m.setSpeed(read, c, u);
+      pins[static_cast<std::size_t>(c)].setOneQ(hand, 0, q);
+      pins[static_cast<std::size_t>(c)].setOneU(hand, 0, u);
+    }
+    m.system().realize(read, SimTK::Stage::Acceleration);
+    system.realize(hand, SimTK::Stage::Acceleration);
+    for (int c = 0; c < 2; ++c) {
+      const double udot_read = read.getUDot()[m.uIndex(read, c)];
+      const double udot_hand = pins[static_cast<std::size_t>(c)].getOneUDot(hand, 0);
+      EXPECT_NEAR(udot_read, udot_hand, 1e-12 * (1 + std::fabs(udot_hand)))
+          << trial << " " << c;
+    }
+    const SimTK::Vec3 hand_tip =
+        pins[1].findStationLocationInGround(hand, SimTK::Vec3(0, -0.3, 0));
+    const SimTK::Vec3 read_tip =
+        m.body("r_ulna_radius_hand")
+            .findStationLocationInGround(read, SimTK::Vec3(0, -0.3, 0));
+    EXPECT_NEAR((hand_tip - read_tip).norm(), 0.0, 1e-14);
+  }
+}
+
 TEST(SimbodyModel, PassiveRunsKeepTheirEnergyAndTheirCouplers) {
   for (const char* file :
        {"models/opensim/arm26.osim", "models/opensim/leg6dof9musc.osim"}) {
