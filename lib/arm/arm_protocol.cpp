@@ -5,6 +5,7 @@
 
 #include <map>
 
+#include "arm/run_fields.h"
 #include "common/field_table.h"
 #include "common/input_error.h"
 #include "common/units.h"
@@ -78,27 +79,17 @@ const FieldTable<ProtocolFile>& protocolTable() {
          "deg", Range::any(), "elbow flexion at t = 0, inside the model's range",
          kRadPerDeg)
         .required();
-    t.number(
-         "duration_s", [](F& f) -> double& { return f.protocol.duration_s; }, "s",
-         Range::positive(), "simulated time")
-        .required();
-    t.number(
-        "dt_out_s", [](F& f) -> double& { return f.protocol.dt_out_s; }, "s",
-        Range::positive(), "output interval, at most duration_s");
-    t.object(
-        "integrator", [](F& f) -> IntegratorSettings& { return f.protocol.integrator; },
-        integratorTable(), "the integrator");
+    addRunTimeFields(
+        t, [](F& f) -> double& { return f.protocol.duration_s; },
+        [](F& f) -> double& { return f.protocol.dt_out_s; },
+        [](F& f) -> IntegratorSettings& { return f.protocol.integrator; });
     t.number(
         "hold_until_s", [](F& f) -> double& { return f.protocol.setup.hold_until_s; },
         "s", Range::nonNegative(),
         "the elbow is locked until then (settling), below duration_s");
-    t.boolean(
-        "gravity", [](F& f) -> bool& { return f.protocol.setup.gravity; }, "gravity on");
-    t.choice(
-        "initial_activation",
-        [](F& f) -> InitialActivation& { return f.protocol.initial_activation; },
-        initialActivationNames(),
-        "rest: q0 / gamma = 0; steady: what each muscle's STIM(0) settles to");
+    addRunStartFields(
+        t, [](F& f) -> bool& { return f.protocol.setup.gravity; },
+        [](F& f) -> InitialActivation& { return f.protocol.initial_activation; });
     t.custom(namedMap(
         "stimulation", "object of schedules", &F::stimulation,
         "open-loop (alpha) STIM in [0, 1] per muscle or group; others get 0; "

@@ -186,7 +186,7 @@ std::optional<Section> planeCut(const WrapObject& o, const Eigen::Vector3d& P,
 
 std::optional<Solved> solve(const WrapObject& o, const Eigen::Vector3d& P,
                             const Eigen::Vector3d& S) {
-  if (!o.active) return std::nullopt;
+  if (!o.active || !((S - P).squaredNorm() > 0)) return std::nullopt;  // nothing to wrap
   if (o.kind != WrapKind::kCylinder) {
     // A segment that passes outside the bounding sphere cannot cut it.
     const double r =

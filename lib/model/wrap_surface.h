@@ -22,13 +22,12 @@
 //    says how the two differ).
 //
 // When it wraps, following OpenSim's rules: a path with an end inside the
-// object does not wrap. A sphere or an ellipsoid wraps the path when the
-// straight segment cuts it, on the shorter side, or with a quadrant (+x,
-// -y, ...) on the side whose arc reaches furthest into it. A cylinder
-// without a quadrant does the same; with one, the path must pass on that
-// side: it also wraps when the ends lie on both sides and the straight line
-// passes on the wrong one, and when both ends lie on the wrong side. A
-// cylinder wraps only if a tangent point lies within its length.
+// object (or of zero length) does not wrap. A sphere or an ellipsoid wraps the path when
+// the straight segment cuts it, on the shorter side, or with a quadrant (+x, -y, ...) on
+// the side whose arc reaches furthest into it. A cylinder without a quadrant does the
+// same; with one, the path must pass on that side: it also wraps when the ends lie on
+// both sides and the straight line passes on the wrong one, and when both ends lie on the
+// wrong side. A cylinder wraps only if a tangent point lies within its length.
 
 #include <Eigen/Core>
 

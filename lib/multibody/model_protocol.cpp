@@ -3,6 +3,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "arm/run_fields.h"
 #include "common/field_table.h"
 #include "common/input_error.h"
 #include "common/units.h"
@@ -64,23 +65,13 @@ const FieldTable<ProtocolFile>& protocolTable() {
                 "each coordinate's value at t = 0 by name (degrees for rotations, "
                 "metres for translations), inside its range; others start at their "
                 "default");
-    t.number(
-         "duration_s", [](F& f) -> double& { return f.protocol.duration_s; }, "s",
-         Range::positive(), "simulated time")
-        .required();
-    t.number(
-        "dt_out_s", [](F& f) -> double& { return f.protocol.dt_out_s; }, "s",
-        Range::positive(), "output interval, at most duration_s");
-    t.object(
-        "integrator", [](F& f) -> IntegratorSettings& { return f.protocol.integrator; },
-        integratorTable(), "the integrator");
-    t.boolean(
-        "gravity", [](F& f) -> bool& { return f.protocol.gravity; }, "gravity on");
-    t.choice(
-        "initial_activation",
-        [](F& f) -> InitialActivation& { return f.protocol.initial_activation; },
-        initialActivationNames(),
-        "rest: q0 / gamma = 0; steady: what each muscle's STIM(0) settles to");
+    addRunTimeFields(
+        t, [](F& f) -> double& { return f.protocol.duration_s; },
+        [](F& f) -> double& { return f.protocol.dt_out_s; },
+        [](F& f) -> IntegratorSettings& { return f.protocol.integrator; });
+    addRunStartFields(
+        t, [](F& f) -> bool& { return f.protocol.gravity; },
+        [](F& f) -> InitialActivation& { return f.protocol.initial_activation; });
     t.custom(byMuscle("stimulation", "object of schedules", &F::stimulation,
                       "open-loop (alpha) STIM in [0, 1] per muscle; others get 0; a "
                       "muscle's own entry (here or in controllers) overrides \"all\""));

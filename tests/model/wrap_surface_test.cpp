@@ -174,6 +174,10 @@ TEST(WrapSurface, AnEndInsideTheObjectDoesNotWrap) {
   EXPECT_FALSE(wrapOverSurface(cylinder(0.02), P, S).wrapped);
   EXPECT_FALSE(wrapOverSurface(sphere(0.02), P, S).wrapped);
   EXPECT_FALSE(wrapOverSurface(ellipsoid(0.03, 0.02, 0.02), P, S).wrapped);
+  // Nor does a segment of zero length, on any side of any object.
+  for (const WrapObject& o : {cylinder(0.02, WrapQuadrant::kMinusY), sphere(0.02),
+                              ellipsoid(0.03, 0.02, 0.02, WrapQuadrant::kPlusX)})
+    EXPECT_FALSE(wrapOverSurface(o, S, S).wrapped);
 }
 
 TEST(WrapSurface, ASphereWrapsAlongTheGreatCircleThroughBothEnds) {
