@@ -1,5 +1,6 @@
 #include "multibody/model_run.h"
 
+#include <algorithm>
 #include <memory>
 
 #include "common/output_file.h"
@@ -39,6 +40,52 @@ class CoordinateLoads final : public SimTK::Force::Custom::Implementation {
 
 bool rotational(const Coordinate& c) {
   return c.kind == CoordinateKind::kRotational;
+}
+
+// What the model gives the Rosenbrock-W method for its matrix (as the
+// elbow does, arm/arm_system.cpp): each q and u column alone, then the k-th
+// state of every muscle at once, read from its own muscle's rows; the
+// muscles' pull on each u row from their tensions, times that row's
+// acceleration per newton of tension (M^-1 times the path's generalized
+// unit force, at the base state).
+void addJacobianHooks(const SimbodyModel& m,
+                      const std::vector<const MuscleForce*>& muscles, RunHooks& hooks) {
+  const SimTK::State& s = m.system().getDefaultState();
+  for (int i = 0; i < s.getNQ() + s.getNU(); ++i)
+    hooks.jacobian_groups.push_back({{i}, {{}}});
+  std::vector<std::vector<int>> own;
+  std::size_t most = 0;
+  for (const MuscleForce* f : muscles) {
+    own.push_back(f->stateIndices(s));
+    most = std::max(most, own.back().size());
+  }
+  for (std::size_t i = 0; i < muscles.size(); ++i) {
+    if (own[i].empty()) continue;
+    const MuscleForce* f = muscles[i];
+    for (int u = 0; u < s.getNU(); ++u)
+      hooks.jacobian_tensions.push_back(
+          {own[i], s.getNQ() + u,
+           [f](const SimTK::State& st) { return f->outputs(st).forces.F_MTU; },
+           [&m, f, u](const SimTK::State& st) {
+             SimTK::Vector_<SimTK::SpatialVec> body(
+                 m.matter().getNumBodies(),
+                 SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+             SimTK::Vector mobility(st.getNU(), 0.0), tau, udot;
+             f->path().geometry(st).applyTension(1.0, body, mobility);
+             m.matter().multiplyBySystemJacobianTranspose(st, body, tau);
+             m.matter().multiplyByMInv(st, tau + mobility, udot);
+             return udot[u];
+           }});
+  }
+  for (std::size_t k = 0; k < most; ++k) {
+    JacobianGroup g;
+    for (const std::vector<int>& mine : own) {
+      if (k >= mine.size()) continue;
+      g.columns.push_back(mine[k]);
+      g.rows.push_back(mine);
+    }
+    hooks.jacobian_groups.push_back(g);
+  }
 }
 
 }  // namespace
@@ -98,6 +145,7 @@ SimulationStats runModel(const MultibodyModel& source,
   }
 
   RunHooks hooks;
+  addJacobianHooks(m, muscles, hooks);
   hooks.sync_scratch = [&](const SimTK::State& from, SimTK::State& to) {
     for (const MuscleForce* f : muscles) f->copyHistory(from, to);
   };

@@ -109,6 +109,31 @@ TEST(ModelRun, Arm26UnderCoContractionComesToRestWithTheGeometrysLengths) {
   }
 }
 
+TEST(ModelRun, TheRosenbrockWMethodOnArm26AgreesWithATightExplicitRun) {
+  // The model gives the W-method its Jacobian's groups and the muscles'
+  // tension gains; whatever the matrix, the method's order holds, so a run
+  // at its accuracy stays close to a tight dormand_prince run.
+  const MultibodyModel m = arm26();
+  const std::vector<MuscleParameters> muscles = ehtmMuscles(m, json(), "none");
+  const auto endOf = [&](const char* integrator, double accuracy) {
+    json j =
+        json::parse(R"({"duration_s": 1, "dt_out_s": 0.01, "initial_activation": "steady",
+                             "start_posture_deg": {"r_elbow_flex": 90}, "stimulation": {"all": 0.3}})");
+    j["integrator"] = {{"name", integrator}, {"accuracy", accuracy}};
+    std::vector<double> last;
+    const SimulationStats stats =
+        runModel(m, muscles, modelProtocolFromJson(j, m, "p.json"),
+                 [&](const std::vector<double>& r) { last = r; });
+    EXPECT_FALSE(stats.failed) << stats.failure;
+    return last;
+  };
+  const std::vector<double> w = endOf("rosenbrock_w", 1e-5),
+                            tight = endOf("dormand_prince", 1e-10);
+  EXPECT_NEAR(w[1], tight[1], 2e-3);           // r_shoulder_elev_deg
+  EXPECT_NEAR(w[3], tight[3], 2e-3);           // r_elbow_flex_deg
+  EXPECT_GT(std::fabs(tight[3] - 90.0), 1.0);  // it moved
+}
+
 TEST(ModelGeometry, EachMomentArmIsMinusTheSlopeOfItsLength) {
   for (const char* file :
        {"models/opensim/arm26.osim", "models/opensim/leg6dof9musc.osim"}) {
