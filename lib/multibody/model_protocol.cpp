@@ -136,6 +136,12 @@ ModelProtocol modelProtocolFromJson(const json& j, const MultibodyModel& model,
     const double scale = k.kind == CoordinateKind::kRotational ? kRadPerDeg : 1.0;
     const double q = value * scale;
     const std::string field = "start_posture_deg." + name;
+    for (const CoordinateCoupler& coupler : model.couplers)
+      if (coupler.dependent == c)
+        throw InputError(
+            ctx + ": field '" + field + "': " + name + " follows " +
+            model.coordinates[static_cast<std::size_t>(coupler.independent)].name +
+            " through the coupler '" + coupler.name + "'; set that one instead");
     if (k.locked && q != k.default_value)
       throw InputError(ctx + ": field '" + field + "': " + name +
                        " is locked in the model at " +
@@ -157,8 +163,8 @@ ModelProtocol modelProtocolFromJson(const json& j, const MultibodyModel& model,
                                bool named) {
     PiecewiseLinear c = jsonSchedule(v, sctx, "stimulation");
     if (!(c.minValue() >= 0 && c.maxValue() <= 1))
-      throw outOfRange(sctx, "stimulation", c.minValue() < 0 ? c.minValue() : c.maxValue(),
-                       "[0, 1]");
+      throw outOfRange(sctx, "stimulation",
+                       c.minValue() < 0 ? c.minValue() : c.maxValue(), "[0, 1]");
     p.controllers[m] = ControllerParameters{};
     p.controllers[m].stim_open = c;
     named_stimulation[m] = named_stimulation[m] || named;
@@ -175,6 +181,8 @@ ModelProtocol modelProtocolFromJson(const json& j, const MultibodyModel& model,
       throw InputError(sctx + ": required field 'lambda_m' is missing");
     p.controllers[m] = c;
   };
+  if (file.stimulation.count("all") && file.controllers.count("all"))
+    throw InputError(ctx + ": fields 'stimulation' and 'controllers' both name \"all\"");
   forEachMuscle(file.stimulation, "stimulation", model, ctx, true, stimulation);
   forEachMuscle(file.controllers, "controllers", model, ctx, true, controller);
   forEachMuscle(file.stimulation, "stimulation", model, ctx, false, stimulation);

@@ -126,6 +126,9 @@ SimulationStats runModel(const MultibodyModel& source,
   s.setTime(0.0);
   for (std::size_t c = 0; c < model.coordinates.size(); ++c)
     m.setCoordinate(s, static_cast<int>(c), protocol.start_posture.at(c));
+  for (const CoordinateCoupler& coupler : model.couplers)  // followers where they follow
+    m.setCoordinate(s, coupler.dependent,
+                    coupler.function.value(m.coordinate(s, coupler.independent)));
   for (std::size_t i = 0; i < muscles.size(); ++i) {
     const ActivationParameters& a = params[i].activation;
     const ControllerParameters& c = protocol.controllers[i];

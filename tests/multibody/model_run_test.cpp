@@ -74,6 +74,17 @@ TEST(ModelProtocol, BadFieldsAreInputErrorsNamingThem) {
   expectInputError(json::parse(R"({"duration_s": 1, "loads": [{"coordinate": "hip"}]})"),
                    m, {"loads[0]"});
   expectInputError(json::parse(R"({"duration_s": -1})"), m, {"duration_s", "-1"});
+  expectInputError(json::parse(R"({"duration_s": 1, "stimulation": {"all": 0.1},
+                                   "controllers": {"all": {"type": "alpha"}}})"),
+                   m, {"stimulation", "controllers", "all"});
+  // The leg's patella follows the knee through a coupler.
+  const MultibodyModel leg =
+      readOsim(test::sourcePath("models/opensim/leg6dof9musc.osim")).model;
+  ASSERT_FALSE(leg.couplers.empty());
+  const std::string follower =
+      leg.coordinates[static_cast<std::size_t>(leg.couplers[0].dependent)].name;
+  expectInputError(json{{"duration_s", 1}, {"start_posture_deg", {{follower, 1.0}}}}, leg,
+                   {follower, "coupler", "set that one instead"});
 }
 
 TEST(ModelRun, Arm26UnderCoContractionComesToRestWithTheGeometrysLengths) {
