@@ -200,7 +200,9 @@ void window(const char* function, double from_s, double to_s) {
                      ": the window [from_s, to_s] must be finite and ordered");
 }
 
-py::array_t<double> column(const TimeSeries& s, std::size_t c) {
+// Column c of a table of rows (a TimeSeries, a GeometryTable) as an array.
+template <class Table>
+py::array_t<double> column(const Table& s, std::size_t c) {
   py::array_t<double> a(static_cast<py::ssize_t>(s.rows.size()));
   auto v = a.mutable_unchecked<1>();
   for (std::size_t i = 0; i < s.rows.size(); ++i)
@@ -444,13 +446,8 @@ PYBIND11_MODULE(_ehtm, m) {
                t = modelGeometry(r.read.model, q);
              }
              py::dict out;
-             for (std::size_t c = 0; c < t.columns.size(); ++c) {
-               py::array_t<double> a(static_cast<py::ssize_t>(t.rows.size()));
-               auto v = a.mutable_unchecked<1>();
-               for (std::size_t i = 0; i < t.rows.size(); ++i)
-                 v(static_cast<py::ssize_t>(i)) = t.rows[i][c];
-               out[py::str(t.columns[c])] = a;
-             }
+             for (std::size_t c = 0; c < t.columns.size(); ++c)
+               out[py::str(t.columns[c])] = column(t, c);
              return out;
            })
       .def("simulate", [](const ReadModel& r, const py::object& protocol_source) {

@@ -17,7 +17,6 @@ namespace {
 
 using nlohmann::json;
 
-
 const EnumNames<ExternalLoad::Kind>& loadKindNames() {
   static const EnumNames<ExternalLoad::Kind> names{
       {"elbow_torque", ExternalLoad::Kind::kElbowTorque},
@@ -220,17 +219,21 @@ ArmProtocol readArmProtocol(const std::string& path, const ArmModel& model) {
   return armProtocolFromJson(readJsonFile(path), model, path);
 }
 
+double initialActivationState(const ActivationParameters& a,
+                              const ControllerParameters& c, InitialActivation initial) {
+  return initial == InitialActivation::kSteady
+             ? steadyActivationState(
+                   a, clamp01(c.stim_open.value(0.0) + c.external.value(0.0)))
+             : restingActivationState(a);
+}
+
 std::vector<double> initialActivationStates(const ArmModel& model,
                                             const ArmProtocol& protocol) {
   std::vector<double> states;
-  for (std::size_t i = 0; i < model.muscles.size(); ++i) {
-    const ActivationParameters& a = model.muscles[i].params.activation;
-    const ControllerParameters& c = protocol.setup.controllers[i];
-    states.push_back(protocol.initial_activation == InitialActivation::kSteady
-                         ? steadyActivationState(
-                               a, clamp01(c.stim_open.value(0.0) + c.external.value(0.0)))
-                         : restingActivationState(a));
-  }
+  for (std::size_t i = 0; i < model.muscles.size(); ++i)
+    states.push_back(initialActivationState(model.muscles[i].params.activation,
+                                            protocol.setup.controllers[i],
+                                            protocol.initial_activation));
   return states;
 }
 

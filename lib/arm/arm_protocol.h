@@ -10,8 +10,8 @@
 #include <string>
 
 #include "arm/arm_model.h"
-#include "common/enum_names.h"
 #include "arm/arm_system.h"
+#include "common/enum_names.h"
 #include "nlohmann/json_fwd.hpp"
 #include "sim/integrator_settings.h"
 
@@ -40,6 +40,11 @@ std::string armProtocolFormatMarkdown();
 ArmProtocol readArmProtocol(const std::string& path, const ArmModel& model);
 ArmProtocol armProtocolFromJson(const nlohmann::json& j, const ArmModel& model,
                                 const std::string& context);
+
+/// A muscle's activation state at t = 0: at rest, or ("steady") what
+/// STIM_open(0) + external(0) of its controller settles to.
+double initialActivationState(const ActivationParameters& a,
+                              const ControllerParameters& c, InitialActivation initial);
 
 /// The activation states the protocol starts from, one per muscle ("steady":
 /// the state that STIM_open(0) + external(0) settles to).

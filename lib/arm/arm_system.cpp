@@ -261,32 +261,23 @@ void ArmSystem::addJacobianHooks(RunHooks& hooks) const {
   hooks.jacobian_groups.push_back({{q}, {{}}});
   hooks.jacobian_groups.push_back({{u}, {{}}});
   std::vector<std::vector<int>> own;
-  std::size_t most = 0;
-  for (const MuscleForce* m : muscles_) {
-    own.push_back(m->stateIndices(s));
-    most = std::max(most, own.back().size());
-  }
+  for (const MuscleForce* m : muscles_) own.push_back(m->stateIndices(s));
   for (std::size_t i = 0; i < muscles_.size(); ++i) {
     if (own[i].empty()) continue;
     const MuscleForce* m = muscles_[i];
     hooks.jacobian_tensions.push_back(
-        {own[i], u, [m](const SimTK::State& st) { return m->outputs(st).forces.F_MTU; },
+        {own[i],
+         {u},
+         [m](const SimTK::State& st) { return m->outputs(st).forces.F_MTU; },
          [this, i](const SimTK::State& st) {
-           if (forearm_.isLocked(st)) return 0.0;
+           if (forearm_.isLocked(st)) return std::vector<double>{0.0};
            SimTK::Vector tau(1, momentArm(st, static_cast<int>(i))), udot;
            matter_.multiplyByMInv(st, tau, udot);
-           return udot[0];
+           return std::vector<double>{udot[0]};
          }});
   }
-  for (std::size_t k = 0; k < most; ++k) {
-    JacobianGroup g;
-    for (const std::vector<int>& mine : own) {
-      if (k >= mine.size()) continue;
-      g.columns.push_back(mine[k]);
-      g.rows.push_back(mine);
-    }
-    hooks.jacobian_groups.push_back(g);
-  }
+  for (JacobianGroup& g : ownStateGroups(own))
+    hooks.jacobian_groups.push_back(std::move(g));
 }
 
 void ArmSystem::addDirectHooks(RunHooks& hooks) const {

@@ -1,11 +1,10 @@
 #include "multibody/model_geometry.h"
 
 #include <algorithm>
-#include <cmath>
-#include <cstdlib>
 #include <set>
 
 #include "common/csv_table.h"
+#include "common/field_table.h"
 #include "common/input_error.h"
 #include "common/output_file.h"
 #include "multibody/model_path.h"
@@ -111,16 +110,9 @@ GeometryTable modelGeometry(const MultibodyModel& model,
     std::vector<double> values = q;
     for (std::size_t i = 0; i < paths.size(); ++i) {
       const PathGeometry g = paths[i]->geometry(s);
-      SimTK::Vector_<SimTK::SpatialVec> body_forces(
-          m.matter().getNumBodies(), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
-      SimTK::Vector mobility(s.getNU(), 0.0), f;
-      g.applyTension(1.0, body_forces, mobility);
-      m.matter().multiplyBySystemJacobianTranspose(s, body_forces, f);
       values.push_back(g.length);
-      for (int c : crossed[i]) {
-        const int u = m.uIndex(s, c);
-        values.push_back(f[u] + mobility[u]);
-      }
+      const SimTK::Vector f = paths[i]->unitGeneralizedForces(s, g);
+      for (int c : crossed[i]) values.push_back(f[m.uIndex(s, c)]);
     }
     t.rows.push_back(values);
   }
@@ -149,13 +141,9 @@ std::vector<std::vector<double>> readPostures(const std::string& path,
   for (std::size_t r = 0; r < csv.rows.size(); ++r) {
     std::vector<double> q = defaults;
     for (std::size_t k = 0; k < index.size(); ++k) {
-      const std::string& cell = csv.rows[r][k];
-      char* end = nullptr;
-      const double v = std::strtod(cell.c_str(), &end);
       const std::string where =
           path + ": row " + std::to_string(r + 1) + ", column '" + csv.columns[k] + "'";
-      if (cell.empty() || *end != '\0' || !std::isfinite(v))
-        throw InputError(where + ": '" + cell + "' is not a finite number");
+      const double v = parseFiniteNumber(csv.rows[r][k], where);
       const Coordinate& c = model.coordinates[static_cast<std::size_t>(index[k])];
       const auto [lo, hi] = postureRange(c);
       if (!(v >= lo && v <= hi))

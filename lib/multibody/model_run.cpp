@@ -8,7 +8,6 @@
 #include "control/muscle_columns.h"
 #include "multibody/model_path.h"
 #include "multibody/simbody_model.h"
-#include "muscle/activation_dynamics.h"
 #include "sim/muscle_force.h"
 #include "sim/schedule_clock.h"
 
@@ -44,48 +43,39 @@ bool rotational(const Coordinate& c) {
 
 // What the model gives the Rosenbrock-W method for its matrix (as the
 // elbow does, arm/arm_system.cpp): each q and u column alone, then the k-th
-// state of every muscle at once, read from its own muscle's rows; the
-// muscles' pull on each u row from their tensions, times that row's
-// acceleration per newton of tension (M^-1 times the path's generalized
-// unit force, at the base state).
+// state of every muscle at once, read from its own muscle's rows; each
+// muscle's pull on the u rows from its tension, times the rows' acceleration
+// per newton of tension (M^-1 times the path's generalized unit forces, at
+// the base state).
 void addJacobianHooks(const SimbodyModel& m,
-                      const std::vector<const MuscleForce*>& muscles, RunHooks& hooks) {
+                      const std::vector<const MuscleForce*>& muscles,
+                      const std::vector<const ModelPath*>& paths, RunHooks& hooks) {
   const SimTK::State& s = m.system().getDefaultState();
   for (int i = 0; i < s.getNQ() + s.getNU(); ++i)
     hooks.jacobian_groups.push_back({{i}, {{}}});
+  std::vector<int> u_rows;
+  for (int u = 0; u < s.getNU(); ++u) u_rows.push_back(s.getNQ() + u);
   std::vector<std::vector<int>> own;
-  std::size_t most = 0;
-  for (const MuscleForce* f : muscles) {
-    own.push_back(f->stateIndices(s));
-    most = std::max(most, own.back().size());
-  }
+  for (const MuscleForce* f : muscles) own.push_back(f->stateIndices(s));
   for (std::size_t i = 0; i < muscles.size(); ++i) {
     if (own[i].empty()) continue;
     const MuscleForce* f = muscles[i];
-    for (int u = 0; u < s.getNU(); ++u)
-      hooks.jacobian_tensions.push_back(
-          {own[i], s.getNQ() + u,
-           [f](const SimTK::State& st) { return f->outputs(st).forces.F_MTU; },
-           [&m, f, u](const SimTK::State& st) {
-             SimTK::Vector_<SimTK::SpatialVec> body(
-                 m.matter().getNumBodies(),
-                 SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
-             SimTK::Vector mobility(st.getNU(), 0.0), tau, udot;
-             f->path().geometry(st).applyTension(1.0, body, mobility);
-             m.matter().multiplyBySystemJacobianTranspose(st, body, tau);
-             m.matter().multiplyByMInv(st, tau + mobility, udot);
-             return udot[u];
-           }});
+    const ModelPath* path = paths[i];
+    hooks.jacobian_tensions.push_back(
+        {own[i], u_rows,
+         [f](const SimTK::State& st) { return f->outputs(st).forces.F_MTU; },
+         [&m, path](const SimTK::State& st) {
+           SimTK::Vector udot;
+           m.matter().multiplyByMInv(
+               st, path->unitGeneralizedForces(st, path->geometry(st)), udot);
+           std::vector<double> gains(static_cast<std::size_t>(udot.size()));
+           for (int u = 0; u < udot.size(); ++u)
+             gains[static_cast<std::size_t>(u)] = udot[u];
+           return gains;
+         }});
   }
-  for (std::size_t k = 0; k < most; ++k) {
-    JacobianGroup g;
-    for (const std::vector<int>& mine : own) {
-      if (k >= mine.size()) continue;
-      g.columns.push_back(mine[k]);
-      g.rows.push_back(mine);
-    }
-    hooks.jacobian_groups.push_back(g);
-  }
+  for (JacobianGroup& g : ownStateGroups(own))
+    hooks.jacobian_groups.push_back(std::move(g));
 }
 
 }  // namespace
@@ -111,11 +101,14 @@ SimulationStats runModel(const MultibodyModel& source,
   SimbodyModel m(model);
   ScheduleClock clock(m.forces());
   std::vector<const MuscleForce*> muscles;
-  for (std::size_t i = 0; i < params.size(); ++i)
-    muscles.push_back(
-        &MuscleForce::add(m.forces(), model.muscles[i].name, MuscleModel(params[i]),
-                          std::make_unique<ModelPath>(m, static_cast<int>(i)),
-                          protocol.controllers.at(i), clock));
+  std::vector<const ModelPath*> paths;  // owned by their muscles
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    auto path = std::make_unique<ModelPath>(m, static_cast<int>(i));
+    paths.push_back(path.get());
+    muscles.push_back(&MuscleForce::add(m.forces(), model.muscles[i].name,
+                                        MuscleModel(params[i]), std::move(path),
+                                        protocol.controllers.at(i), clock));
+  }
   std::vector<double> load_times;
   for (const CoordinateLoad& l : protocol.loads)
     for (double t : l.schedule.breakpoints()) load_times.push_back(t);
@@ -129,15 +122,10 @@ SimulationStats runModel(const MultibodyModel& source,
   for (const CoordinateCoupler& coupler : model.couplers)  // followers where they follow
     m.setCoordinate(s, coupler.dependent,
                     coupler.function.value(m.coordinate(s, coupler.independent)));
-  for (std::size_t i = 0; i < muscles.size(); ++i) {
-    const ActivationParameters& a = params[i].activation;
-    const ControllerParameters& c = protocol.controllers[i];
+  for (std::size_t i = 0; i < muscles.size(); ++i)
     muscles[i]->setActivationState(
-        s, protocol.initial_activation == InitialActivation::kSteady
-               ? steadyActivationState(
-                     a, clamp01(c.stim_open.value(0.0) + c.external.value(0.0)))
-               : restingActivationState(a));
-  }
+        s, initialActivationState(params[i].activation, protocol.controllers[i],
+                                  protocol.initial_activation));
   m.system().realize(s, SimTK::Stage::Position);
   for (const MuscleForce* f : muscles) {
     try {
@@ -148,7 +136,7 @@ SimulationStats runModel(const MultibodyModel& source,
   }
 
   RunHooks hooks;
-  addJacobianHooks(m, muscles, hooks);
+  addJacobianHooks(m, muscles, paths, hooks);
   hooks.sync_scratch = [&](const SimTK::State& from, SimTK::State& to) {
     for (const MuscleForce* f : muscles) f->copyHistory(from, to);
   };

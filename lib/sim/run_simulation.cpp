@@ -310,7 +310,7 @@ class OdeStepper final : public Stepper, private OdeRightHandSide {
         throw IntegrationFailure("the right-hand side cannot be evaluated at the state");
       for (std::size_t i = 0; i < tensions_.size(); ++i) {
         base_tension_[i] = tensions_[i].tension(state_);
-        gain_[i] = tensions_[i].gain(state_);
+        gain_[i] = tensions_[i].gains(state_);
       }
     }
     for (const JacobianGroup& g : groups_) {
@@ -334,8 +334,9 @@ class OdeStepper final : public Stepper, private OdeRightHandSide {
         for (int c : g.columns) {
           if (std::find(e.columns.begin(), e.columns.end(), c) == e.columns.end())
             continue;
-          A(e.row, c) =
-              gain_[i] * (e.tension(state_) - base_tension_[i]) / (yp[c] - y[c]);
+          const double change = e.tension(state_) - base_tension_[i];
+          for (std::size_t k = 0; k < e.rows.size(); ++k)
+            A(e.rows[k], c) = gain_[i][k] * change / (yp[c] - y[c]);
         }
       }
     }
@@ -348,7 +349,8 @@ class OdeStepper final : public Stepper, private OdeRightHandSide {
   std::vector<JacobianTension> tensions_;
   DirectRightHandSide direct_;
   bool use_direct_;
-  std::vector<double> base_tension_, gain_;
+  std::vector<double> base_tension_;
+  std::vector<std::vector<double>> gain_;
   bool at_accepted_{false};
   SimTK::State state_;
   std::unique_ptr<OdeMethod> method_;
@@ -372,6 +374,22 @@ bool sameTime(double a, double b) {
 
 }  // namespace
 
+std::vector<JacobianGroup> ownStateGroups(const std::vector<std::vector<int>>& own) {
+  std::size_t most = 0;
+  for (const std::vector<int>& mine : own) most = std::max(most, mine.size());
+  std::vector<JacobianGroup> groups;
+  for (std::size_t k = 0; k < most; ++k) {
+    JacobianGroup g;
+    for (const std::vector<int>& mine : own) {
+      if (k >= mine.size()) continue;
+      g.columns.push_back(mine[k]);
+      g.rows.push_back(mine);
+    }
+    groups.push_back(g);
+  }
+  return groups;
+}
+
 SimulationStats runSimulation(const SimTK::MultibodySystem& system,
                               const SimTK::State& initial, const ScheduleClock& clock,
                               const IntegratorSettings& settings, double end_time_s,
@@ -387,20 +405,21 @@ SimulationStats runSimulation(const SimTK::MultibodySystem& system,
   }
   const double t0 = initial.getTime();
   const double rows = std::ceil((end_time_s - t0) / dt_out_s - 1e-9) + 1;
-  if (!(rows * static_cast<double>(std::max(hooks.output_values, 1L)) <= kMaxOutputValues)) {
+  if (!(rows * static_cast<double>(std::max(hooks.output_values, 1L)) <=
+        kMaxOutputValues)) {
     throw InputError("output grid: dt_out_s = " + formatNumber(dt_out_s) + " s over " +
                      formatNumber(end_time_s - t0) + " s gives " + formatNumber(rows) +
                      " rows of " + std::to_string(std::max(hooks.output_values, 1L)) +
                      " numbers, more than the " + formatNumber(kMaxOutputValues) +
                      " a run may output (a coarser dt_out_s, or a shorter run)");
   }
-  if (settings.fixed_step_s > 0 &&
-      !((end_time_s - t0) / settings.fixed_step_s <= static_cast<double>(settings.max_steps))) {
-    throw InputError("integrator: field 'fixed_step_s' = " +
-                     formatNumber(settings.fixed_step_s) + " s needs " +
-                     formatNumber((end_time_s - t0) / settings.fixed_step_s) + " steps for " +
-                     formatNumber(end_time_s - t0) + " s, more than max_steps = " +
-                     std::to_string(settings.max_steps));
+  if (settings.fixed_step_s > 0 && !((end_time_s - t0) / settings.fixed_step_s <=
+                                     static_cast<double>(settings.max_steps))) {
+    throw InputError(
+        "integrator: field 'fixed_step_s' = " + formatNumber(settings.fixed_step_s) +
+        " s needs " + formatNumber((end_time_s - t0) / settings.fixed_step_s) +
+        " steps for " + formatNumber(end_time_s - t0) +
+        " s, more than max_steps = " + std::to_string(settings.max_steps));
   }
   const auto integ = makeStepper(system, limited, hooks);
   const long n_out = static_cast<long>(rows) - 1;
@@ -438,12 +457,13 @@ SimulationStats runSimulation(const SimTK::MultibodySystem& system,
       integrate([&] { stepped = integ->step(t_break); });
       checkInterrupt();
       if (integ->steps() > settings.max_steps) {
-        throw IntegrationFailure("more than max_steps = " + std::to_string(settings.max_steps) +
-                                 " steps (the integrator's bound on work)");
+        throw IntegrationFailure(
+            "more than max_steps = " + std::to_string(settings.max_steps) +
+            " steps (the integrator's bound on work)");
       }
       if (settings.max_wall_s > 0 &&
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
-              settings.max_wall_s) {
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+                  .count() > settings.max_wall_s) {
         throw IntegrationFailure("longer than max_wall_s = " +
                                  formatNumber(settings.max_wall_s) + " s of wall time");
       }
@@ -495,7 +515,8 @@ SimulationStats runSimulation(const SimTK::MultibodySystem& system,
         "simulation failed at t = " + formatNumber(integ->time()) + " s: " + e.what();
   } catch (const SimulationError& e) {  // an output that cannot be written (not finite)
     stats.failed = true;
-    stats.failure = "simulation failed at t = " + formatNumber(integ->time()) + " s: " + e.what();
+    stats.failure =
+        "simulation failed at t = " + formatNumber(integ->time()) + " s: " + e.what();
   }
   stats.simulated_time_s = integ->time() - t0;
   stats.steps = integ->steps();

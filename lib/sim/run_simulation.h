@@ -55,17 +55,23 @@ struct JacobianGroup {
   std::vector<std::vector<int>> rows;
 };
 
+/// Groups that perturb the k-th of each element's own columns at once (the
+/// k-th state of every muscle), each read from its element's columns' rows
+/// only: one group per k up to the longest list in `own`.
+std::vector<JacobianGroup> ownStateGroups(const std::vector<std::vector<int>>& own);
+
 /// Rows that columns reach only through one element's tension (a muscle's
-/// states pulling on the forearm), for the same matrix: the entry of each
-/// column in `row` is gain * d tension / d y_column, the tension read from the
-/// realized perturbed state, the gain (d ydot[row] / d tension) from the base
-/// state. This recovers what a group's shared rows lose, at no extra
-/// evaluation.
+/// states pulling on the bodies), for the same matrix: the entry of each
+/// column in rows[k] is gains[k] * d tension / d y_column, the tension read
+/// from the realized perturbed state, the gains (d ydot[rows[k]] / d tension)
+/// from the base state. This recovers what a group's shared rows lose, at no
+/// extra evaluation.
 struct JacobianTension {
   std::vector<int> columns;
-  int row{};
+  std::vector<int> rows;
   std::function<double(const SimTK::State&)> tension;  ///< needs Stage::Dynamics
-  std::function<double(const SimTK::State&)> gain;     ///< needs Stage::Dynamics
+  /// One per row; needs Stage::Dynamics.
+  std::function<std::vector<double>(const SimTK::State&)> gains;
 };
 
 /// A system's right-hand side evaluated without realizing it (the arm's:

@@ -46,17 +46,6 @@ TEST(ModelPath, ThePendulumsLengthIsItsClosedFormPointsDistances) {
   }
 }
 
-// The generalized forces of a unit tension, J^T F + the moving points' own.
-SimTK::Vector unitTensionForces(const SimbodyModel& m, const ModelPath& path,
-                                const SimTK::State& s) {
-  SimTK::Vector_<SimTK::SpatialVec> body_forces(
-      m.matter().getNumBodies(), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
-  SimTK::Vector mobility(s.getNU(), 0.0), f;
-  path.applyTension(s, 1.0, body_forces, mobility);
-  m.matter().multiplyBySystemJacobianTranspose(s, body_forces, f);
-  return f + mobility;
-}
-
 // The state with each rotational coordinate at `fraction` of its range.
 SimTK::State atFraction(const SimbodyModel& m, double fraction) {
   SimTK::State s = m.defaultState();
@@ -115,7 +104,7 @@ TEST(ModelPath, ItsForcesDoTheTensionsVirtualWorkAndItsSpeedIsTheLengthsRate) {
         SCOPED_TRACE(std::string(file) + " " + m.model().muscles[i].name + " at " +
                      std::to_string(fraction));
         const ModelPath path(m, static_cast<int>(i));
-        const SimTK::Vector f = unitTensionForces(m, path, s);
+        const SimTK::Vector f = path.unitGeneralizedForces(s, path.geometry(s));
         // An ellipsoid's wrap off its principal planes is not a geodesic; next
         // to another wrap on the same segment (TRIlong: the glenoid cylinder
         // and the humeral head) the two tangencies are then not exactly the
