@@ -48,7 +48,8 @@ target_link_libraries(ehtm_ode PUBLIC Eigen3::Eigen PRIVATE ehtm_warnings)
 
 # lib/multibody: the Simbody system of a multibody model (model/).
 add_library(ehtm_multibody multibody/simbody_model.cpp multibody/model_path.cpp
-  multibody/model_protocol.cpp multibody/model_run.cpp multibody/model_geometry.cpp)
+  multibody/model_protocol.cpp multibody/model_run.cpp multibody/model_geometry.cpp
+  multibody/elbow_model.cpp multibody/model_file.cpp)
 target_include_directories(ehtm_multibody PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ehtm_multibody PUBLIC ehtm_model ehtm_sim ehtm_arm ehtm_common ehtm_simbody PRIVATE ehtm_warnings)
 
@@ -74,6 +75,7 @@ add_library(ehtm_arm
   arm/arm_system.cpp
   arm/calibration.cpp
   arm/cylinder_wrap.cpp
+  arm/elbow_kinematics.cpp
   arm/torque_angle.cpp
   arm/via_point_path.cpp
 )

@@ -76,6 +76,7 @@ ehtm_test(model_tests SOURCES model/coordinate_function_test.cpp model/osim_read
 ehtm_test(multibody_tests SOURCES multibody/simbody_model_test.cpp multibody/model_path_test.cpp
   multibody/model_run_test.cpp
   multibody/muscles_on_a_model_test.cpp
+  multibody/elbow_model_test.cpp
   LIBS ehtm_multibody)
 ehtm_test(report_tests SOURCES report/arm_report_test.cpp LIBS ehtm_report)
 

@@ -6,16 +6,12 @@
 
 #include "arm/arm_outputs.h"
 #include "ehtm/commands.h"
-#include "model/model_muscles.h"
-#include "model/osim_reader.h"
+#include "multibody/model_file.h"
 #include "multibody/model_run.h"
 
 namespace ehtm::cli {
 
 namespace {
-bool isOsimFile(const std::string& path) {
-  return path.size() > 5 && path.compare(path.size() - 5, 5, ".osim") == 0;
-}
 
 struct ArmOptions {
   std::string model, protocol, out;
@@ -47,13 +43,11 @@ void addArmCommands(CLI::App& app) {
       ->check(CLI::ExistingFile);
   sim->add_option("--out", o->out, "output CSV file")->required();
   sim->callback([o] {
-    if (isOsimFile(o->model)) {
-      const OsimModel read = readOsim(o->model);
+    if (isOsimPath(o->model)) {
+      const ModelFile read = readModelFile(o->model);
       const ModelProtocol protocol = readModelProtocol(o->protocol, read.model);
       reportRun("ehtm simulate",
-                simulateModelCsv(read.model, ehtmMuscles(read.model, o->model), protocol,
-                                 o->out),
-                o->out);
+                simulateModelCsv(read.model, read.muscles, protocol, o->out), o->out);
       return;
     }
     const ArmModel model = readArmModel(o->model);

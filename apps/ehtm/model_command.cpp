@@ -9,6 +9,7 @@
 #include "model/model_muscles.h"
 #include "model/model_summary.h"
 #include "model/osim_reader.h"
+#include "multibody/model_file.h"
 #include "multibody/model_geometry.h"
 #include "multibody/simbody_model.h"
 
@@ -42,8 +43,9 @@ void addModelCommand(CLI::App& app) {
   CLI::App* geo = app.add_subcommand(
       "geometry",
       "Each muscle's l_MTU [m] and moment arms r = -dl_MTU/dq [m] over postures of an "
-      "OpenSim model (columns: docs/opensim.md).");
-  geo->add_option("--model", g->model, "the .osim file")
+      "OpenSim model or of the elbow format (its one coordinate: elbow; columns: "
+      "docs/opensim.md).");
+  geo->add_option("--model", g->model, "the model: an .osim file or the elbow format")
       ->required()
       ->check(CLI::ExistingFile);
   geo->add_option("--at", g->postures,
@@ -53,7 +55,7 @@ void addModelCommand(CLI::App& app) {
       ->check(CLI::ExistingFile);
   geo->add_option("--out", g->out, "output CSV file")->required();
   geo->callback([g] {
-    const OsimModel read = readOsim(g->model);
+    const ModelFile read = readModelFile(g->model);
     writeGeometryCsv(read.model, g->postures, g->out);
     std::printf("ehtm geometry: %zu muscles (%s)\n", read.model.muscles.size(),
                 g->out.c_str());

@@ -10,10 +10,8 @@
 //     product terms),
 //   tau = sum_i F_MTU,i r_i(q) + tau_gravity + tau_stop + tau_damping
 //         + tau_loads + tau_lock + tau_support,
-// where a forearm point p sits at p_e + R_a(q) (p - p_e), and each muscle's
-// path gives l_MTU(q) and its moment arm r = sum over its forearm ends of
-// a . ((x - p_e) x f) (x the end, f the unit force the path applies there),
-// so that v_MTU = -r u. Each muscle's states move by evaluateMuscle
+// where each muscle's path gives l_MTU(q) and its moment arm r(q)
+// (elbow_kinematics.h), so that v_MTU = -r u. Each muscle's states move by evaluateMuscle
 // (control/controlled_muscle.h), as MuscleForce does in each realization;
 // the joint stop is Simbody's MobilityLinearStop,
 //   f = min(0, -k x (1 + d u)) above the range, max(0, -k x (1 - d u)) below
@@ -28,13 +26,11 @@
 // of record: it builds the initial state, holds the run's state and the
 // controllers' histories, and gives every output that needs forces.
 
-#include <array>
-#include <optional>
 #include <vector>
 
 #include "arm/arm_model.h"
 #include "arm/arm_setup.h"
-#include "arm/cylinder_wrap.h"
+#include "arm/elbow_kinematics.h"
 #include "control/controlled_muscle.h"
 #include "muscle/muscle_model.h"
 
@@ -57,12 +53,6 @@ struct ArmStepContext {
   std::vector<const MuscleHistory*> histories;
 };
 
-/// A muscle path's length [m] and moment arm [m] (+ flexion) at an elbow angle.
-struct PathKinematics {
-  double length_m{};
-  double moment_arm_m{};
-};
-
 class ArmDynamics {
  public:
   ArmDynamics(const ArmModel& model, const ArmSetup& setup, ArmStateLayout layout);
@@ -70,8 +60,8 @@ class ArmDynamics {
   int muscleCount() const { return static_cast<int>(muscles_.size()); }
   const ArmStateLayout& layout() const { return layout_; }
   /// I_a [kg m^2].
-  double inertia() const { return inertia_kg_m2_; }
-  PathKinematics path(int muscle, double angle_rad) const;
+  double inertia() const { return kinematics_.inertia(); }
+  const ElbowKinematics& kinematics() const { return kinematics_; }
 
   /// ydot = f(t, y) (both of layout().size); each muscle's evaluation into
   /// `muscles` if given (sized to muscleCount()).
@@ -82,21 +72,11 @@ class ArmDynamics {
   const ControllerParameters& controller(int i) const { return muscles_[i].controller; }
 
  private:
-  struct Crossing {
-    Eigen::Vector3d from, to;  ///< the ends, in their bodies' frames [m]
-    bool from_forearm, to_forearm;
-    std::optional<WrapEnd> fixed_from;  ///< a wrapped segment's upper-arm start
-  };
   struct Muscle {
     MuscleModel model;
     MuscleType type;
     ControllerParameters controller;
-    double constant_length_m;
-    std::vector<Crossing> crossings;
-    std::optional<WrapCylinder> wrap;
   };
-  /// The path at the forearm's rotation R.
-  PathKinematics pathAt(const Muscle& m, const Eigen::Matrix3d& R) const;
   /// Torques [N m] (+ flexion) of everything but the muscles.
   double passiveTorque(const ArmStepContext& context, double t, double q, double u,
                        const Eigen::Matrix3d& R) const;
@@ -104,8 +84,7 @@ class ArmDynamics {
   ArmModel model_;
   ArmSetup setup_;
   ArmStateLayout layout_;
-  Eigen::Vector3d axis_, elbow_m_;
-  double inertia_kg_m2_{};
+  ElbowKinematics kinematics_;
   std::vector<Muscle> muscles_;
 };
 

@@ -11,6 +11,7 @@
 
 #include "common/enum_names.h"
 #include "common/field_table.h"
+#include "model/wrap_sense.h"
 #include "muscle/muscle_parameters.h"
 
 namespace ehtm {
@@ -27,10 +28,6 @@ struct PathPoint {
   Vec3d p_m{};  ///< location in the body's frame [m]
   std::string name;
 };
-
-/// The way a path wraps round a cylinder: the shorter way, or a fixed sense
-/// about the axis (positive: counter-clockwise).
-enum class WrapSense { kShorter, kPositive, kNegative };
 
 /// A wrapping cylinder fixed to the upper arm; the path segment that crosses
 /// the elbow wraps over it (cylinder_wrap.h).

@@ -118,8 +118,7 @@ ArmSystem::ArmSystem(const ArmModel& model, const ArmSetup& setup)
     const ArmMuscle& m = model.muscles[i];
     muscles_.push_back(&MuscleForce::add(
         forces_, m.id, MuscleModel(m.params, model.name + ": " + m.id),
-        std::make_unique<ViaPointPath>(matter_.Ground(), forearm_, m.path,
-                                       m.path_length_offset_m, m.wrap_cylinder),
+        std::make_unique<ViaPointPath>(matter_.Ground(), forearm_, ElbowRoute(m)),
         setup.controllers[i], clock_, m.type));
   }
   for (const ExternalLoad& load : setup.loads)

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "arm/arm_system.h"
+#include "arm/elbow_kinematics.h"
 #include "arm/torque_angle.h"
 #include "common/units.h"
 #include "muscle/parallel_elastic_element.h"
@@ -18,11 +18,7 @@ double bareLength(const ArmModel& model, int i, double q) {
   ArmModel bare = model;
   bare.muscles = {model.muscles[i]};
   bare.muscles[0].path_length_offset_m = 0.0;
-  const ArmSystem arm(bare, ArmSystem::openLoop({PiecewiseLinear::constant(0.0)}));
-  SimTK::State s = arm.system().getDefaultState();
-  arm.forearm().setOneQ(s, 0, q);
-  arm.system().realize(s, SimTK::Stage::Position);
-  return arm.muscle(0).path().length(s);
+  return ElbowKinematics(bare).path(0, q).length_m;
 }
 
 struct Peaks {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "arm/arm_system.h"
+#include "arm/elbow_kinematics.h"
 #include "common/units.h"
 #include "muscle/hill3_muscle.h"
 #include "muscle/initial_equilibrium.h"
@@ -12,10 +12,7 @@ namespace ehtm {
 
 std::vector<TorqueAngleRow> torqueAngle(const ArmModel& model, double from_deg,
                                         double to_deg, double step_deg) {
-  ArmSetup setup = ArmSystem::openLoop(
-      std::vector<PiecewiseLinear>(model.muscles.size(), PiecewiseLinear::constant(0.0)));
-  setup.gravity = false;
-  const ArmSystem arm(model, setup);
+  const ElbowKinematics kinematics(model);
   std::vector<MuscleModel> active;
   for (const ArmMuscle& m : model.muscles) {
     MuscleParameters p = m.params;
@@ -24,16 +21,15 @@ std::vector<TorqueAngleRow> torqueAngle(const ArmModel& model, double from_deg,
     active.emplace_back(p, model.name + ": " + m.id);
   }
   std::vector<TorqueAngleRow> rows;
-  SimTK::State s = arm.system().getDefaultState();
   const int n = static_cast<int>(std::floor((to_deg - from_deg) / step_deg + 1e-9));
   for (int k = 0; k <= n; ++k) {
     TorqueAngleRow row{from_deg + k * step_deg, {}, {}, {}, 0.0, 0.0};
-    arm.forearm().setOneQ(s, 0, row.angle_deg * kRadPerDeg);
-    arm.system().realize(s, SimTK::Stage::Position);
-    for (int i = 0; i < arm.muscleCount(); ++i) {
-      const double l_MTU = arm.muscle(i).path().length(s);
-      const double F = restingMuscle(active[i], model.muscles[i].type, l_MTU, 1.0).F_MTU;
-      const double r = arm.momentArm(s, i);
+    const Eigen::Matrix3d R = kinematics.rotation(row.angle_deg * kRadPerDeg);
+    for (int i = 0; i < kinematics.muscleCount(); ++i) {
+      const PathKinematics path = kinematics.path(i, R);
+      const double F =
+          restingMuscle(active[i], model.muscles[i].type, path.length_m, 1.0).F_MTU;
+      const double r = path.moment_arm_m;
       row.force_N.push_back(F);
       row.moment_arm_m.push_back(r);
       row.torque_N_m.push_back(F * r);

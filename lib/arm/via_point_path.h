@@ -1,9 +1,9 @@
 #pragma once
 // A muscle path through fixed points on the upper arm (ground-fixed) and the
-// forearm:
+// forearm, on its route (elbow_kinematics.h):
 //   l_MTU = offset + sum_i |p_{i+1} - p_i|,   v_MTU = sum_i u_i . (v_{i+1} - v_i),
 // and a tension T gives each point T (u_i - u_{i-1}). Segments between two
-// points on one body have constant length (summed once, with the offset) and
+// points on one body have constant length (the route's constant part) and
 // their force pairs cancel on that body, so only the segments that cross the
 // elbow are evaluated: +T u at their proximal end, -T u at their distal end.
 // With a wrapping cylinder on the upper arm (which is Ground), the crossing
@@ -16,12 +16,7 @@
 
 #include <Simbody.h>
 
-#include <vector>
-
-#include <optional>
-
-#include "arm/arm_model.h"
-#include "arm/cylinder_wrap.h"
+#include "arm/elbow_kinematics.h"
 #include "sim/muscle_path.h"
 
 namespace ehtm {
@@ -29,29 +24,19 @@ namespace ehtm {
 class ViaPointPath : public MusclePath {
  public:
   ViaPointPath(const SimTK::MobilizedBody& upper_arm, const SimTK::MobilizedBody& forearm,
-               const std::vector<PathPoint>& points, double offset_m,
-               const std::optional<CylinderSpec>& wrap = std::nullopt);
+               ElbowRoute route);
 
   PathGeometry geometry(const SimTK::State& s) const override;
   double speed(const SimTK::State& s, const PathGeometry& g) const override;
 
  private:
-  struct CrossingSegment {
-    const SimTK::MobilizedBody* from;
-    SimTK::Vec3 p_from;  ///< station on `from` [m]
-    const SimTK::MobilizedBody* to;
-    SimTK::Vec3 p_to;
-    // Whether an end is on Ground, decided once: MobilizedBody::isGround()
-    // costs a dynamic cast, and Ground's transform is the identity.
-    bool from_ground, to_ground;
-    std::optional<WrapEnd> fixed_from;  ///< a wrapped segment's Ground start
-  };
   const SimTK::MobilizedBody* upper_arm_;
   const SimTK::MobilizedBody* forearm_;
   SimTK::MobilizedBodyIndex forearm_index_;
-  std::vector<CrossingSegment> crossings_;
-  std::optional<WrapCylinder> wrap_;  ///< in Ground (the upper-arm frame)
-  double constant_length_m_{0.0};
+  ElbowRoute route_;  ///< in Ground (the upper-arm frame)
+  // Each crossing's stations [m]; the upper arm's ends are on Ground, whose
+  // transform is the identity.
+  std::vector<SimTK::Vec3> p_from_, p_to_;
 };
 
 }  // namespace ehtm

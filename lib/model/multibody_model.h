@@ -17,6 +17,8 @@
 #include <vector>
 
 #include "model/coordinate_function.h"
+#include "model/wrap_sense.h"
+#include "muscle/muscle_parameters.h"
 
 namespace ehtm {
 
@@ -48,6 +50,11 @@ struct Coordinate {
   double range_min{0}, range_max{0};  ///< [rad] or [m]
   bool locked{false};
   bool clamped{false};  ///< OpenSim's flag: the range is enforced
+  /// A soft stop outside the range (Simbody's MobilityLinearStop) and a
+  /// viscous damper, [N m/rad], [s/rad] and [N m s/rad] (per metre for a
+  /// translation); 0: none. The elbow format sets them; OpenSim keeps its
+  /// limit forces apart from the coordinate, and the reader leaves them 0.
+  double stop_stiffness{0}, stop_dissipation{0}, damping{0};
 };
 
 /// One axis of a custom joint's spatial transform: a rotation about (or a
@@ -95,6 +102,9 @@ struct WrapObject {
   double length_m{0};          ///< cylinder, along its z axis
   Vec3 dimensions_m{0, 0, 0};  ///< ellipsoid's semi-axes
   WrapQuadrant quadrant{WrapQuadrant::kAll};
+  /// A cylinder without a quadrant: the way round its z axis (the elbow
+  /// format's; OpenSim's cylinders go the shorter way).
+  WrapSense sense{WrapSense::kShorter};
   bool active{true};
 };
 
@@ -133,12 +143,14 @@ struct MuscleSource {
 
 struct ModelMuscle {
   std::string name;
+  MuscleType type{MuscleType::kEhtm};  ///< the elbow format's; OpenSim's: EHTMs
   double F_max_N{0};
   double l_CEopt_m{0};
   double l_SEE0_m{0};
   MuscleSource source;
   std::vector<ModelPathPoint> points;
   std::vector<PathWrap> wraps;
+  double path_length_offset_m{0};  ///< added to the path's length (the elbow format's)
 };
 
 struct MultibodyModel {

@@ -229,7 +229,9 @@ std::optional<Solved> solve(const WrapObject& o, const Eigen::Vector3d& P,
   Plan ccw = planarPlan(c, p, s, true, !by_side),
        cw = planarPlan(c, p, s, false, !by_side);
   bool use_ccw = ccw.total() <= cw.total();
-  if (by_side) {
+  if (!by_side && out.cylinder && o.sense != WrapSense::kShorter) {
+    use_ccw = o.sense == WrapSense::kPositive;  // about the cylinder's z axis
+  } else if (by_side) {
     const auto reach = [&](const Plan& w) {
       const Eigen::Vector2d m = onEllipse(c, w.th1 + 0.5 * w.sweep);
       return sign * (c.o + m.x() * c.e1 + m.y() * c.e2)[k];

@@ -9,10 +9,13 @@ namespace ehtm {
 
 ModelPath::ModelPath(const SimbodyModel& model, int muscle)
     : model_(model), muscle_(model.model().muscles.at(static_cast<std::size_t>(muscle))) {
-  int moving = 0;
+  // A force acts at each point off the ground, a wrap's two tangent points
+  // included: at most PathGeometry's fixed number.
+  int moving = 0, forces = 0;
   for (const ModelPathPoint& p : muscle_.points) {
     bodies_.push_back(model_.body(p.body).getMobilizedBodyIndex());
     moving += p.kind == PathPointKind::kMoving ? 3 : 0;
+    forces += bodies_.back() != SimTK::GroundIndex;
   }
   const int n_points = static_cast<int>(muscle_.points.size());
   for (const PathWrap& w : muscle_.wraps) {
@@ -21,12 +24,13 @@ ModelPath::ModelPath(const SimbodyModel& model, int muscle)
     wraps_.push_back({&o, model_.body(o.frame.body).getMobilizedBodyIndex(),
                       frameTransform(o.frame), w.range_begin < 1 ? 0 : w.range_begin - 1,
                       w.range_end < 1 ? n_points - 1 : w.range_end - 1});
+    forces += wraps_.back().body != SimTK::GroundIndex ? 2 : 0;
   }
-  if (n_points + 2 * static_cast<int>(wraps_.size()) > PathGeometry::kMaxForces ||
-      moving > PathGeometry::kMaxMobilityForces)
+  if (forces > PathGeometry::kMaxForces || moving > PathGeometry::kMaxMobilityForces)
     throw InputError(model_.model().source + ": muscle '" + muscle_.name + "': at most " +
                      std::to_string(PathGeometry::kMaxForces) +
-                     " path points and tangent points (two per wrap), of which " +
+                     " path points and tangent points (two per wrap) off the ground, of "
+                     "which " +
                      std::to_string(PathGeometry::kMaxMobilityForces / 3) + " moving");
 }
 
@@ -174,6 +178,7 @@ PathGeometry ModelPath::geometry(const SimTK::State& s) const {
   std::vector<SimTK::Vec3> u(n + 1, SimTK::Vec3(0));  // u[k + 1]: segment k (0 on an arc)
   std::vector<SimTK::Vec3> at(n);                     // where each point's force acts
   PathGeometry g;
+  g.length = muscle_.path_length_offset_m;
   for (std::size_t k = 0; k < n; ++k) at[k] = points[k].x;
   for (std::size_t k = 0; k + 1 < n; ++k) {
     if (isArc(points[k], points[k + 1])) {

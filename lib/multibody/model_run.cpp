@@ -105,9 +105,9 @@ SimulationStats runModel(const MultibodyModel& source,
   for (std::size_t i = 0; i < params.size(); ++i) {
     auto path = std::make_unique<ModelPath>(m, static_cast<int>(i));
     paths.push_back(path.get());
-    muscles.push_back(&MuscleForce::add(m.forces(), model.muscles[i].name,
-                                        MuscleModel(params[i]), std::move(path),
-                                        protocol.controllers.at(i), clock));
+    muscles.push_back(&MuscleForce::add(
+        m.forces(), model.muscles[i].name, MuscleModel(params[i]), std::move(path),
+        protocol.controllers.at(i), clock, model.muscles[i].type));
   }
   std::vector<double> load_times;
   for (const CoordinateLoad& l : protocol.loads)

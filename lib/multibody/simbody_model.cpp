@@ -184,6 +184,19 @@ SimbodyModel::SimbodyModel(const MultibodyModel& model)
                                          qs);
   }
   for (std::size_t c = 0; c < model_.coordinates.size(); ++c) {
+    const Coordinate& k = model_.coordinates[c];
+    const SimTK::MobilizedBody& mobod = matter_.getMobilizedBody(slots_[c].mobod);
+    if (k.stop_stiffness > 0) {
+      SimTK::Force::MobilityLinearStop(forces_, mobod, slots_[c].q, k.stop_stiffness,
+                                       k.stop_dissipation, k.range_min, k.range_max);
+    }
+    if (k.damping > 0) {
+      SimTK::Force::MobilityLinearDamper(
+          forces_, mobod, SimTK::MobilizerUIndex(static_cast<int>(slots_[c].q)),
+          k.damping);
+    }
+  }
+  for (std::size_t c = 0; c < model_.coordinates.size(); ++c) {
     if (!model_.coordinates[c].locked) continue;
     SimTK::Constraint::ConstantCoordinate(matter_.updMobilizedBody(slots_[c].mobod),
                                           slots_[c].q,

@@ -6,7 +6,8 @@
 // then translations 1-3, about and along the joint's axes) are the model's
 // CoordinateFunctions, with as many mobilities as coordinates. A coupler is
 // a Constraint::CoordinateCoupler, a locked coordinate a
-// Constraint::ConstantCoordinate at its default value. Gravity is a
+// Constraint::ConstantCoordinate at its default value; a coordinate's stop
+// a Force::MobilityLinearStop, its damping a MobilityLinearDamper. Gravity is a
 // Force::Gravity. The muscles are not part of it: they are forces added by
 // whoever runs the model.
 //

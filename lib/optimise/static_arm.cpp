@@ -2,8 +2,7 @@
 
 #include <cmath>
 
-#include "arm/arm_system.h"
-#include "arm/vec3.h"
+#include "arm/elbow_kinematics.h"
 #include "muscle/activation_dynamics.h"
 #include "muscle/initial_equilibrium.h"
 #include "muscle/serial_elastic_element.h"
@@ -12,29 +11,18 @@ namespace ehtm {
 
 StaticArm::StaticArm(const ArmModel& model, double angle_rad)
     : model_(model), angle_(angle_rad) {
-  ArmSetup setup = ArmSystem::openLoop(
-      std::vector<PiecewiseLinear>(model.muscles.size(), PiecewiseLinear::constant(0.0)));
-  const ArmSystem arm(model, setup);
+  const ElbowKinematics kinematics(model);
   for (const ArmMuscle& m : model.muscles)
     muscles_.emplace_back(m.params, model.name + ": " + m.id);
-  SimTK::State s = arm.system().getDefaultState();
   for (int k = 0; k < 3; ++k) {
-    arm.forearm().setOneQ(s, 0, angle_rad + (k - 1) * kStaticStiffnessStepRad);
-    arm.system().realize(s, SimTK::Stage::Position);
-    for (int i = 0; i < arm.muscleCount(); ++i) {
-      l_MTU_[k].push_back(arm.muscle(i).path().length(s));
-      moment_arm_[k].push_back(arm.momentArm(s, i));
+    const Eigen::Matrix3d R =
+        kinematics.rotation(angle_rad + (k - 1) * kStaticStiffnessStepRad);
+    for (int i = 0; i < kinematics.muscleCount(); ++i) {
+      const PathKinematics path = kinematics.path(i, R);
+      l_MTU_[k].push_back(path.length_m);
+      moment_arm_[k].push_back(path.moment_arm_m);
     }
-    // Gravity torque: r_com x (m g) about the elbow axis, from Simbody's
-    // mobility force of the gravity field on the forearm.
-    const SimTK::Vec3 g = toSimTK(model.gravity_m_s2);
-    SimTK::Vector_<SimTK::SpatialVec> body_forces(
-        arm.matter().getNumBodies(), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
-    const SimTK::Vec3 com = toSimTK(model.forearm.com_m);
-    arm.forearm().applyForceToBodyPoint(s, com, model.forearm.mass_kg * g, body_forces);
-    SimTK::Vector generalized;
-    arm.matter().multiplyBySystemJacobianTranspose(s, body_forces, generalized);
-    gravity_torque_[k] = generalized[0];
+    gravity_torque_[k] = kinematics.gravityTorque(R);
   }
 }
 

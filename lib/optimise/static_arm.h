@@ -6,7 +6,8 @@
 // torque at an angle is a function of the stimulations alone; no time
 // integration. Its negative slope (fibres re-equilibrated at each angle, the
 // activation held) is the low-frequency joint stiffness. Path lengths and
-// moment arms are taken once per angle from the Simbody paths.
+// moment arms are taken once per angle from the elbow's kinematics
+// (arm/elbow_kinematics.h).
 
 #include <vector>
 

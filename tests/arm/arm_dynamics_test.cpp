@@ -170,12 +170,12 @@ TEST(ArmDynamics, PathsAndInertiaAreTheSimbodySystemsAndTheMomentArmIsMinusDlDq)
     arm.forearm().setOneQ(s, 0, q);
     arm.system().realize(s, SimTK::Stage::Position);
     for (int i = 0; i < arm.muscleCount(); ++i) {
-      const PathKinematics k = arm.dynamics().path(i, q);
+      const PathKinematics k = arm.dynamics().kinematics().path(i, q);
       EXPECT_NEAR(k.length_m, arm.muscle(i).path().length(s), 1e-13) << i;
       EXPECT_NEAR(k.moment_arm_m, arm.momentArm(s, i), 1e-13) << i;
       const double h = 1e-6;
-      const double dl_dq = (arm.dynamics().path(i, q + h).length_m -
-                            arm.dynamics().path(i, q - h).length_m) /
+      const double dl_dq = (arm.dynamics().kinematics().path(i, q + h).length_m -
+                            arm.dynamics().kinematics().path(i, q - h).length_m) /
                            (2 * h);
       EXPECT_NEAR(k.moment_arm_m, -dl_dq, 1e-8) << i << " at " << angle_deg << " deg";
     }

@@ -41,7 +41,7 @@ TEST(ArmFigure, DrawnPathsAreTheMusclesLengths) {
         const double drawn =
             polylineLength(f.muscles[i].points) + model.muscles[i].path_length_offset_m;
         const double l_MTU =
-            arm.dynamics().path(static_cast<int>(i), deg * kRadPerDeg).length_m;
+            arm.dynamics().kinematics().path(static_cast<int>(i), deg * kRadPerDeg).length_m;
         // 63 chords on at most half a turn of a cylinder of at most 20 mm
         // fall short of the arc by under R theta^3 / (24 n^2) = 7e-6 m; a
         // path routed wrong is off by millimetres.
