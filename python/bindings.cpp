@@ -37,8 +37,7 @@
 #include "experiment/reflex_study.h"
 #include "experiment/scores.h"
 #include "experiment/tuning.h"
-#include "model/model_muscles.h"
-#include "model/osim_reader.h"
+#include "multibody/model_file.h"
 #include "multibody/model_geometry.h"
 #include "multibody/model_run.h"
 #include "muscle/contraction_dynamics.h"
@@ -211,12 +210,9 @@ py::array_t<double> column(const Table& s, std::size_t c) {
 }
 
 // A time series as {column: array}, with the run's stats.
-// An OpenSim model as read, with its muscles as EHTMs (MODEL.ehtm.json's
-// overrides applied).
-struct ReadModel {
-  OsimModel read;
-  std::vector<MuscleParameters> muscles;
-};
+// A model file as read (multibody/model_file.h): an OpenSim model with its
+// muscles as EHTMs (MODEL.ehtm.json's overrides applied), or the elbow format.
+using ReadModel = ModelFile;
 
 py::dict seriesDict(const TimeSeries& s, const SimulationStats& stats) {
   py::dict columns;
@@ -384,19 +380,14 @@ PYBIND11_MODULE(_ehtm, m) {
     }
   });
 
-  py::class_<ReadModel>(m, "OsimModel")
+  py::class_<ReadModel>(m, "MultibodyModel")
       .def_static("from_file",
-                  [](const std::string& path) {
-                    ReadModel r{readOsim(path), {}};
-                    r.muscles = ehtmMuscles(r.read.model, path);
-                    return r;
-                  })
-      .def_property_readonly("source",
-                             [](const ReadModel& r) { return r.read.model.source; })
+                  [](const std::string& path) { return readModelFile(path); })
+      .def_property_readonly("source", [](const ReadModel& r) { return r.model.source; })
       .def_property_readonly("coordinates",
                              [](const ReadModel& r) {
                                py::list out;
-                               for (const Coordinate& c : r.read.model.coordinates) {
+                               for (const Coordinate& c : r.model.coordinates) {
                                  py::dict d;
                                  d["name"] = c.name;
                                  d["kind"] = c.kind == CoordinateKind::kRotational
@@ -412,7 +403,7 @@ PYBIND11_MODULE(_ehtm, m) {
       .def_property_readonly("muscle_names",
                              [](const ReadModel& r) {
                                std::vector<std::string> names;
-                               for (const ModelMuscle& mu : r.read.model.muscles)
+                               for (const ModelMuscle& mu : r.model.muscles)
                                  names.push_back(mu.name);
                                return names;
                              })
@@ -420,7 +411,7 @@ PYBIND11_MODULE(_ehtm, m) {
            [](const ReadModel& r,
               const py::array_t<double, py::array::c_style | py::array::forcecast>&
                   postures) {
-             const std::size_t n = r.read.model.coordinates.size();
+             const std::size_t n = r.model.coordinates.size();
              if (postures.ndim() != 2 || static_cast<std::size_t>(postures.shape(1)) != n)
                throw InputError(
                    "Model.geometry: postures: expected one value per coordinate (" +
@@ -436,14 +427,14 @@ PYBIND11_MODULE(_ehtm, m) {
                                               static_cast<py::ssize_t>(c));
                  if (!std::isfinite(v))
                    throw InputError("Model.geometry: posture " + std::to_string(i + 1) +
-                                    ", " + r.read.model.coordinates[c].name +
+                                    ", " + r.model.coordinates[c].name +
                                     ": not a finite number");
                  q[i].push_back(v);
                }
              GeometryTable t;
              {
                CppCall cpp;
-               t = modelGeometry(r.read.model, q);
+               t = modelGeometry(r.model, q);
              }
              py::dict out;
              for (std::size_t c = 0; c < t.columns.size(); ++c)
@@ -453,15 +444,15 @@ PYBIND11_MODULE(_ehtm, m) {
       .def("simulate", [](const ReadModel& r, const py::object& protocol_source) {
         std::string context;
         const json j = inputJson(protocol_source, "protocol", &context);
-        const ModelProtocol protocol = modelProtocolFromJson(j, r.read.model, context);
+        const ModelProtocol protocol = modelProtocolFromJson(j, r.model, context);
         TimeSeries series;
-        series.columns = modelRunColumns(r.read.model);
+        series.columns = modelRunColumns(r.model);
         SimulationStats stats;
         {
           CppCall cpp;
-          stats = runModel(
-              r.read.model, r.muscles, protocol, [&](const std::vector<double>& row) {
-                requireFinite(row, series.columns, "the run of " + r.read.model.source);
+          stats =
+              runModel(r.model, r.muscles, protocol, [&](const std::vector<double>& row) {
+                requireFinite(row, series.columns, "the run of " + r.model.source);
                 series.rows.push_back(row);
               });
         }

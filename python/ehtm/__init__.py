@@ -330,11 +330,13 @@ class ModelRun(_Series):
 class Model:
     """A multibody model read from a file: `Model.from_file("arm26.osim")`
     reads an OpenSim model (4.x or 3.x; its muscles as EHTMs, with
-    MODEL.ehtm.json's overrides beside it). The bundled elbow format
-    (arm model JSON) is read as an `Arm`."""
+    MODEL.ehtm.json's overrides beside it); the bundled elbow format (arm
+    model JSON) reads as the same kind of model, its one coordinate "elbow".
+    The elbow's own protocols, equilibria and studies take an `Arm`
+    (`Arm.from_file`)."""
 
     def __init__(self, cpp):
-        if not isinstance(cpp, _ehtm.OsimModel):
+        if not isinstance(cpp, _ehtm.MultibodyModel):
             raise InputError("Model: use Model.from_file(path)")
         self._model = cpp
 
@@ -342,10 +344,7 @@ class Model:
     def from_file(cls, path):
         if not isinstance(path, (str, os.PathLike)):
             raise InputError(f"Model.from_file: expected a file path, got a {_got(path)}")
-        path = os.fspath(path)
-        if not path.endswith(".osim"):
-            return Arm.from_file(path)
-        return cls(_ehtm.OsimModel.from_file(path))
+        return cls(_ehtm.MultibodyModel.from_file(os.fspath(path)))
 
     @property
     def source(self):

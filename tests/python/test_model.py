@@ -83,9 +83,25 @@ def test_a_run_is_the_commands_run():
     assert abs(run.speeds["r_elbow_flex"][-1]) < 1e-2  # at rest
 
 
-def test_the_elbow_format_reads_as_an_arm():
-    assert isinstance(ehtm.Model.from_file(os.path.join(ROOT, "models", "viva_female_arm.json")),
-                      ehtm.Arm)
+def test_the_elbow_format_reads_as_a_model_with_the_elbows_moment_arms():
+    """The elbow format as a multibody model: its one coordinate, and the
+    moment arms of `ehtm torque-angle` (the elbow's own kinematics, printed
+    to 10 digits) from the general path."""
+    path = os.path.join(ROOT, "models", "viva_female_arm.json")
+    m = ehtm.Model.from_file(path)
+    assert [c["name"] for c in m.coordinates] == ["elbow"]
+    assert m.muscle_names[:2] == ["BILH", "BISH"]
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "ta.csv")
+        subprocess.run([BINARY, "torque-angle", "--model", path, "--out", out], check=True,
+                       capture_output=True)
+        with open(out, newline="") as f:
+            rows = list(csv.DictReader(f))
+    angles = np.radians([float(r["angle_deg"]) for r in rows])
+    g = m.geometry({"elbow": angles})
+    for name in m.muscle_names:
+        expected = np.array([float(r[name + "_moment_arm_m"]) for r in rows])
+        assert np.allclose(g[name + "_r_elbow_m"], expected, rtol=1e-9, atol=1e-13), name
 
 
 @pytest.mark.parametrize("postures, words", [
