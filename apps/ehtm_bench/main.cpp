@@ -204,7 +204,9 @@ KistemakerRun timedHybrid(const ArmModel& model, const EquilibriumSet& eps,
 // Read models against the elbow: 3 s under a constant co-contraction from
 // rest (experiments/arm26/cocontraction_hold.json; the leg from its default
 // posture at STIM 0.1; the female elbow's co-contraction example stretched
-// to 3 s), each the median of 5 runs without output files.
+// to 3 s), each the median of 5 runs without output files, rows every 1 ms
+// (each row realizes its state: every muscle's path and columns) but for
+// the one row that shows what the integration alone costs.
 void benchModels() {
   header(
       "Read models (3 s, co-contraction, dormand_prince at the default accuracy), "
@@ -237,6 +239,10 @@ void benchModels() {
            "Arm26, 6 EHTMs over wraps", "models/opensim/arm26.osim",
            R"({"start_posture_deg": {"r_shoulder_elev": 0, "r_elbow_flex": 90},
                 "duration_s": 3, "initial_activation": "steady", "stimulation": {"all": 0.3}})"},
+       {"Arm26, the same with one output row (the integration alone)",
+        "models/opensim/arm26.osim",
+        R"({"start_posture_deg": {"r_shoulder_elev": 0, "r_elbow_flex": 90}, "dt_out_s": 3,
+             "duration_s": 3, "initial_activation": "steady", "stimulation": {"all": 0.3}})"},
        {"Leg6Dof9Musc, 9 EHTMs", "models/opensim/leg6dof9musc.osim",
         R"({"duration_s": 3, "initial_activation": "steady", "stimulation": {"all": 0.1}})"}}) {
     const OsimModel read = readOsim(file);

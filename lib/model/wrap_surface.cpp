@@ -25,26 +25,33 @@ struct Section {
 
 // Length of the ellipse's arc from th0 over the signed sweep.
 double ellipseArc(const Section& c, double th0, double sweep) {
-  if (c.a == c.b) return c.a * std::abs(sweep);
+  if (c.a == c.b) return c.a * std::abs(sweep);  // a circle
   // 8-point Gauss-Legendre on pieces of at most pi/8: the integrand is
   // analytic, so this is exact to rounding for semi-axis ratios up to ~4.
-  static constexpr double x[8] = {
-      -0.9602898564975363, -0.7966664774136267, -0.5255324099163290, -0.1834346424956498,
-      0.1834346424956498,  0.5255324099163290,  0.7966664774136267,  0.9602898564975363};
-  static constexpr double w[8] = {
-      0.1012285362903763, 0.2223810344533745, 0.3137066458778873, 0.3626837833783620,
-      0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
+  // The nodes come in pairs +-x_i (x_{7-i} = -x_i, same weight).
+  static constexpr double x[4] = {0.1834346424956498, 0.5255324099163290,
+                                  0.7966664774136267, 0.9602898564975363};
+  static constexpr double w[4] = {0.3626837833783620, 0.3137066458778873,
+                                  0.2223810344533745, 0.1012285362903763};
   const int pieces =
       std::max(1, static_cast<int>(std::ceil(std::abs(sweep) / (M_PI / 8))));
   const double h = sweep / pieces;
   const double a2 = c.a * c.a, b2 = c.b * c.b;
+  // a^2 sin^2 + b^2 cos^2 = (a^2 + b^2 - (a^2 - b^2) cos 2th) / 2, with
+  // cos 2th at th = mid +- h x_i / 2 from cos and sin of 2 mid and h x_i.
+  double ch[4], sh[4];
+  for (int i = 0; i < 4; ++i) {
+    ch[i] = std::cos(h * x[i]);
+    sh[i] = std::sin(h * x[i]);
+  }
   double sum = 0;
   for (int k = 0; k < pieces; ++k) {
-    const double mid = th0 + (k + 0.5) * h;
-    for (int i = 0; i < 8;
-         ++i) {  // a^2 sin^2 + b^2 cos^2 = (a^2 + b^2 - (a^2 - b^2) cos 2th) / 2
-      const double c2 = std::cos(2 * (mid + 0.5 * h * x[i]));
-      sum += w[i] * std::sqrt(0.5 * (a2 + b2 - (a2 - b2) * c2));
+    const double mid2 = 2 * (th0 + (k + 0.5) * h);
+    const double c0 = std::cos(mid2), s0 = std::sin(mid2);
+    for (int i = 0; i < 4; ++i) {
+      const double plus = c0 * ch[i] - s0 * sh[i], minus = c0 * ch[i] + s0 * sh[i];
+      sum += w[i] * (std::sqrt(0.5 * (a2 + b2 - (a2 - b2) * plus)) +
+                     std::sqrt(0.5 * (a2 + b2 - (a2 - b2) * minus)));
     }
   }
   return 0.5 * std::abs(h) * sum;

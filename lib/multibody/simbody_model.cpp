@@ -1,6 +1,7 @@
 #include "multibody/simbody_model.h"
 
 #include <algorithm>
+#include <optional>
 
 #include "common/input_error.h"
 
@@ -77,6 +78,27 @@ SimTK::Transform constantTransform(const Joint& j) {
   return {R, p};
 }
 
+// A custom joint that is a pin: one coordinate, turning the child by q
+// itself about one rotation axis, the other rotations zero and the
+// translations constant. Its rotation axis's index, or none.
+std::optional<int> pinAxis(const Joint& j) {
+  if (j.kind != JointKind::kCustom || j.coordinates.size() != 1) return std::nullopt;
+  std::optional<int> axis;
+  for (int k = 0; k < 6; ++k) {
+    const TransformAxis& a = j.transform[k];
+    if (a.coordinate) {
+      const CoordinateFunction& f = a.function;
+      if (k >= 3 || axis || f.kind() != CoordinateFunction::Kind::kLinear ||
+          f.value(0.0) != 0.0 || f.derivative(0.0) != 1.0)
+        return std::nullopt;
+      axis = k;
+    } else if (k < 3 && a.function.value(0.0) != 0.0) {
+      return std::nullopt;
+    }
+  }
+  return axis;
+}
+
 }  // namespace
 
 SimTK::Transform frameTransform(const BodyFrame& f) {
@@ -141,6 +163,16 @@ SimbodyModel::SimbodyModel(const MultibodyModel& model)
         mobod = SimTK::MobilizedBody::Weld(*parent, X_PF * X_FM, body, X_BM);
       } else if (j.kind == JointKind::kPin) {
         mobod = SimTK::MobilizedBody::Pin(*parent, X_PF, body, X_BM);
+      } else if (const std::optional<int> k = pinAxis(j)) {
+        // X_FM = [p, R_a(q)] with R_a(q) = A R_z(q) A^T (A takes z onto the
+        // axis a): a Pin between F' = F [p, A] and M' = M A, cheaper than
+        // the general mobilizer's functions of the same motion.
+        SimTK::Vec3 p(0);
+        for (int t = 3; t < 6; ++t)
+          p += j.transform[t].function.value(0.0) * vec(j.transform[t].axis);
+        const SimTK::Rotation A(SimTK::UnitVec3(vec(j.transform[*k].axis)), SimTK::ZAxis);
+        mobod = SimTK::MobilizedBody::Pin(*parent, X_PF * SimTK::Transform(A, p), body,
+                                          X_BM * SimTK::Transform(A));
       } else {
         SimTK::Array_<const SimTK::Function*> functions;
         SimTK::Array_<SimTK::Array_<int>> arguments;

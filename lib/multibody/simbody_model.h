@@ -2,7 +2,9 @@
 // The Simbody system of a MultibodyModel (model/multibody_model.h): one
 // mobilized body per joint, in tree order from the ground. A weld joint is a
 // MobilizedBody::Weld, a pin joint a Pin (about the joint frames' z axis), a
-// custom joint a FunctionBased mobilizer whose six functions (rotations 1-3,
+// custom joint that only turns by its one coordinate about one axis (the
+// other rotations zero, the translations constant) a Pin about that axis,
+// any other custom joint a FunctionBased mobilizer whose six functions (rotations 1-3,
 // then translations 1-3, about and along the joint's axes) are the model's
 // CoordinateFunctions, with as many mobilities as coordinates. A coupler is
 // a Constraint::CoordinateCoupler, a locked coordinate a

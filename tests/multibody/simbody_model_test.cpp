@@ -129,8 +129,8 @@ TEST(SimbodyModel, ACompoundPendulumSwingsWithItsAnalyticPeriod) {
 // Passive runs under gravity: Arm26 from a raised posture, the leg falling
 // with its pelvis free and its patella coupled to the knee.
 // Arm26 without muscles is a two-link pendulum: the same arm built by hand
-// from the file's numbers with Simbody's Pin mobilizers (the read model's
-// joints are FunctionBased) has the same accelerations at every state.
+// from the file's numbers with Simbody's Pin mobilizers has the same
+// accelerations at every state.
 TEST(SimbodyModel, Arm26IsTheTwoLinkPendulumItsNumbersDescribe) {
   const MultibodyModel model = readModel("models/opensim/arm26.osim");
   const SimbodyModel m(model);
@@ -203,6 +203,53 @@ TEST(SimbodyModel, Arm26IsTheTwoLinkPendulumItsNumbersDescribe) {
         m.body("r_ulna_radius_hand")
             .findStationLocationInGround(read, SimTK::Vec3(0, -0.3, 0));
     EXPECT_NEAR((hand_tip - read_tip).norm(), 0.0, 1e-14);
+  }
+}
+
+// Arm26's custom joints only turn about one axis each: built as Pins, they
+// move as Simbody's general FunctionBased mobilizer of the same functions
+// does (forced here by writing the identity as a multiplier of it).
+TEST(SimbodyModel, APinShapedCustomJointMovesAsTheGeneralMobilizer) {
+  const MultibodyModel model = readModel("models/opensim/arm26.osim");
+  MultibodyModel general = model;
+  int custom = 0;
+  for (Joint& j : general.joints) {
+    if (j.kind != JointKind::kCustom || !j.transform[0].coordinate) continue;
+    j.transform[0].function =
+        CoordinateFunction::multiplier(j.transform[0].function, 1.0);
+    ++custom;
+  }
+  ASSERT_EQ(custom, 2);
+  const SimbodyModel pins(model), functions(general);
+  SimTK::State a = pins.defaultState(), b = functions.defaultState();
+  std::uint64_t x = 7;
+  const auto uniform = [&](double lo, double hi) {
+    x = x * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * static_cast<double>(x >> 11) / 9007199254740992.0;
+  };
+  for (int trial = 0; trial < 20; ++trial) {
+    for (int c = 0; c < 2; ++c) {
+      const Coordinate& k = model.coordinates[static_cast<std::size_t>(c)];
+      const double q = uniform(k.range_min, k.range_max), u = uniform(-5, 5);
+      pins.setCoordinate(a, c, q);
+      pins.setSpeed(a, c, u);
+      functions.setCoordinate(b, c, q);
+      functions.setSpeed(b, c, u);
+    }
+    pins.system().realize(a, SimTK::Stage::Acceleration);
+    functions.system().realize(b, SimTK::Stage::Acceleration);
+    for (int c = 0; c < 2; ++c) {
+      const double udot = b.getUDot()[functions.uIndex(b, c)];
+      EXPECT_NEAR(a.getUDot()[pins.uIndex(a, c)], udot, 1e-12 * (1 + std::fabs(udot)))
+          << trial << " " << c;
+    }
+    for (const Body& body : model.bodies) {
+      const SimTK::Transform X_a = pins.body(body.name).getBodyTransform(a),
+                             X_b = functions.body(body.name).getBodyTransform(b);
+      EXPECT_NEAR((X_a.p() - X_b.p()).norm(), 0.0, 1e-15) << body.name;
+      EXPECT_NEAR((X_a.R().asMat33() - X_b.R().asMat33()).norm(), 0.0, 1e-14)
+          << body.name;
+    }
   }
 }
 
