@@ -74,6 +74,7 @@ class Reader {
   void readJoint3(const Element& e, const std::string& child_body,
                   const std::string& where);
   void readCoordinates(const Element& set, Joint& joint, const std::string& where);
+  void independentAxes(Joint& joint, const std::string& where);
   void readTransform(const Element& spatial, Joint& joint, const std::string& where);
   void readConstraint(const Element& e, const std::string& where);
   void readForce(const Element& e, const std::string& where);
@@ -369,6 +370,7 @@ void Reader::readTransform(const Element& spatial, Joint& joint,
     }
     a.function = function(e, w);
   }
+  independentAxes(joint, where);
   // A coordinate that turns an axis is rotational, even where translations
   // follow it too (a knee's); one that only moves the joint is translational.
   for (int c : joint.coordinates) {
@@ -378,6 +380,61 @@ void Reader::readTransform(const Element& spatial, Joint& joint,
       if (joint.transform[k].coordinate == c) (k < 3 ? rotates : translates) = true;
     if (translates && !rotates)
       model_.coordinates[c].kind = CoordinateKind::kTranslational;
+  }
+}
+
+// Simbody's general mobilizer needs the three rotation axes, and the three
+// translation axes, pairwise independent. An axis that moves nothing (no
+// coordinate, a constant 0) may point anywhere: one parallel to another is
+// turned to x, y or z, as OpenSim does, and said so; two that move are an
+// input error.
+void Reader::independentAxes(Joint& joint, const std::string& where) {
+  static const char* names[6] = {"rotation1",    "rotation2",    "rotation3",
+                                 "translation1", "translation2", "translation3"};
+  const auto parallel = [](const Vec3& a, const Vec3& b) {
+    const Vec3 c{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                 a[0] * b[1] - a[1] * b[0]};
+    return std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]) <= 1e-5;
+  };
+  for (int first : {0, 3}) {
+    std::vector<int> kept;
+    std::vector<int> idle;
+    for (int k = first; k < first + 3; ++k) {
+      const TransformAxis& a = joint.transform[k];
+      const bool moves = a.coordinate ||
+                         a.function.kind() != CoordinateFunction::Kind::kConstant ||
+                         a.function.value(0.0) != 0.0;
+      (moves ? kept : idle).push_back(k);
+    }
+    for (std::size_t i = 0; i < kept.size(); ++i)
+      for (std::size_t j = i + 1; j < kept.size(); ++j)
+        if (parallel(joint.transform[kept[i]].axis, joint.transform[kept[j]].axis))
+          fail(
+              where + "/SpatialTransform",
+              std::string(names[kept[i]]) + " and " + names[kept[j]] +
+                  " have parallel axes: a joint's rotation (or translation) axes must be "
+                  "independent");
+    for (int k : idle) {
+      const auto clashes = [&](const Vec3& v) {
+        for (int o : kept)
+          if (parallel(v, joint.transform[o].axis)) return true;
+        return false;
+      };
+      Vec3& axis = joint.transform[k].axis;
+      if (clashes(axis)) {
+        for (const Vec3 v : {Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}}) {
+          if (clashes(v)) continue;
+          adjusted_.push_back(where + "/SpatialTransform/" + names[k] +
+                              ": its axis, parallel to another and moving nothing, "
+                              "turned to " +
+                              formatNumber(v[0]) + " " + formatNumber(v[1]) + " " +
+                              formatNumber(v[2]));
+          axis = v;
+          break;
+        }
+      }
+      kept.push_back(k);
+    }
   }
 }
 

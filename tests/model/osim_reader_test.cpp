@@ -322,6 +322,26 @@ TEST(OsimReader, WhatCannotBeModelledIsAnInputErrorNamingTheElementAndWhereItSit
   expectInputError("<Something />", {"OpenSimDocument"});
 }
 
+// Simbody's general mobilizer needs independent axes: an axis that moves
+// nothing is turned away from its twin (as OpenSim does, and said so); two
+// that move are an input error.
+TEST(OsimReader, AJointsAxesAreMadeIndependentOrRefused) {
+  const OsimModel m = parseOsim(
+      pendulumWith(
+          "<axis>1 0 0</axis>\n              <Constant name=\"function\"><value>0",
+          "<axis>0 0 1</axis>\n              <Constant name=\"function\"><value>0"),
+      "edited.osim");
+  const Vec3 x{1, 0, 0};
+  EXPECT_EQ(m.model.joints[0].transform[2].axis, x);
+  ASSERT_EQ(m.adjusted.size(), 1u);
+  EXPECT_NE(m.adjusted[0].find("rotation3"), std::string::npos) << m.adjusted[0];
+  expectInputError(
+      pendulumWith(
+          "<axis>0 1 0</axis>\n              <Constant name=\"function\"><value>0.002",
+          "<axis>2 0 0</axis>\n              <Constant name=\"function\"><value>0.002"),
+      {"CustomJoint 'hinge'", "translation1 and translation2", "parallel"});
+}
+
 // A model without muscles is a model: passive dynamics under gravity.
 TEST(OsimReader, AModelWithoutMusclesIsValid) {
   std::string s = readInputFile(test::sourcePath("tests/data/osim/pendulum_4x.osim"));
