@@ -18,6 +18,7 @@ add_library(ehtm_common
   common/csv_table.cpp
   common/field_table.cpp
   common/input_file.cpp
+  common/motion_file.cpp
   common/output_file.cpp
   common/piecewise_linear.cpp
   common/time_series.cpp

@@ -13,7 +13,7 @@ function(ehtm_test name)
 endfunction()
 
 ehtm_test(common_tests SOURCES common/cubic_hermite_test.cpp common/piecewise_linear_test.cpp
-          common/csv_table_test.cpp common/unit_vector_test.cpp
+          common/csv_table_test.cpp common/unit_vector_test.cpp common/motion_file_test.cpp
           LIBS ehtm_common)
 
 ehtm_test(muscle_tests

@@ -16,6 +16,10 @@
 
 namespace ehtm {
 
+/// The elbow's coordinate as a multibody model and a motion file name it
+/// (multibody/elbow_model.h, arm_outputs.h).
+inline constexpr const char* kElbowCoordinate = "elbow";
+
 /// The group name that stands for every muscle of a model.
 inline constexpr const char* kEveryMuscle = "*";
 

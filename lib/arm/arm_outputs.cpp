@@ -6,6 +6,7 @@
 #include "arm/arm_system.h"
 #include "common/field_table.h"
 #include "common/input_error.h"
+#include "common/motion_file.h"
 #include "common/output_file.h"
 #include "common/units.h"
 #include "control/muscle_columns.h"
@@ -14,7 +15,8 @@ namespace ehtm {
 
 std::vector<std::string> armRunColumns(const ArmModel& model) {
   std::vector<std::string> cols{"t", "angle_deg", "omega_deg_s"};
-  for (const ArmMuscle& m : model.muscles) appendMuscleColumnNames(muscleColumns(), m.id, &cols);
+  for (const ArmMuscle& m : model.muscles)
+    appendMuscleColumnNames(muscleColumns(), m.id, &cols);
   return cols;
 }
 
@@ -32,7 +34,8 @@ SimulationStats runArm(const ArmModel& model, const ArmProtocol& protocol,
                    values = {s.getTime(), arm.angle(s) * kDegPerRad,
                              arm.angularSpeed(s) * kDegPerRad};
                    for (int i = 0; i < arm.muscleCount(); ++i)
-                     appendMuscleColumnValues(muscleColumns(), arm.muscle(i).outputs(s), &values);
+                     appendMuscleColumnValues(muscleColumns(), arm.muscle(i).outputs(s),
+                                              &values);
                    row(values);
                  });
 }
@@ -52,9 +55,14 @@ ArmRun simulateArm(const ArmModel& model, const ArmProtocol& protocol) {
 SimulationStats simulateArmCsv(const ArmModel& model, const ArmProtocol& protocol,
                                const std::string& path) {
   CsvFile csv(path, armRunColumns(model));
+  MotionFile mot(motionPathBeside(path), model.name, {kElbowCoordinate});
   const SimulationStats stats =
-      runArm(model, protocol, [&](const std::vector<double>& r) { csv.row(r); });
+      runArm(model, protocol, [&](const std::vector<double>& r) {
+        csv.row(r);
+        mot.row(r[0], {r[1]});
+      });
   csv.commit();  // every row whole, also when the run failed part way
+  mot.commit();
   return stats;
 }
 

@@ -29,8 +29,10 @@ struct ArmRun {
 /// when the run fails: the stats say when and why).
 ArmRun simulateArm(const ArmModel& model, const ArmProtocol& protocol);
 
-/// Simulates the protocol and writes every output row; a run that fails
-/// keeps the rows up to then (the stats say when and why).
+/// Simulates the protocol and writes every output row, and the elbow's
+/// angle as OpenSim's motion file beside it (common/motion_file.h: run.csv ->
+/// run.mot, the coordinate "elbow"); a run that fails keeps the rows up to
+/// then (the stats say when and why).
 SimulationStats simulateArmCsv(const ArmModel& model, const ArmProtocol& protocol,
                                const std::string& path);
 

@@ -18,9 +18,6 @@
 
 namespace ehtm {
 
-/// The elbow's one coordinate, in the model multibodyModel() makes.
-inline constexpr const char* kElbowCoordinate = "elbow";
-
 MultibodyModel multibodyModel(const ArmModel& arm);
 
 /// Each muscle's parameters, in the model's order.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <memory>
 
+#include "common/motion_file.h"
 #include "common/output_file.h"
 #include "common/units.h"
 #include "control/muscle_columns.h"
@@ -161,9 +162,18 @@ SimulationStats simulateModelCsv(const MultibodyModel& model,
                                  const std::vector<MuscleParameters>& muscles,
                                  const ModelProtocol& protocol, const std::string& path) {
   CsvFile csv(path, modelRunColumns(model));
-  const SimulationStats stats = runModel(
-      model, muscles, protocol, [&](const std::vector<double>& r) { csv.row(r); });
+  std::vector<std::string> coordinates;
+  for (const Coordinate& c : model.coordinates) coordinates.push_back(c.name);
+  MotionFile mot(motionPathBeside(path), model.name, coordinates);
+  std::vector<double> values(coordinates.size());
+  const SimulationStats stats =
+      runModel(model, muscles, protocol, [&](const std::vector<double>& r) {
+        csv.row(r);
+        for (std::size_t c = 0; c < values.size(); ++c) values[c] = r[1 + 2 * c];
+        mot.row(r[0], values);
+      });
   csv.commit();  // every row whole, also when the run failed part way
+  mot.commit();
   return stats;
 }
 

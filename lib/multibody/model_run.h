@@ -32,7 +32,9 @@ SimulationStats runModel(const MultibodyModel& model,
                          const ModelProtocol& protocol,
                          const std::function<void(const std::vector<double>&)>& row);
 
-/// The same into a CSV file, every row whole also when the run fails.
+/// The same into a CSV file, every row whole also when the run fails, and
+/// the coordinates as OpenSim's motion file beside it (common/motion_file.h:
+/// run.csv -> run.mot).
 SimulationStats simulateModelCsv(const MultibodyModel& model,
                                  const std::vector<MuscleParameters>& muscles,
                                  const ModelProtocol& protocol, const std::string& path);

@@ -95,6 +95,13 @@ TEST(EhtmCli, SimulateRunsBothArmsAndWritesPerMuscleColumns) {
     int rows = 0;
     while (std::getline(in, line)) ++rows;
     EXPECT_EQ(rows, 2001);
+    // OpenSim's motion file beside it: the elbow's angle in degrees.
+    std::ifstream mot(tempPath(std::string(arm) + "_sim.mot"));
+    std::vector<std::string> lines;
+    while (std::getline(mot, line)) lines.push_back(line);
+    ASSERT_EQ(lines.size(), 2001u + 7u);
+    EXPECT_EQ(lines[2].rfind("nRows=2001 ", 0), 0u) << lines[2];
+    EXPECT_EQ(lines[6], "time\telbow");
   }
 }
 
