@@ -83,6 +83,39 @@ def test_a_run_is_the_commands_run():
     assert abs(run.speeds["r_elbow_flex"][-1]) < 1e-2  # at rest
 
 
+def _sto(name):
+    """A table of tests/data/opensim/arm26_cmc/ as {column: array}."""
+    lines = open(os.path.join(ROOT, "tests", "data", "opensim", "arm26_cmc", name)).read() \
+        .splitlines()
+    at = lines.index("endheader")
+    data = np.array([[float(x) for x in line.split()] for line in lines[at + 2:] if line.strip()])
+    return {c: data[:, k] for k, c in enumerate(lines[at + 1].split("\t"))}
+
+
+def test_arm26s_lengthening_speeds_are_opensims_under_computed_muscle_control():
+    """OpenSim's CMC tutorial output on Arm26 (the elbow from 0 to 90 deg in
+    a second): each muscle's lengthening speed is -(sum of r_c u_c) through
+    our moment arms, and its l_MTU changes by the integral of OpenSim's
+    speeds. Measured: moment arms within 0.12 mm of what OpenSim's speeds
+    imply (median 0.001-0.008 mm), l_MTU changes within 0.034 mm."""
+    q, u, v = (_sto(f"arm26_{n}.sto") for n in ("Kinematics_q", "Kinematics_u",
+                                                 "Actuation_speed"))
+    m = ehtm.Model.from_file(ARM26)
+    g = m.geometry({c: np.radians(q[c]) for c in ("r_shoulder_elev", "r_elbow_flex")})
+    u_rad = {c: np.radians(u[c]) for c in ("r_shoulder_elev", "r_elbow_flex")}
+    fast = np.abs(u_rad["r_elbow_flex"]) > 0.5  # rad/s: a speed error reads as an r error
+    t = v["time"]
+    for name in m.muscle_names:
+        ours = -sum(g[f"{name}_r_{c}_m"] * u_rad[c] for c in u_rad if f"{name}_r_{c}_m" in g)
+        implied = np.abs((ours - v[name])[fast] / u_rad["r_elbow_flex"][fast])
+        assert implied.max() < 0.3e-3 and np.median(implied) < 0.02e-3, name
+        integral = np.concatenate([[0], np.cumsum(0.5 * (v[name][1:] + v[name][:-1]) *
+                                                  np.diff(t))])
+        change = g[name + "_l_MTU_m"] - g[name + "_l_MTU_m"][0]
+        assert np.abs(change - integral).max() < 0.1e-3, name
+        assert np.abs(change).max() > 5e-3, name  # the motion moves every muscle
+
+
 def test_the_elbow_format_reads_as_a_model_with_the_elbows_moment_arms():
     """The elbow format as a multibody model: its one coordinate, and the
     moment arms of `ehtm torque-angle` (the elbow's own kinematics, printed
