@@ -366,12 +366,12 @@ TEST(OsimReader, CutAndCorruptedFilesAreInputErrorsAtWorst) {
     }
   };
   for (std::size_t n = 0; n < text.size(); n += 997) tryParse(text.substr(0, n));
-  std::uint64_t x = 20261218;  // seed of the byte flips
+  test::Random random(20261218);  // seed of the byte flips
   const char bytes[] = "<>/\"= 0.e-x";
   for (int k = 0; k < 300; ++k) {
     std::string t = text;
     for (int flip = 0; flip < 3; ++flip) {
-      x = x * 6364136223846793005ULL + 1442695040888963407ULL;
+      const std::uint64_t x = random.bits();
       t[(x >> 33) % t.size()] = bytes[(x >> 13) % (sizeof bytes - 1)];
     }
     tryParse(t);

@@ -12,6 +12,8 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <tuple>
+#include <vector>
 
 #include "common/input_error.h"
 #include "model/osim_reader.h"
@@ -28,6 +30,19 @@ MultibodyModel readModel(const std::string& relative) {
 SimTK::Transform relative(const SimbodyModel& m, const SimTK::State& s,
                           const std::string& parent, const std::string& child) {
   return ~m.body(parent).getBodyTransform(s) * m.body(child).getBodyTransform(s);
+}
+
+// Each coordinate at a random value in its range and a random speed in
+// [-5, 5]: (coordinate, q, u).
+std::vector<std::tuple<int, double, double>> randomState(const MultibodyModel& model,
+                                                         test::Random& random) {
+  std::vector<std::tuple<int, double, double>> out;
+  for (std::size_t c = 0; c < model.coordinates.size(); ++c) {
+    const Coordinate& k = model.coordinates[c];
+    const double q = random.uniform(k.range_min, k.range_max);
+    out.emplace_back(static_cast<int>(c), q, random.uniform(-5, 5));
+  }
+  return out;
 }
 
 double totalEnergy(const SimbodyModel& m, const SimTK::State& s) {
@@ -175,15 +190,9 @@ TEST(SimbodyModel, Arm26IsTheTwoLinkPendulumItsNumbersDescribe) {
   system.realizeTopology();
   SimTK::State hand = system.getDefaultState();
   SimTK::State read = m.defaultState();
-  std::uint64_t x = 20261218;
-  const auto uniform = [&](double lo, double hi) {
-    x = x * 6364136223846793005ULL + 1442695040888963407ULL;
-    return lo + (hi - lo) * static_cast<double>(x >> 11) / 9007199254740992.0;
-  };
+  test::Random random(20261218);
   for (int trial = 0; trial < 20; ++trial) {
-    for (int c = 0; c < 2; ++c) {
-      const Coordinate& k = model.coordinates[static_cast<std::size_t>(c)];
-      const double q = uniform(k.range_min, k.range_max), u = uniform(-5, 5);
+    for (const auto& [c, q, u] : randomState(model, random)) {
       m.setCoordinate(read, c, q);
       m.setSpeed(read, c, u);
       pins[static_cast<std::size_t>(c)].setOneQ(hand, 0, q);
@@ -222,15 +231,9 @@ TEST(SimbodyModel, APinShapedCustomJointMovesAsTheGeneralMobilizer) {
   ASSERT_EQ(custom, 2);
   const SimbodyModel pins(model), functions(general);
   SimTK::State a = pins.defaultState(), b = functions.defaultState();
-  std::uint64_t x = 7;
-  const auto uniform = [&](double lo, double hi) {
-    x = x * 6364136223846793005ULL + 1442695040888963407ULL;
-    return lo + (hi - lo) * static_cast<double>(x >> 11) / 9007199254740992.0;
-  };
+  test::Random random(7);
   for (int trial = 0; trial < 20; ++trial) {
-    for (int c = 0; c < 2; ++c) {
-      const Coordinate& k = model.coordinates[static_cast<std::size_t>(c)];
-      const double q = uniform(k.range_min, k.range_max), u = uniform(-5, 5);
+    for (const auto& [c, q, u] : randomState(model, random)) {
       pins.setCoordinate(a, c, q);
       pins.setSpeed(a, c, u);
       functions.setCoordinate(b, c, q);

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <initializer_list>
 #include <string>
 
@@ -48,5 +49,21 @@ inline testing::AssertionResult containsAll(const std::string& text,
   }
   return testing::AssertionSuccess();
 }
+
+/// A seeded stream of pseudo-random numbers (Knuth's 64-bit LCG), the same
+/// on every machine: uniform(lo, hi) draws from [lo, hi), bits() the raw word.
+class Random {
+ public:
+  explicit Random(std::uint64_t seed) : x_(seed) {}
+  std::uint64_t bits() {
+    return x_ = x_ * 6364136223846793005ULL + 1442695040888963407ULL;
+  }
+  double uniform(double lo, double hi) {
+    return lo + (hi - lo) * static_cast<double>(bits() >> 11) / 9007199254740992.0;
+  }
+
+ private:
+  std::uint64_t x_;
+};
 
 }  // namespace ehtm::test
