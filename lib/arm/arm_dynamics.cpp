@@ -15,6 +15,20 @@ const MuscleHistory kNoHistory{};
 
 }  // namespace
 
+double loadsTorque(const ElbowKinematics& kinematics,
+                   const std::vector<ExternalLoad>& loads, double t_active_s, double t,
+                   const Eigen::Matrix3d& R) {
+  double tau = 0.0;
+  for (const ExternalLoad& load : loads) {
+    const double size = load.schedule.valueOnPiece(t_active_s, t);
+    tau += load.kind == ExternalLoad::Kind::kElbowTorque
+               ? size
+               : kinematics.forceTorque(toEigen(load.point_m),
+                                        size * toEigen(load.direction), R);
+  }
+  return tau;
+}
+
 ArmDynamics::ArmDynamics(const ArmModel& model, const ArmSetup& setup,
                          ArmStateLayout layout)
     : model_(model), setup_(setup), layout_(std::move(layout)), kinematics_(model) {
@@ -38,15 +52,7 @@ double ArmDynamics::passiveTorque(const ArmStepContext& context, double t, doubl
   }
   if (e.damping_N_m_s_per_rad > 0) tau -= e.damping_N_m_s_per_rad * u;
   if (setup_.gravity) tau += kinematics_.gravityTorque(R);
-  for (const ExternalLoad& load : setup_.loads) {
-    const double size = load.schedule.valueOnPiece(context.t_active_s, t);
-    if (load.kind == ExternalLoad::Kind::kElbowTorque) {
-      tau += size;
-    } else {
-      tau += kinematics_.forceTorque(toEigen(load.point_m),
-                                     size * toEigen(load.direction), R);
-    }
-  }
+  tau += loadsTorque(kinematics_, setup_.loads, context.t_active_s, t, R);
   if (setup_.joint_lock.enabled) tau += lockTorque(setup_.joint_lock, q, u);
   if (setup_.support.enabled)
     tau += supportTorque(setup_.support, q, u, context.t_active_s);

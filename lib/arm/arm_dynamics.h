@@ -53,6 +53,13 @@ struct ArmStepContext {
   std::vector<const MuscleHistory*> histories;
 };
 
+/// The scheduled loads' torque about the elbow [N m] (+ flexion) at time t
+/// on the schedule piece active since t_active_s, the forearm at rotation R:
+/// an elbow torque as given, a force at a forearm point by its moment.
+double loadsTorque(const ElbowKinematics& kinematics,
+                   const std::vector<ExternalLoad>& loads, double t_active_s, double t,
+                   const Eigen::Matrix3d& R);
+
 class ArmDynamics {
  public:
   ArmDynamics(const ArmModel& model, const ArmSetup& setup, ArmStateLayout layout);

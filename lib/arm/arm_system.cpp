@@ -32,30 +32,28 @@ SimTK::Transform elbowFrame(const ElbowJoint& e) {
                           toSimTK(e.location_m));
 }
 
-// External loads on the clock: an elbow torque or a force at a forearm point.
+// External loads on the clock: an elbow torque or a force at a forearm point,
+// as their torque about the elbow (loadsTorque, which the direct right-hand
+// side takes too).
 class ScheduledLoads : public SimTK::Force::Custom::Implementation {
  public:
-  ScheduledLoads(const SimTK::MobilizedBody& forearm, std::vector<ExternalLoad> loads,
-                 const ScheduleClock& clock)
-      : forearm_(forearm), loads_(std::move(loads)), clock_(clock) {}
-  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+  ScheduledLoads(const SimTK::MobilizedBody& forearm, const ArmModel& model,
+                 std::vector<ExternalLoad> loads, const ScheduleClock& clock)
+      : forearm_(forearm), kinematics_(model), loads_(std::move(loads)), clock_(clock) {}
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
                  SimTK::Vector_<SimTK::Vec3>&,
                  SimTK::Vector& mobility_forces) const override {
-    const double t_active = clock_.activeTime(s);
-    for (const ExternalLoad& load : loads_) {
-      const double size = load.schedule.valueOnPiece(t_active, s.getTime());
-      if (load.kind == ExternalLoad::Kind::kElbowTorque) {
-        forearm_.applyOneMobilityForce(s, 0, size, mobility_forces);
-      } else {
-        forearm_.applyForceToBodyPoint(s, toSimTK(load.point_m),
-                                       size * toSimTK(load.direction), body_forces);
-      }
-    }
+    forearm_.applyOneMobilityForce(
+        s, 0,
+        loadsTorque(kinematics_, loads_, clock_.activeTime(s), s.getTime(),
+                    kinematics_.rotation(forearm_.getOneQ(s, 0))),
+        mobility_forces);
   }
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
 
  private:
   const SimTK::MobilizedBody& forearm_;
+  ElbowKinematics kinematics_;
   std::vector<ExternalLoad> loads_;
   const ScheduleClock& clock_;
 };
@@ -124,7 +122,8 @@ ArmSystem::ArmSystem(const ArmModel& model, const ArmSetup& setup)
   for (const ExternalLoad& load : setup.loads)
     clock_.addBreakpoints(load.schedule.breakpoints());
   if (!setup.loads.empty()) {
-    SimTK::Force::Custom(forces_, new ScheduledLoads(forearm_, setup.loads, clock_));
+    SimTK::Force::Custom(forces_,
+                         new ScheduledLoads(forearm_, model, setup.loads, clock_));
   }
   if (setup.hold_until_s > 0) clock_.addBreakpoints({setup.hold_until_s});
   if (setup.joint_lock.enabled || setup.support.enabled) {
