@@ -1,5 +1,6 @@
-// The commands on OpenSim models: `ehtm model MODEL.osim` (what ehtm-arm
-// reads from it, as Markdown, after building its Simbody system) and
+// The commands on models over coordinates: `ehtm model MODEL.osim` (what
+// ehtm-arm reads from it, or from the elbow format, as Markdown, after
+// building its Simbody system) and
 // `ehtm geometry` (lengths and moment arms over postures).
 
 #include <cstdio>
@@ -18,17 +19,27 @@ namespace ehtm::cli {
 void addModelCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("model",
                                      "Read an OpenSim model (.osim, 4.x or 3.x format) "
-                                     "and print what ehtm-arm makes of it "
+                                     "or the elbow format and print what ehtm-arm makes "
+                                     "of it "
                                      "as Markdown: bodies, joints, coordinates, wrap "
                                      "objects, each muscle as an EHTM (with "
                                      "MODEL.ehtm.json's overrides if that file exists), "
                                      "and what was skipped or adjusted.");
   auto path = std::make_shared<std::string>();
-  cmd->add_option("MODEL", *path, "the .osim file")->required();
+  cmd->add_option("MODEL", *path, "the .osim file, or a model in the elbow format")
+      ->required();
   cmd->callback([path] {
-    const OsimModel read = readOsim(*path);
+    OsimModel read;
+    std::vector<MuscleParameters> muscles;
+    if (isOsimPath(*path)) {
+      read = readOsim(*path);
+      muscles = ehtmMuscles(read.model, *path);
+    } else {
+      ModelFile file = readModelFile(*path);
+      read.model = std::move(file.model);
+      muscles = std::move(file.muscles);
+    }
     const SimbodyModel system(read.model);  // a model that cannot be built fails here
-    const std::vector<MuscleParameters> muscles = ehtmMuscles(read.model, *path);
     for (const std::string& s : read.ignored)
       std::fprintf(stderr, "ehtm model: skipped %s\n", s.c_str());
     for (const std::string& s : read.adjusted)

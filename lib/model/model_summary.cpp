@@ -65,8 +65,9 @@ std::string modelSummaryMarkdown(const OsimModel& read,
         << " |\n";
   }
   o << "\n## Muscles\n\nEach becomes an EHTM with the source's F_max, l_CEopt and "
-       "l_SEE0; the "
-       "pennation is not carried.\n\n| muscle | source class | F_max (N) | l_CEopt (m) | "
+       "l_SEE0; an OpenSim muscle's pennation is not carried, and the elbow format's "
+       "muscles keep all their parameters.\n\n| muscle | source class | F_max (N) | "
+       "l_CEopt (m) | "
        "l_SEE0 (m) | pennation dropped (deg) | path points | wraps |\n"
        "|---|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < m.muscles.size(); ++i) {

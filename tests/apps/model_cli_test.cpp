@@ -29,6 +29,17 @@ TEST(ModelCli, PrintsArm26sCoordinatesAndItsMusclesAsEhtms) {
       << r.output;
 }
 
+TEST(ModelCli, PrintsTheElbowFormatAsAModel) {
+  const test::Result r =
+      test::runEhtm("model " + test::sourcePath("models/viva_female_arm.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(
+      test::containsAll(r.output, {"| elbow | PinJoint | ground | forearm | elbow |",
+                                   "| elbow | rotational | 0 | [0, 150] | no |",
+                                   "| TRLO_cylinder | WrapCylinder | ground |"}))
+      << r.output;
+}
+
 TEST(ModelCli, AnUnsupportedElementOrAMissingFileExitsTwoNamingIt) {
   std::string s = readInputFile(test::sourcePath("tests/data/osim/pendulum_4x.osim"));
   s.replace(s.find("<WrapSphere name=\"knob\">"), 24, "<WrapTorus name=\"knob\">");
