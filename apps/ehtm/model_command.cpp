@@ -7,9 +7,7 @@
 #include <memory>
 
 #include "ehtm/commands.h"
-#include "model/model_muscles.h"
 #include "model/model_summary.h"
-#include "model/osim_reader.h"
 #include "multibody/model_file.h"
 #include "multibody/model_geometry.h"
 #include "multibody/simbody_model.h"
@@ -29,22 +27,15 @@ void addModelCommand(CLI::App& app) {
   cmd->add_option("MODEL", *path, "the .osim file, or a model in the elbow format")
       ->required();
   cmd->callback([path] {
-    OsimModel read;
-    std::vector<MuscleParameters> muscles;
-    if (isOsimPath(*path)) {
-      read = readOsim(*path);
-      muscles = ehtmMuscles(read.model, *path);
-    } else {
-      ModelFile file = readModelFile(*path);
-      read.model = std::move(file.model);
-      muscles = std::move(file.muscles);
-    }
+    const ModelFile read = readModelFile(*path);
     const SimbodyModel system(read.model);  // a model that cannot be built fails here
     for (const std::string& s : read.ignored)
       std::fprintf(stderr, "ehtm model: skipped %s\n", s.c_str());
     for (const std::string& s : read.adjusted)
       std::fprintf(stderr, "ehtm model: adjusted %s\n", s.c_str());
-    std::printf("%s", modelSummaryMarkdown(read, muscles).c_str());
+    std::printf(
+        "%s", modelSummaryMarkdown(read.model, read.muscles, read.ignored, read.adjusted)
+                  .c_str());
   });
 
   struct GeometryOptions {

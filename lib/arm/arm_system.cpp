@@ -340,12 +340,8 @@ SimulationStats ArmSystem::run(const SimTK::State& initial,
 }
 
 double ArmSystem::momentArm(const SimTK::State& s, int i) const {
-  SimTK::Vector_<SimTK::SpatialVec> body_forces(
-      matter_.getNumBodies(), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
-  SimTK::Vector mobility(s.getNU(), 0.0), generalized;
-  muscles_[i]->path().geometry(s).applyTension(1.0, body_forces, mobility);
-  matter_.multiplyBySystemJacobianTranspose(s, body_forces, generalized);
-  return generalized[forearm_.getFirstUIndex(s)] + mobility[forearm_.getFirstUIndex(s)];
+  return unitGeneralizedForces(
+      matter_, s, muscles_[i]->path().geometry(s))[forearm_.getFirstUIndex(s)];
 }
 
 double ArmSystem::lockTorque(const SimTK::State& s) const {

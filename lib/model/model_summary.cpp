@@ -6,6 +6,7 @@
 #include "common/format_cell.h"
 #include "common/input_error.h"
 #include "common/units.h"
+#include "model/osim_reader.h"
 
 namespace ehtm {
 
@@ -22,9 +23,10 @@ std::string num(double x) {
 
 }  // namespace
 
-std::string modelSummaryMarkdown(const OsimModel& read,
-                                 const std::vector<MuscleParameters>& muscles) {
-  const MultibodyModel& m = read.model;
+std::string modelSummaryMarkdown(const MultibodyModel& m,
+                                 const std::vector<MuscleParameters>& muscles,
+                                 const std::vector<std::string>& ignored,
+                                 const std::vector<std::string>& adjusted) {
   std::ostringstream o;
   o << "# " << m.name << "\n\nFrom " << m.source << ". Gravity " << num(m.gravity_m_s2[0])
     << " " << num(m.gravity_m_s2[1]) << " " << num(m.gravity_m_s2[2])
@@ -78,10 +80,10 @@ std::string modelSummaryMarkdown(const OsimModel& read,
       << num(degrees(x.source.pennation_at_optimal_rad)) << " | " << x.points.size()
       << " | " << x.wraps.size() << " |\n";
   }
-  if (!read.ignored.empty() || !read.adjusted.empty()) {
+  if (!ignored.empty() || !adjusted.empty()) {
     o << "\n## Skipped and adjusted\n\n";
-    for (const std::string& s : read.ignored) o << "- skipped: " << s << "\n";
-    for (const std::string& s : read.adjusted) o << "- adjusted: " << s << "\n";
+    for (const std::string& s : ignored) o << "- skipped: " << s << "\n";
+    for (const std::string& s : adjusted) o << "- adjusted: " << s << "\n";
   }
   return o.str();
 }

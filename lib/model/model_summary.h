@@ -6,12 +6,15 @@
 #include <string>
 #include <vector>
 
-#include "model/osim_reader.h"
+#include "model/multibody_model.h"
 #include "muscle/muscle_parameters.h"
 
 namespace ehtm {
 
-std::string modelSummaryMarkdown(const OsimModel& read,
-                                 const std::vector<MuscleParameters>& muscles);
+/// `ignored` and `adjusted`: what the reader skipped and changed.
+std::string modelSummaryMarkdown(const MultibodyModel& m,
+                                 const std::vector<MuscleParameters>& muscles,
+                                 const std::vector<std::string>& ignored,
+                                 const std::vector<std::string>& adjusted);
 
 }  // namespace ehtm

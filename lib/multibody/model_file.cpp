@@ -12,12 +12,13 @@ bool isOsimPath(const std::string& path) {
 
 ModelFile readModelFile(const std::string& path) {
   if (isOsimPath(path)) {
-    MultibodyModel model = readOsim(path).model;
-    std::vector<MuscleParameters> muscles = ehtmMuscles(model, path);
-    return {std::move(model), std::move(muscles)};
+    OsimModel read = readOsim(path);
+    std::vector<MuscleParameters> muscles = ehtmMuscles(read.model, path);
+    return {std::move(read.model), std::move(muscles), std::move(read.ignored),
+            std::move(read.adjusted)};
   }
   const ArmModel arm = readArmModel(path);
-  return {multibodyModel(arm), muscleParameters(arm)};
+  return {multibodyModel(arm), muscleParameters(arm), {}, {}};
 }
 
 }  // namespace ehtm

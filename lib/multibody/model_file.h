@@ -18,6 +18,9 @@ bool isOsimPath(const std::string& path);
 struct ModelFile {
   MultibodyModel model;
   std::vector<MuscleParameters> muscles;  ///< in the model's order
+  /// What the OpenSim reader skipped and adjusted (model/osim_reader.h);
+  /// empty for the elbow format.
+  std::vector<std::string> ignored, adjusted;
 };
 
 /// InputError naming the file and the field if it does not read.

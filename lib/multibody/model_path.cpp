@@ -160,16 +160,6 @@ double ModelPath::speed(const SimTK::State& s, const PathGeometry& g) const {
   return -power;
 }
 
-SimTK::Vector ModelPath::unitGeneralizedForces(const SimTK::State& s,
-                                               const PathGeometry& g) const {
-  SimTK::Vector_<SimTK::SpatialVec> body_forces(
-      model_.matter().getNumBodies(), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
-  SimTK::Vector mobility(s.getNU(), 0.0), f;
-  g.applyTension(1.0, body_forces, mobility);
-  model_.matter().multiplyBySystemJacobianTranspose(s, body_forces, f);
-  return f + mobility;
-}
-
 PathGeometry ModelPath::geometry(const SimTK::State& s) const {
   Frames X(model_.matter(), s);
   std::vector<Point> points = activePoints(s, X);

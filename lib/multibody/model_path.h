@@ -41,9 +41,12 @@ class ModelPath final : public MusclePath {
   /// [m/s], at Stage::Velocity.
   double speed(const SimTK::State& s, const PathGeometry& g) const override;
   double lengtheningSpeed(const SimTK::State& s) const { return speed(s, geometry(s)); }
-  /// The generalized forces of a unit tension along geometry g at s, one per
-  /// u (J^T F plus the moving points' own): -dl/dq for each coordinate's u.
-  SimTK::Vector unitGeneralizedForces(const SimTK::State& s, const PathGeometry& g) const;
+  /// The generalized forces of a unit tension along geometry g at s
+  /// (sim/muscle_path.h), on this path's model.
+  SimTK::Vector unitGeneralizedForces(const SimTK::State& s,
+                                      const PathGeometry& g) const {
+    return ehtm::unitGeneralizedForces(model_.matter(), s, g);
+  }
   /// Adds the forces of tension T [N] (>= 0 pulls) at Stage::Position.
   void applyTension(const SimTK::State& s, double tension,
                     SimTK::Vector_<SimTK::SpatialVec>& body_forces,

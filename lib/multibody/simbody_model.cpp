@@ -65,17 +65,22 @@ SimTK::Body::Rigid rigidBody(const Body& b) {
       b.mass_kg, com, about_com.shiftFromMassCenter(com, b.mass_kg)));
 }
 
+// A custom joint's translation where its translations do not move.
+SimTK::Vec3 constantTranslation(const Joint& j) {
+  SimTK::Vec3 p(0);
+  for (int k = 3; k < 6; ++k)
+    p += j.transform[k].function.value(0.0) * vec(j.transform[k].axis);
+  return p;
+}
+
 // A custom joint without coordinates is a fixed transform X_FM.
 SimTK::Transform constantTransform(const Joint& j) {
   SimTK::Rotation R;  // identity
-  SimTK::Vec3 p(0);
   for (int k = 0; k < 3; ++k) {
     const TransformAxis& a = j.transform[k];
     R = R * SimTK::Rotation(a.function.value(0.0), SimTK::UnitVec3(vec(a.axis)));
   }
-  for (int k = 3; k < 6; ++k)
-    p += j.transform[k].function.value(0.0) * vec(j.transform[k].axis);
-  return {R, p};
+  return {R, constantTranslation(j)};
 }
 
 // A custom joint that is a pin: one coordinate, turning the child by q
@@ -167,12 +172,10 @@ SimbodyModel::SimbodyModel(const MultibodyModel& model)
         // X_FM = [p, R_a(q)] with R_a(q) = A R_z(q) A^T (A takes z onto the
         // axis a): a Pin between F' = F [p, A] and M' = M A, cheaper than
         // the general mobilizer's functions of the same motion.
-        SimTK::Vec3 p(0);
-        for (int t = 3; t < 6; ++t)
-          p += j.transform[t].function.value(0.0) * vec(j.transform[t].axis);
         const SimTK::Rotation A(SimTK::UnitVec3(vec(j.transform[*k].axis)), SimTK::ZAxis);
-        mobod = SimTK::MobilizedBody::Pin(*parent, X_PF * SimTK::Transform(A, p), body,
-                                          X_BM * SimTK::Transform(A));
+        mobod = SimTK::MobilizedBody::Pin(
+            *parent, X_PF * SimTK::Transform(A, constantTranslation(j)), body,
+            X_BM * SimTK::Transform(A));
       } else {
         SimTK::Array_<const SimTK::Function*> functions;
         SimTK::Array_<SimTK::Array_<int>> arguments;

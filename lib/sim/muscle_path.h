@@ -53,6 +53,19 @@ struct PathGeometry {
   }
 };
 
+/// The generalized forces of a unit tension along g, one per u: J^T of its
+/// body forces plus its mobility forces, so -dl/dq for each coordinate's u
+/// (a moment arm for a rotation). Needs Stage::Position.
+inline SimTK::Vector unitGeneralizedForces(const SimTK::SimbodyMatterSubsystem& matter,
+                                           const SimTK::State& s, const PathGeometry& g) {
+  SimTK::Vector_<SimTK::SpatialVec> body_forces(
+      matter.getNumBodies(), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+  SimTK::Vector mobility(s.getNU(), 0.0), f;
+  g.applyTension(1.0, body_forces, mobility);
+  matter.multiplyBySystemJacobianTranspose(s, body_forces, f);
+  return f + mobility;
+}
+
 class MusclePath {
  public:
   virtual ~MusclePath() = default;
