@@ -6,6 +6,7 @@ add_executable(ehtm
   ehtm/optimise_command.cpp
   ehtm/transfer_command.cpp
   ehtm/kistemaker_command.cpp
+  ehtm/reach_command.cpp
   ehtm/tune_command.cpp
   ehtm/stability_commands.cpp
   ehtm/formats_command.cpp

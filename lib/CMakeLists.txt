@@ -30,7 +30,7 @@ target_link_libraries(ehtm_muscle PUBLIC ehtm_common)
 # lib/model: models as data (plain structs, no Simbody): OpenSim's functions
 # of a coordinate, the multibody model, and the .osim reader (which parses
 # with SimTKcommon's Xml, privately: the structs stay free of it).
-add_library(ehtm_model model/coordinate_function.cpp model/wrap_surface.cpp model/osim_reader.cpp model/model_muscles.cpp
+add_library(ehtm_model model/coordinate_function.cpp model/wrap_surface.cpp model/osim_reader.cpp model/osim_writer.cpp model/model_muscles.cpp
   model/model_summary.cpp)
 target_include_directories(ehtm_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ehtm_model PUBLIC ehtm_common ehtm_muscle Eigen3::Eigen PRIVATE ehtm_simbody ehtm_warnings)
@@ -50,7 +50,7 @@ target_link_libraries(ehtm_ode PUBLIC Eigen3::Eigen PRIVATE ehtm_warnings)
 # lib/multibody: the Simbody system of a multibody model (model/).
 add_library(ehtm_multibody multibody/simbody_model.cpp multibody/model_path.cpp
   multibody/model_protocol.cpp multibody/model_run.cpp multibody/model_geometry.cpp
-  multibody/elbow_model.cpp multibody/model_file.cpp)
+  multibody/elbow_model.cpp multibody/model_file.cpp multibody/osim_export.cpp)
 target_include_directories(ehtm_multibody PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ehtm_multibody PUBLIC ehtm_model ehtm_sim ehtm_arm ehtm_common ehtm_simbody PRIVATE ehtm_warnings)
 
@@ -88,11 +88,13 @@ find_package(Threads REQUIRED)
 add_library(ehtm_optimise
   optimise/eps_file.cpp
   optimise/equilibrium_search.cpp
+  optimise/model_equilibrium.cpp
   optimise/static_arm.cpp
+  optimise/static_model.cpp
   optimise/transfer.cpp
 )
 target_include_directories(ehtm_optimise PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ehtm_optimise PUBLIC ehtm_arm NLopt::nlopt Threads::Threads PRIVATE ehtm_warnings)
+target_link_libraries(ehtm_optimise PUBLIC ehtm_arm ehtm_multibody NLopt::nlopt Threads::Threads PRIVATE ehtm_warnings)
 
 # lib/lsdyna: umat41 material cards for LS-DYNA, written and read (keyword
 # fields, decks with includes and parameters, umat41's constants), no Simbody.
@@ -135,6 +137,7 @@ target_link_libraries(ehtm_report PUBLIC ehtm_arm ehtm_common PRIVATE ehtm_warni
 add_dependencies(ehtm_report ehtm_plotly)
 
 add_library(ehtm_experiment
+  experiment/command_schedule.cpp
   experiment/formats.cpp
   experiment/isometric_study.cpp
   experiment/kistemaker_page.cpp
@@ -143,13 +146,15 @@ add_library(ehtm_experiment
   experiment/kistemaker_run.cpp
   experiment/kistemaker_study.cpp
   experiment/minimum_jerk.cpp
+  experiment/reach_protocol.cpp
+  experiment/reach_study.cpp
   experiment/reflex_study.cpp
   experiment/scores.cpp
   experiment/tuning.cpp
   experiment/tuning_settings.cpp
 )
 target_include_directories(ehtm_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ehtm_experiment PUBLIC ehtm_optimise ehtm_report PRIVATE ehtm_lsdyna ehtm_multibody ehtm_warnings)
+target_link_libraries(ehtm_experiment PUBLIC ehtm_optimise ehtm_multibody ehtm_report PRIVATE ehtm_lsdyna ehtm_warnings)
 
 # An arm's rows as umat41 cards (lsdyna/export_arm.h), above the study.
 add_library(ehtm_lsdyna_arm lsdyna/export_arm.cpp)

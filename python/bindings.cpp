@@ -34,6 +34,7 @@
 #include "experiment/formats.h"
 #include "experiment/isometric_study.h"
 #include "experiment/kistemaker_study.h"
+#include "experiment/reach_study.h"
 #include "experiment/reflex_study.h"
 #include "experiment/scores.h"
 #include "experiment/tuning.h"
@@ -45,6 +46,7 @@
 #include "muscle/muscle_model.h"
 #include "optimise/eps_file.h"
 #include "optimise/equilibrium_search.h"
+#include "optimise/model_equilibrium.h"
 #include "optimise/transfer.h"
 #include "report/arm_report.h"
 #include "report/report_page.h"
@@ -167,7 +169,11 @@ json inputJson(const py::object& source, const std::string& what, std::string* c
     *context = what + " (dict)";
     return toJson(source, *context);
   }
-  throw InputError(what + ": expected a file path (str) or a dict, got a " +
+  if (py::isinstance<py::list>(source)) {
+    *context = what + " (list)";
+    return toJson(source, *context);
+  }
+  throw InputError(what + ": expected a file path (str), a dict or a list, got a " +
                    py::str(source.get_type().attr("__name__")).cast<std::string>());
 }
 
@@ -440,6 +446,85 @@ PYBIND11_MODULE(_ehtm, m) {
              for (std::size_t c = 0; c < t.columns.size(); ++c)
                out[py::str(t.columns[c])] = column(t, c);
              return out;
+           })
+      .def("find_equilibria",
+           [](const ReadModel& r, const py::object& postures_source,
+              const py::dict& options, int threads) {
+             std::string context;
+             const json list = inputJson(postures_source, "postures", &context);
+             if (!list.is_array())
+               throw InputError(context +
+                                ": expected a list of postures (dicts of "
+                                "coordinate values)");
+             std::vector<NamedPosture> postures;
+             for (std::size_t i = 0; i < list.size(); ++i) {
+               const std::string pctx = context + ": posture " + std::to_string(i);
+               if (!list[i].is_object())
+                 throw InputError(pctx + ": expected a dict of coordinate values");
+               NamedPosture p;
+               for (const auto& [name, value] : list[i].items())
+                 p[name] = jsonNumber(value, pctx, name);
+               postures.push_back(p);
+             }
+             SearchOptions s;
+             searchTable().read(toJson(options, "find_equilibria"), s, "find_equilibria");
+             s.threads = threads;
+             s.quiet = true;
+             SearchReport report;
+             {
+               CppCall cpp;
+               report = findModelEquilibria(r.model, r.muscles, postures, s, context);
+             }
+             json out = epsToJson(report.eps);
+             out["all_verified"] = report.all_verified;
+             out["evaluations"] = report.evaluations;
+             return py::module_::import("json").attr("loads")(out.dump());
+           })
+      .def("reach",
+           [](const ReadModel& r, const py::object& protocol_source,
+              const std::string& out_dir, int threads) {
+             std::string context;
+             const ReachProtocol p = reachProtocolFromJson(
+                 inputJson(protocol_source, "reach protocol", &context), context);
+             ReachOptions o;
+             o.out_dir = out_dir;
+             o.threads = threads;
+             o.quiet = true;
+             ReachResult result;
+             {
+               CppCall cpp;
+               result = runReachStudy(r, p, o);
+             }
+             py::list records;
+             const std::vector<ReachColumn> columns = reachColumns(result);
+             py::dict runs;
+             for (const ReachRowResult& row : result.rows) {
+               py::dict rec;
+               rec["controller"] = row.row.label();
+               rec["type"] = controllerTypeName(row.row.type);
+               rec["command"] = commandFormNames().name(row.row.command);
+               const std::vector<double> values = reachValues(result, row.score);
+               for (std::size_t c = 0; c < columns.size(); ++c)
+                 rec[py::str(columns[c].name)] = values[c];
+               records.append(rec);
+               py::dict run;
+               run["t"] = row.coordinate_deg.front().t;
+               for (std::size_t i = 0; i < result.coordinates.size(); ++i) {
+                 run[py::str(result.coordinates[i] + "_deg")] =
+                     row.coordinate_deg[i].value;
+                 run[py::str(result.coordinates[i] + "_deg_s")] =
+                     row.speed_deg_s[i].value;
+               }
+               runs[py::str(row.row.label())] = run;
+             }
+             py::dict reference;
+             reference["t"] = result.reference_deg.front().t;
+             for (std::size_t i = 0; i < result.coordinates.size(); ++i)
+               reference[py::str(result.coordinates[i] + "_deg")] =
+                   result.reference_deg[i].value;
+             const py::object eps =
+                 py::module_::import("json").attr("loads")(epsToJson(result.eps).dump());
+             return py::make_tuple(records, runs, reference, eps, result.markdown);
            })
       .def("simulate", [](const ReadModel& r, const py::object& protocol_source) {
         std::string context;

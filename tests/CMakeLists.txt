@@ -32,6 +32,7 @@ ehtm_test(sim_tests SOURCES sim/single_muscle_test.cpp sim/run_simulation_test.c
 
 ehtm_test(cli_tests SOURCES apps/ehtm_cli_test.cpp apps/hostile_input_test.cpp apps/lsdyna_cli_test.cpp
           apps/bounds_test.cpp apps/report_cli_test.cpp apps/model_cli_test.cpp
+          apps/reach_cli_test.cpp
           LIBS ehtm_common)
 target_compile_definitions(cli_tests PRIVATE EHTM_BINARY="$<TARGET_FILE:ehtm>")
 add_dependencies(cli_tests ehtm)
@@ -48,13 +49,15 @@ ehtm_test(control_tests
   SOURCES control/controller_test.cpp control/delay_line_test.cpp
   LIBS ehtm_control)
 
-ehtm_test(optimise_tests SOURCES optimise/equilibrium_search_test.cpp LIBS ehtm_optimise)
+ehtm_test(optimise_tests SOURCES optimise/equilibrium_search_test.cpp optimise/static_model_test.cpp
+          LIBS ehtm_optimise)
 
 ehtm_test(experiment_tests
   SOURCES experiment/minimum_jerk_test.cpp experiment/scores_test.cpp
           experiment/stability_test.cpp experiment/integrator_accuracy_test.cpp
           experiment/kistemaker_study_test.cpp experiment/formats_test.cpp
           experiment/loader_fuzz_test.cpp experiment/tuning_test.cpp
+          experiment/reach_study_test.cpp
   LIBS ehtm_experiment)
 
 # The main job's outputs, bit for bit, against the reference run.
@@ -77,6 +80,7 @@ ehtm_test(multibody_tests SOURCES multibody/simbody_model_test.cpp multibody/mod
   multibody/model_run_test.cpp
   multibody/muscles_on_a_model_test.cpp
   multibody/elbow_model_test.cpp
+  multibody/osim_export_test.cpp
   LIBS ehtm_multibody)
 ehtm_test(report_tests SOURCES report/arm_report_test.cpp LIBS ehtm_report)
 

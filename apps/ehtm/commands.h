@@ -36,6 +36,7 @@ void addStabilityCommands(CLI::App& app);
 void addFormatsCommand(CLI::App& app);
 void addLsDynaCommands(CLI::App& app);  ///< export lsdyna, import lsdyna
 void addReportCommand(CLI::App& app);
+void addReachCommand(CLI::App& app);  ///< ehtm reach
 void addModelCommand(CLI::App& app);  ///< ehtm model MODEL.osim
 
 }  // namespace ehtm::cli

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "ehtm/commands.h"
+#include "ehtm/options.h"
 #include "lsdyna/export_arm.h"
 #include "lsdyna/import_deck.h"
 
@@ -33,15 +34,6 @@ const ControllerRow& rowOf(const KistemakerProtocol& p, const std::string& name,
     names += (names.empty() ? "" : ", ") + r.label();
   throw InputError("--row: '" + name + "' is not a row of " + path +
                    " (its rows: " + names + ")");
-}
-
-// `ehtm export ...`, `ehtm import ...`: one command per other program below them.
-CLI::App* commandGroup(CLI::App& app, const std::string& name, const std::string& help) {
-  for (CLI::App* sub : app.get_subcommands({}))
-    if (sub->get_name() == name) return sub;
-  CLI::App* group = app.add_subcommand(name, help);
-  group->require_subcommand(1);
-  return group;
 }
 
 std::string unitsHelp() {

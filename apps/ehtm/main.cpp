@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
   ehtm::cli::addOptimiseCommand(app);
   ehtm::cli::addTransferCommand(app);
   ehtm::cli::addKistemakerCommand(app);
+  ehtm::cli::addReachCommand(app);
   ehtm::cli::addTuneCommand(app);
   ehtm::cli::addStabilityCommands(app);
   ehtm::cli::addFormatsCommand(app);

@@ -1,5 +1,6 @@
 // `ehtm optimise`: equilibrium points (optimise/equilibrium_search.h).
 
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -7,15 +8,51 @@
 #include "common/output_file.h"
 #include "ehtm/commands.h"
 #include "ehtm/options.h"
+#include "multibody/model_file.h"
 #include "optimise/equilibrium_search.h"
+#include "optimise/model_equilibrium.h"
 
 namespace ehtm::cli {
 
 namespace {
 struct OptimiseOptions {
-  std::string model, out, angles{"45,95,145"};
+  std::string model, out, angles{"45,95,145"}, postures;
   SearchOptions search;
 };
+
+// --postures: a read model's postures (optimise/model_equilibrium.h).
+void optimisePostures(const OptimiseOptions& o) {
+  const ModelFile file = readModelFile(o.model);
+  const std::vector<NamedPosture> postures = readPostureList(o.postures, file.model);
+  checkWritable(o.out);
+  std::fprintf(stderr,
+               "ehtm optimise: %s, %zu postures, criterion %s, seed %u, %d starts each\n",
+               file.model.name.c_str(), postures.size(),
+               criterionName(o.search.criterion), o.search.seed, o.search.starts + 1);
+  const SearchReport r =
+      findModelEquilibria(file.model, file.muscles, postures, o.search, o.postures);
+  writeEpsFile(r.eps, o.out);
+  std::printf(
+      "%s: %zu equilibria in %.2f s wall, %ld static evaluations (%ld failed), %ld "
+      "simulations; wrote %s\n",
+      file.model.name.c_str(), r.eps.equilibria.size(), r.wall_time_s, r.evaluations,
+      r.failures, r.simulations, o.out.c_str());
+  for (const EquilibriumPoint& p : r.eps.equilibria) {
+    std::printf("  posture");
+    for (const auto& [name, value] : p.posture_deg) {
+      const auto a = p.achieved_posture_deg.find(name);
+      std::printf(" %s %g (achieved %.3f)", name.c_str(), value,
+                  a == p.achieved_posture_deg.end() ? NAN : a->second);
+    }
+    std::printf("; fastest %.3f deg/s; weakest stiffness %.2f N m/rad; STIM",
+                p.achieved_speed_deg_s, p.static_stiffness_N_m_per_rad);
+    for (const auto& [m, u] : p.stimulation) std::printf(" %s %.4f", m.c_str(), u);
+    std::printf("\n");
+  }
+  if (!r.all_verified)
+    throw SimulationError(
+        "an equilibrium did not hold in simulation (Eqs. 10, 11); see " + o.out);
+}
 }  // namespace
 
 void addOptimiseCommand(CLI::App& app) {
@@ -26,11 +63,18 @@ void addOptimiseCommand(CLI::App& app) {
       "that hold it (static torque balance by NLopt COBYLA from seeded multi-starts, "
       "verified by simulation, Eqs. 10, 11), minimising effort or maximising stiffness "
       "(Eqs. 12, 13); writes them with the lambda targets (equilibrium fibre lengths).");
-  cmd->add_option("--model", o->model, "arm model file (JSON)")
+  cmd->add_option("--model", o->model,
+                  "arm model file (JSON), or with --postures any model file (.osim too)")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--angles", o->angles, "target elbow angles [deg], comma separated")
-      ->capture_default_str();
+  CLI::Option* angles =
+      cmd->add_option("--angles", o->angles, "target elbow angles [deg], comma separated")
+          ->capture_default_str();
+  cmd->add_option("--postures", o->postures,
+                  "postures of a model with several coordinates (JSON list of "
+                  "{coordinate: deg or m}, every free coordinate named)")
+      ->check(CLI::ExistingFile)
+      ->excludes(angles);
   cmd->add_option("--out", o->out, "equilibrium file (JSON)")->required();
   const auto& table = searchTable();
   for (const auto& [option, field] :
@@ -49,6 +93,7 @@ void addOptimiseCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--quiet", o->search.quiet, "no progress display");
   cmd->callback([o] {
+    if (!o->postures.empty()) return optimisePostures(*o);
     const ArmModel model = readArmModel(o->model);
     checkWritable(o->out);
     std::fprintf(stderr,

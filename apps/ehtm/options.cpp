@@ -47,4 +47,13 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
   return values;
 }
 
+// `ehtm export ...`, `ehtm import ...`: one command per other program below them.
+CLI::App* commandGroup(CLI::App& app, const std::string& name, const std::string& help) {
+  for (CLI::App* sub : app.get_subcommands({}))
+    if (sub->get_name() == name) return sub;
+  CLI::App* group = app.add_subcommand(name, help);
+  group->require_subcommand(1);
+  return group;
+}
+
 }  // namespace ehtm::cli

@@ -66,7 +66,8 @@ std::function<void(T&)> addFieldOverride(CLI::App* cmd, const std::string& optio
         if (comma > begin) value.push_back(text->substr(begin, comma - begin));
         begin = comma + 1;
       }
-      if (value.empty())  // "" is no list, not "all": leave the option out for the default
+      if (value
+              .empty())  // "" is no list, not "all": leave the option out for the default
         throw InputError(option + ": no names given (leave the option out for " +
                          table.field(field).default_text + ")");
     } else {
@@ -94,5 +95,9 @@ std::function<void(const std::string&)> progressPrinter(bool quiet);
 
 /// "45,95,145" -> numbers; InputError naming `option` otherwise.
 std::vector<double> parseNumberList(const std::string& text, const std::string& option);
+
+/// The command group `name` (`ehtm export`, `ehtm import`: one command per
+/// other program below it), made on first use.
+CLI::App* commandGroup(CLI::App& app, const std::string& name, const std::string& help);
 
 }  // namespace ehtm::cli

@@ -6,6 +6,7 @@
 #include "control/muscle_columns.h"
 #include "experiment/isometric_study.h"
 #include "experiment/kistemaker_study.h"
+#include "experiment/reach_protocol.h"
 #include "experiment/reflex_study.h"
 #include "lsdyna/umat41_card.h"
 #include "multibody/model_protocol.h"
@@ -30,18 +31,20 @@ std::string allFormatsMarkdown() {
       "Python, a dict is read through the same tables.\n\n";
   for (const std::string& part :
        {muscleFormatMarkdown(), armModelFormatMarkdown(), armProtocolFormatMarkdown(),
-        modelProtocolFormatMarkdown(), controllerTable().markdown(), integratorTable().markdown(),
-        kistemakerProtocolFormatMarkdown(), searchTable().markdown(), epsFormatMarkdown(),
+        modelProtocolFormatMarkdown(), controllerTable().markdown(),
+        integratorTable().markdown(), kistemakerProtocolFormatMarkdown(),
+        reachProtocolFormatMarkdown(), searchTable().markdown(), epsFormatMarkdown(),
         transferTable().markdown(), singleMuscleTable().markdown(),
         isometricTable().markdown(), reflexTable().markdown()}) {
     md += part + "\n";
   }
   md += muscleColumnsMarkdown() + "\n";
-  md += "## umat41 material constants (LS-DYNA)\n\n"
-        "What `ehtm export lsdyna` writes into and `ehtm import lsdyna` reads from each "
-        "umat41 v2.0 card's constants cm(1..40), in the deck's units (`--units`); "
-        "`ehtm` names the muscle or activation field it maps to.\n\n" +
-        lsdyna::umat41LayoutMarkdown() + "\n";
+  md +=
+      "## umat41 material constants (LS-DYNA)\n\n"
+      "What `ehtm export lsdyna` writes into and `ehtm import lsdyna` reads from each "
+      "umat41 v2.0 card's constants cm(1..40), in the deck's units (`--units`); "
+      "`ehtm` names the muscle or activation field it maps to.\n\n" +
+      lsdyna::umat41LayoutMarkdown() + "\n";
   return md;
 }
 

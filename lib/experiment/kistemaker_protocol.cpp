@@ -160,57 +160,70 @@ FieldTable<KistemakerProtocol>::Field controllerListField() {
       "unique",
       "the four types", "the rows simulated on each arm, in the table's order");
   f.read = [](const nlohmann::json& v, KistemakerProtocol& p, const std::string& ctx) {
-    if (!v.is_array() || v.empty())
-      throw wrongType(ctx, "controllers", "a non-empty array of controllers", v);
-    p.controllers.clear();
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      const std::string rctx = ctx + ": controllers[" + std::to_string(i) + "]";
-      ControllerRow row;
-      if (v[i].is_string()) {
-        row.type =
-            controllerTypeNames().parse(v[i].get<std::string>(), ctx, "controllers");
-      } else if (v[i].is_object()) {
-        row = rowTable().read(v[i], rctx);
-      } else {
-        throw wrongType(ctx, "controllers", "controller names or objects", v[i]);
-      }
-      if (row.type == ControllerType::kReflex) {
-        throw InputError(rctx +
-                         ": field 'type' = \"reflex\": the study's rows are alpha, "
-                         "lambda, hybrid_kistemaker or hybrid_standard");
-      }
-      for (const ControllerRow& other : p.controllers) {
-        if (other.label() == row.label()) {
-          throw InputError(rctx + ": a second row named '" + row.label() +
-                           "' (give it a 'name')");
-        }
-      }
-      p.controllers.push_back(row);
-    }
+    p.controllers = readControllerRows(v, ctx);
   };
   f.write = [](const KistemakerProtocol& p, nlohmann::json& j) {
-    j["controllers"] = nlohmann::json::array();
-    for (const ControllerRow& c : p.controllers) {
-      if (c == ControllerRow(c.type)) {
-        j["controllers"].push_back(controllerTypeName(c.type));
-        continue;
-      }
-      // Only what differs from the type's paper row (and the type itself).
-      nlohmann::json row = rowTable().write(c);
-      const nlohmann::json paper = rowTable().write(ControllerRow(c.type));
-      for (auto it = row.begin(); it != row.end();) {
-        const bool unset = it->is_number_float() && !std::isfinite(it->get<double>());
-        const bool same =
-            it.key() != "type" && paper.contains(it.key()) && paper[it.key()] == *it;
-        const bool unused =
-            c.command == CommandForm::kShift && it.key() == "intermittent";
-        it = unset || same || unused ? row.erase(it) : std::next(it);
-      }
-      j["controllers"].push_back(row);
-    }
+    j["controllers"] = controllerRowsJson(p.controllers);
   };
   return f;
 }
+
+}  // namespace
+
+std::vector<ControllerRow> readControllerRows(const nlohmann::json& v,
+                                              const std::string& ctx) {
+  if (!v.is_array() || v.empty())
+    throw wrongType(ctx, "controllers", "a non-empty array of controllers", v);
+  std::vector<ControllerRow> rows;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const std::string rctx = ctx + ": controllers[" + std::to_string(i) + "]";
+    ControllerRow row;
+    if (v[i].is_string()) {
+      row.type = controllerTypeNames().parse(v[i].get<std::string>(), ctx, "controllers");
+    } else if (v[i].is_object()) {
+      row = rowTable().read(v[i], rctx);
+    } else {
+      throw wrongType(ctx, "controllers", "controller names or objects", v[i]);
+    }
+    if (row.type == ControllerType::kReflex) {
+      throw InputError(rctx +
+                       ": field 'type' = \"reflex\": the study's rows are alpha, "
+                       "lambda, hybrid_kistemaker or hybrid_standard");
+    }
+    for (const ControllerRow& other : rows) {
+      if (other.label() == row.label()) {
+        throw InputError(rctx + ": a second row named '" + row.label() +
+                         "' (give it a 'name')");
+      }
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+nlohmann::json controllerRowsJson(const std::vector<ControllerRow>& rows) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const ControllerRow& c : rows) {
+    if (c == ControllerRow(c.type)) {
+      out.push_back(controllerTypeName(c.type));
+      continue;
+    }
+    // Only what differs from the type's paper row (and the type itself).
+    nlohmann::json row = rowTable().write(c);
+    const nlohmann::json paper = rowTable().write(ControllerRow(c.type));
+    for (auto it = row.begin(); it != row.end();) {
+      const bool unset = it->is_number_float() && !std::isfinite(it->get<double>());
+      const bool same =
+          it.key() != "type" && paper.contains(it.key()) && paper[it.key()] == *it;
+      const bool unused = c.command == CommandForm::kShift && it.key() == "intermittent";
+      it = unset || same || unused ? row.erase(it) : std::next(it);
+    }
+    out.push_back(row);
+  }
+  return out;
+}
+
+namespace {
 
 const FieldTable<KistemakerProtocol>& protocolTable() {
   using P = KistemakerProtocol;
@@ -293,6 +306,24 @@ double stepDuration(const KistemakerProtocol& p, std::size_t k) {
 
 void validateRow(const ControllerRow& row, const KistemakerProtocol& p,
                  const ArmModel* model, const std::string& ctx) {
+  validateRowTiming(row, p.lambda_shift_duration_s, shortestStep(p), ctx);
+  if (model == nullptr) return;
+  const std::string rctx = ctx + ": controller row '" + row.label() + "'";
+  for (const auto* by_group : {&row.kp_by_group, &row.kd_s_by_group}) {
+    for (const auto& item : *by_group) {
+      if (model->groupMembers(item.first).empty()) {
+        throw InputError(
+            rctx + ": field '" +
+            (by_group == &row.kp_by_group ? "kp_by_group" : "kd_s_by_group") +
+            "' names \"" + item.first + "\", which is not a muscle group of " +
+            model->name);
+      }
+    }
+  }
+}
+
+void validateRowTiming(const ControllerRow& row, double default_shift_s,
+                       double shortest_step_s, const std::string& ctx) {
   const std::string rctx = ctx + ": controller row '" + row.label() + "'";
   if (!isFileNamePart(row.label())) {
     throw InputError(rctx + ": field 'name' must be " + kFileNamePartRule +
@@ -302,8 +333,10 @@ void validateRow(const ControllerRow& row, const KistemakerProtocol& p,
     if (std::isinf(value)) throw outOfRange(rctx, field, value, "finite numbers");
   }
   if (row.command == CommandForm::kShift) {
-    const double shift = rowShift(row, p);
-    if (!(shift <= shortestStep(p))) {
+    const double shift = std::isnan(row.lambda_shift_duration_s)
+                             ? default_shift_s
+                             : row.lambda_shift_duration_s;
+    if (!(shift <= shortest_step_s)) {
       throw outOfRange(std::isnan(row.lambda_shift_duration_s) ? ctx : rctx,
                        "lambda_shift_duration_s", shift,
                        "[0, time to the next switch or the end] s");
@@ -319,22 +352,10 @@ void validateRow(const ControllerRow& row, const KistemakerProtocol& p,
     intermittentTable().validate(c, rctx + ": intermittent");
     double total = 0;
     for (double hold : c.hold_s) total += hold;
-    if (!(total < shortestStep(p))) {
+    if (!(total < shortest_step_s)) {
       throw outOfRange(rctx, "intermittent.hold_s", total,
-                       "a sum in (0, " + formatNumber(shortestStep(p)) +
+                       "a sum in (0, " + formatNumber(shortest_step_s) +
                            ") s: less than the time to the next switch or the end");
-    }
-  }
-  if (model == nullptr) return;
-  for (const auto* by_group : {&row.kp_by_group, &row.kd_s_by_group}) {
-    for (const auto& item : *by_group) {
-      if (model->groupMembers(item.first).empty()) {
-        throw InputError(
-            rctx + ": field '" +
-            (by_group == &row.kp_by_group ? "kp_by_group" : "kd_s_by_group") +
-            "' names \"" + item.first + "\", which is not a muscle group of " +
-            model->name);
-      }
     }
   }
 }

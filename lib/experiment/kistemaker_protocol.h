@@ -139,6 +139,12 @@ double rowShift(const ControllerRow& row, const KistemakerProtocol& p);
 const FieldTable<KistemakerProtocol>& kistemakerProtocolTable();
 /// A controller row's fields (the `controllers` entries that are objects).
 const FieldTable<ControllerRow>& kistemakerRowTable();
+/// A `controllers` list: names (a type's paper row) or row objects, no
+/// reflex, labels unique; InputError naming `context`. And the list as the
+/// format writes it (a row only with what differs from its type's paper row).
+std::vector<ControllerRow> readControllerRows(const nlohmann::json& v,
+                                              const std::string& context);
+nlohmann::json controllerRowsJson(const std::vector<ControllerRow>& rows);
 /// The protocol format (its field tables as Markdown).
 std::string kistemakerProtocolFormatMarkdown();
 /// InputError naming the file and the field.
@@ -166,6 +172,12 @@ void writeReferenceCsv(const Signal& reference, const std::string& path);
 /// names that the model lacks).
 void validateRow(const ControllerRow& row, const KistemakerProtocol& p,
                  const ArmModel* model, const std::string& context);
+
+/// A row's own settings against the time its protocol gives it: a file
+/// name, finite gains, a shift (its own, else `default_shift_s`) or holds
+/// that fit in `shortest_step_s`. InputError naming `context`.
+void validateRowTiming(const ControllerRow& row, double default_shift_s,
+                       double shortest_step_s, const std::string& context);
 
 /// The shortest time from a switch to the next switch or the end [s]: what
 /// a shift or an intermittent command's holds must fit in.

@@ -1,5 +1,6 @@
 #include "model/model_muscles.h"
 
+#include <cmath>
 #include <filesystem>
 
 #include "common/field_table.h"
@@ -19,9 +20,10 @@ std::vector<MuscleParameters> ehtmMuscles(const MultibodyModel& model,
   if (!overrides.is_null()) {
     if (!overrides.is_object()) throw InputError(context + ": must be a JSON object");
     for (const auto& [key, value] : overrides.items()) {
-      if (key != "defaults" && key != "muscles")
+      if (key == "description") continue;
+      if (key != "defaults" && key != "muscles" && key != "paths")
         throw InputError(context + ": unknown field '" + key +
-                         "' (allowed: defaults, muscles)");
+                         "' (allowed: description, defaults, muscles, paths)");
       if (!value.is_object())
         throw InputError(context + ": field '" + key + "' must be an object");
     }
@@ -44,6 +46,28 @@ std::vector<MuscleParameters> ehtmMuscles(const MultibodyModel& model,
     out.push_back(muscleParametersFromJson(j, context + ": muscle '" + m.name + "'"));
   }
   return out;
+}
+
+void applyPathOverrides(MultibodyModel& model, const nlohmann::json& overrides,
+                        const std::string& context) {
+  if (!overrides.is_object() || !overrides.contains("paths")) return;
+  for (const auto& [name, fields] : overrides["paths"].items()) {
+    const std::string ctx = context + ": paths." + name;
+    const int m = model.muscleIndex(name);
+    if (m < 0) throw InputError(ctx + ": '" + name + "' is no muscle of " + model.name);
+    if (!fields.is_object()) throw InputError(ctx + ": must be an object");
+    for (const auto& [key, value] : fields.items()) {
+      if (key != "path_length_offset_m")
+        throw InputError(ctx + ": unknown field '" + key +
+                         "' (allowed: path_length_offset_m)");
+      const double offset = jsonNumber(value, ctx, key);
+      if (!(std::fabs(offset) <= kMaxPathLengthOffset_m))
+        throw outOfRange(ctx, key, offset,
+                         "[-" + formatNumber(kMaxPathLengthOffset_m) + ", " +
+                             formatNumber(kMaxPathLengthOffset_m) + "] m");
+      model.muscles[static_cast<std::size_t>(m)].path_length_offset_m = offset;
+    }
+  }
 }
 
 std::vector<MuscleParameters> ehtmMuscles(const MultibodyModel& model,

@@ -9,7 +9,8 @@
 // force-length curves and its activation time constants.
 //
 // The overrides file sits beside the model, MODEL.ehtm.json for MODEL.osim:
-//   {"defaults": {<muscle fields>}, "muscles": {"<name>": {<muscle fields>}}}
+//   {"defaults": {<muscle fields>}, "muscles": {"<name>": {<muscle fields>}},
+//    "paths": {"<name>": {"path_length_offset_m": x}}}
 // fields as in the muscle format; a muscle's own fields win over the
 // defaults, which win over the source's three.
 
@@ -31,6 +32,14 @@ std::string muscleOverridesPath(const std::string& model_path);
 std::vector<MuscleParameters> ehtmMuscles(const MultibodyModel& model,
                                           const nlohmann::json& overrides,
                                           const std::string& context);
+
+/// The overrides file's `paths`: {"<name>": {"path_length_offset_m": x}},
+/// each muscle's offset added to its path's length (the elbow format's
+/// calibration, which OpenSim's paths lack; `ehtm export osim` writes it).
+/// InputError naming `context`, the muscle and the field.
+inline constexpr double kMaxPathLengthOffset_m = 1.0;
+void applyPathOverrides(MultibodyModel& model, const nlohmann::json& overrides,
+                        const std::string& context);
 
 /// The same, reading the overrides file beside `model_path` if it exists.
 std::vector<MuscleParameters> ehtmMuscles(const MultibodyModel& model,

@@ -168,6 +168,12 @@ struct MultibodyModel {
   int coordinateIndex(const std::string& name) const;
   /// Index of a body by name, or -1 (ground is not a body of the list).
   int bodyIndex(const std::string& name) const;
+  /// Index of a muscle by name, or -1.
+  int muscleIndex(const std::string& name) const;
 };
+
+/// The coordinates a posture sets: neither locked nor a coupler's dependent
+/// (indices, ascending).
+std::vector<int> freeCoordinates(const MultibodyModel& model);
 
 }  // namespace ehtm

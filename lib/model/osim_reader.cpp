@@ -26,6 +26,22 @@ int MultibodyModel::bodyIndex(const std::string& name) const {
   return -1;
 }
 
+std::vector<int> freeCoordinates(const MultibodyModel& model) {
+  std::vector<int> free;
+  for (std::size_t c = 0; c < model.coordinates.size(); ++c) {
+    bool dependent = false;
+    for (const CoordinateCoupler& k : model.couplers) dependent |= k.dependent == int(c);
+    if (!model.coordinates[c].locked && !dependent) free.push_back(static_cast<int>(c));
+  }
+  return free;
+}
+
+int MultibodyModel::muscleIndex(const std::string& name) const {
+  for (std::size_t i = 0; i < muscles.size(); ++i)
+    if (muscles[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
 namespace {
 
 using Element = SimTK::Xml::Element;
@@ -683,6 +699,9 @@ OsimModel Reader::read(Element root) {
       body_elements.push_back(b);
     }
   }
+  // 4.x: the ground is a frame of its own, which may carry wrap objects.
+  if (Element ground = m.getOptionalElement("Ground"); v4_ && ground.isValid())
+    readWrapObjects(ground, kGroundBody, where + "/Ground");
   for (Element b : body_elements) {
     const std::string name = b.getOptionalAttributeValue("name"),
                       w = at(where + "/BodySet", b);

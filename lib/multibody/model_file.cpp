@@ -1,5 +1,8 @@
 #include "multibody/model_file.h"
 
+#include <filesystem>
+
+#include "common/field_table.h"
 #include "model/model_muscles.h"
 #include "model/osim_reader.h"
 #include "multibody/elbow_model.h"
@@ -14,6 +17,10 @@ ModelFile readModelFile(const std::string& path) {
   if (isOsimPath(path)) {
     OsimModel read = readOsim(path);
     std::vector<MuscleParameters> muscles = ehtmMuscles(read.model, path);
+    const std::string overrides = muscleOverridesPath(path);
+    std::error_code ec;
+    if (std::filesystem::exists(overrides, ec))
+      applyPathOverrides(read.model, readJsonFile(overrides), overrides);
     return {std::move(read.model), std::move(muscles), std::move(read.ignored),
             std::move(read.adjusted)};
   }

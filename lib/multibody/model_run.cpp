@@ -118,11 +118,7 @@ SimulationStats runModel(const MultibodyModel& source,
 
   SimTK::State s = m.defaultState();
   s.setTime(0.0);
-  for (std::size_t c = 0; c < model.coordinates.size(); ++c)
-    m.setCoordinate(s, static_cast<int>(c), protocol.start_posture.at(c));
-  for (const CoordinateCoupler& coupler : model.couplers)  // followers where they follow
-    m.setCoordinate(s, coupler.dependent,
-                    coupler.function.value(m.coordinate(s, coupler.independent)));
+  m.setPosture(s, protocol.start_posture);
   for (std::size_t i = 0; i < muscles.size(); ++i)
     muscles[i]->setActivationState(
         s, initialActivationState(params[i].activation, protocol.controllers[i],
@@ -158,9 +154,10 @@ SimulationStats runModel(const MultibodyModel& source,
       hooks);
 }
 
-SimulationStats simulateModelCsv(const MultibodyModel& model,
-                                 const std::vector<MuscleParameters>& muscles,
-                                 const ModelProtocol& protocol, const std::string& path) {
+SimulationStats simulateModelCsv(
+    const MultibodyModel& model, const std::vector<MuscleParameters>& muscles,
+    const ModelProtocol& protocol, const std::string& path,
+    const std::function<void(const std::vector<double>&)>& also) {
   CsvFile csv(path, modelRunColumns(model));
   std::vector<std::string> coordinates;
   for (const Coordinate& c : model.coordinates) coordinates.push_back(c.name);
@@ -171,6 +168,7 @@ SimulationStats simulateModelCsv(const MultibodyModel& model,
         csv.row(r);
         for (std::size_t c = 0; c < values.size(); ++c) values[c] = r[1 + 2 * c];
         mot.row(r[0], values);
+        if (also) also(r);
       });
   csv.commit();  // every row whole, also when the run failed part way
   mot.commit();

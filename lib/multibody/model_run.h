@@ -34,9 +34,10 @@ SimulationStats runModel(const MultibodyModel& model,
 
 /// The same into a CSV file, every row whole also when the run fails, and
 /// the coordinates as OpenSim's motion file beside it (common/motion_file.h:
-/// run.csv -> run.mot).
-SimulationStats simulateModelCsv(const MultibodyModel& model,
-                                 const std::vector<MuscleParameters>& muscles,
-                                 const ModelProtocol& protocol, const std::string& path);
+/// run.csv -> run.mot); `also` (if set) sees every row too.
+SimulationStats simulateModelCsv(
+    const MultibodyModel& model, const std::vector<MuscleParameters>& muscles,
+    const ModelProtocol& protocol, const std::string& path,
+    const std::function<void(const std::vector<double>&)>& also = {});
 
 }  // namespace ehtm

@@ -281,6 +281,14 @@ void SimbodyModel::setSpeed(SimTK::State& s, int c, double value) const {
       .setOneU(s, SimTK::MobilizerUIndex(static_cast<int>(slots_[c].q)), value);
 }
 
+void SimbodyModel::setPosture(SimTK::State& s, const std::vector<double>& posture) const {
+  for (std::size_t c = 0; c < model_.coordinates.size(); ++c)
+    setCoordinate(s, static_cast<int>(c), posture.at(c));
+  for (const CoordinateCoupler& coupler : model_.couplers)
+    setCoordinate(s, coupler.dependent,
+                  coupler.function.value(coordinate(s, coupler.independent)));
+}
+
 int SimbodyModel::uIndex(const SimTK::State& s, int c) const {
   return static_cast<int>(matter_.getMobilizedBody(slots_[c].mobod).getFirstUIndex(s)) +
          static_cast<int>(slots_[c].q);

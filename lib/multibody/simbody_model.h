@@ -54,6 +54,10 @@ class SimbodyModel {
   double speed(const SimTK::State& s, int c) const;
   void setCoordinate(SimTK::State& s, int c, double value) const;
   void setSpeed(SimTK::State& s, int c, double value) const;
+  /// Every coordinate to `posture` [rad or m, per model coordinate], then
+  /// each coupler's dependent to where its function of the independent puts
+  /// it (in the couplers' order); not realized.
+  void setPosture(SimTK::State& s, const std::vector<double>& posture) const;
 
   /// The system's u index of coordinate c (its speed).
   int uIndex(const SimTK::State& s, int c) const;

@@ -395,12 +395,54 @@ class Model:
                                  f"{len(names)}) or a dict, got shape {q.shape}")
         return self._model.geometry(np.ascontiguousarray(q))
 
+    def find_equilibria(self, postures, threads=2, **options):
+        """Equilibrium points over postures (as `ehtm optimise --postures`):
+        `postures` a list of dicts (every free coordinate by name, degrees for
+        a rotation, metres for a translation) or a path to such a JSON list;
+        the optimisation's fields as keyword arguments (criterion="stiffness",
+        seed=1, starts=6, t1_s=1, gravity=False, ...). Returns the equilibrium
+        file's content as a dict (plus all_verified and evaluations)."""
+        if isinstance(postures, tuple):
+            postures = list(postures)
+        if not isinstance(postures, list):
+            postures = _path_or_dict(postures, "Model.find_equilibria: postures")
+        return self._model.find_equilibria(postures, options, _threads(threads))
+
+    def reach(self, protocol, out_dir="", threads=2):
+        """The reach study of `ehtm reach` on this model: `protocol` a path
+        or a dict with the reach protocol's fields; `out_dir` (optional)
+        receives the same files as the CLI. Returns a Reach."""
+        records, runs, reference, eps, markdown = self._model.reach(
+            _path_or_dict(protocol, "Model.reach: protocol"), _out_dir(out_dir),
+            _threads(threads))
+        return Reach(records, runs, reference, eps, markdown)
+
     def simulate(self, protocol):
         """Runs a model protocol (a path or a dict with its fields, as
         `ehtm simulate --model MODEL.osim`); returns a ModelRun.
         SimulationError (with the partial run) if it fails part way."""
         return _checked(self._model.simulate(_path_or_dict(protocol, "Model.simulate: protocol")),
                         lambda r: ModelRun(r, self))
+
+
+class Reach:
+    """The reach study's results: `records` (one dict per controller row:
+    the table's columns), `runs[row]` and `reference` (dicts of numpy arrays:
+    t and each free coordinate's <name>_deg, and the rows' <name>_deg_s),
+    `equilibria` (the equilibrium file's content) and `markdown`
+    (table.md)."""
+
+    def __init__(self, records, runs, reference, equilibria, markdown):
+        import numpy as np
+        self.records = records
+        self.runs = {k: {c: np.asarray(v) for c, v in run.items()} for k, run in runs.items()}
+        self.reference = {c: np.asarray(v) for c, v in reference.items()}
+        self.equilibria = equilibria
+        self.markdown = markdown
+
+    def to_pandas(self):
+        import pandas
+        return pandas.DataFrame(self.records)
 
 
 def find_equilibria(arm, angles_deg, threads=2, **options):

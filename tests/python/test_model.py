@@ -194,3 +194,58 @@ def test_opensims_static_optimization_balances_through_our_moment_arms():
         residual = total - torque[:, 1 + j]
         assert np.abs(torque[:, 1 + j]).max() > 2.5  # N m: a motion that loads both joints
         assert (np.abs(residual) / weight).max() < 0.5e-3, c  # m
+
+
+REACH = os.path.join(ROOT, "experiments", "arm26", "reach.json")
+
+
+def test_equilibria_over_postures_are_the_commands():
+    m = ehtm.Model.from_file(ARM26)
+    postures = [{"r_shoulder_elev": 0, "r_elbow_flex": 30},
+                {"r_shoulder_elev": 40, "r_elbow_flex": 80}]
+    eps = m.find_equilibria(postures, starts=2)
+    assert eps["all_verified"]
+    assert [p["posture_deg"] for p in eps["equilibria"]] == postures
+    with tempfile.TemporaryDirectory() as d:
+        path = os.path.join(d, "postures.json")
+        with open(path, "w") as f:
+            f.write(str(postures).replace("'", '"'))
+        out = os.path.join(d, "eps.json")
+        subprocess.run([BINARY, "optimise", "--model", ARM26, "--postures", path, "--starts",
+                        "2", "--quiet", "--out", out], check=True, capture_output=True)
+        import json
+        with open(out) as f:
+            cli = json.load(f)
+    for a, b in zip(eps["equilibria"], cli["equilibria"]):
+        assert a["stimulation"] == b["stimulation"]
+        assert a["lambda_m"] == b["lambda_m"]
+    with pytest.raises(ehtm.InputError, match="r_shoulder_elev"):
+        m.find_equilibria([{"r_elbow_flex": 30}])
+    with pytest.raises(ehtm.InputError, match="criterion"):
+        m.find_equilibria(postures, criterion="laziness")
+
+
+def test_the_reach_study_from_python_scores_the_rows_as_the_command():
+    import json
+    with open(REACH) as f:
+        protocol = json.load(f)
+    protocol["controllers"] = ["hybrid_kistemaker", {"name": "lambda_stiff", "type": "lambda",
+                                                     "kp": 80, "kd_s": 16}]
+    m = ehtm.Model.from_file(ARM26)
+    with tempfile.TemporaryDirectory() as d:
+        r = m.reach(protocol, out_dir=d)
+        with open(os.path.join(d, "table.csv")) as f:
+            table = list(csv.DictReader(f))
+        assert os.path.exists(os.path.join(d, "lambda_stiff.mot"))
+    frame = r.to_pandas()
+    assert list(frame["controller"]) == ["hybrid_kistemaker", "lambda_stiff"]
+    for rec, row in zip(r.records, table):
+        assert float(row["mse_deg2"]) == pytest.approx(rec["mse_deg2"], rel=1e-8)
+        assert rec["hold_error_step2_deg"] < 2.0
+    run = r.runs["lambda_stiff"]
+    assert run["t"][-1] == pytest.approx(protocol["end_time_s"])
+    assert run["r_elbow_flex_deg"][-1] == pytest.approx(110, abs=2)
+    assert r.reference["r_shoulder_elev_deg"][-1] == pytest.approx(10)
+    assert len(r.equilibria["equilibria"]) == 3
+    with pytest.raises(ehtm.InputError, match="switch_times_s"):
+        m.reach(dict(protocol, switch_times_s=[0.0]))
