@@ -3,7 +3,8 @@
 test's mutations, written as files) for simulate, muscle, kistemaker, export,
 import and report (a mutated model, or a run CSV with one cell replaced), and
 for OpenSim models (a mutated .osim under model, simulate and geometry, a
-mutated model protocol), each run in an empty folder with its outputs in out/. Counts the
+mutated model protocol), for postures, a reach protocol and the export to
+OpenSim, each run in an empty folder with its outputs in out/. Counts the
 exit codes and fails on a signal, an exit code outside 0-3, a run past its
 time limit, a NaN or inf in an output, or a file outside out/.
 
@@ -104,6 +105,15 @@ def main():
         ("geometry-elbow", "two_muscle_arm.json",
          lambda f, o: ["geometry", "--model", f, "--at",
                        os.path.join(DATA, "elbow_postures.csv"), "--out", o + "/g.csv"]),
+        ("optimise-postures", "arm26_postures.json",
+         lambda f, o: ["optimise", "--model", os.path.join(ROOT, "models", "opensim", "arm26.osim"),
+                       "--postures", f, "--starts", "1", "--t1", "0.2",
+                       "--disturbance-duration", "0.05", "--quiet", "--out", o + "/eps.json"]),
+        ("reach", "arm26_reach_short.json",
+         lambda f, o: ["reach", "--model", os.path.join(ROOT, "models", "opensim", "arm26.osim"),
+                       "--protocol", f, "--quiet", "--out", o + "/reach"]),
+        ("export-osim", "two_muscle_arm.json",
+         lambda f, o: ["export", "osim", "--model", f, "--out", o + "/arm.osim"]),
         ("geometry-osim", "osim",
          lambda f, o: ["geometry", "--model", f, "--at",
                        os.path.join(DATA, "osim", "pendulum_postures.csv"), "--out",

@@ -10,8 +10,9 @@
 // muscles; each integrator (Simbody's, rosenbrock_w, dormand_prince) at a few
 // accuracies with its largest angle error against a tight reference; the optimisation of
 // the three equilibria on 1 and 2 threads; read OpenSim models (Arm26, the
-// leg) beside the elbow. `--only SECTION...` runs some of them (muscle,
-// kistemaker, count, integrators, optimise, lsdyna, accuracy, models); `--eps FILE` takes
+// leg) beside the elbow; Arm26 reaching under the hybrid. `--only SECTION...`
+// runs some of them (muscle, kistemaker, count, integrators, optimise, lsdyna,
+// accuracy, models, reach); `--eps FILE` takes
 // the female arm's equilibria from a file instead of optimising them.
 
 #include <CLI/CLI.hpp>
@@ -30,16 +31,20 @@
 #include "arm/arm_protocol.h"
 #include "arm/arm_system.h"
 #include "bench_support.h"
+#include "common/field_table.h"
 #include "common/input_error.h"
 #include "common/units.h"
 #include "experiment/kistemaker_study.h"
+#include "experiment/reach_study.h"
 #include "lsdyna/export_arm.h"
 #include "lsdyna/import_deck.h"
 #include "model/model_muscles.h"
 #include "model/osim_reader.h"
+#include "multibody/model_file.h"
 #include "multibody/model_run.h"
 #include "muscle/contraction_dynamics.h"
 #include "optimise/equilibrium_search.h"
+#include "optimise/model_equilibrium.h"
 #include "sim/single_muscle.h"
 
 namespace {
@@ -257,6 +262,81 @@ void benchModels() {
   }
 }
 
+// Arm26 reaching under the Kistemaker hybrid: the bundled reach protocol's
+// first two postures' steps cut to the Kistemaker timing (switches at 0 and
+// 1.5 s, 3 s), the equilibria found once (timed on one thread), each run the
+// median of 5 without output files; its largest angle error against the
+// same run at accuracy 1e-9 beside each integrator's time.
+void benchReach() {
+  const ModelFile model = readModelFile("models/opensim/arm26.osim");
+  nlohmann::json j = readJsonFile("experiments/arm26/reach.json");
+  ReachProtocol p = reachProtocolFromJson(j, "experiments/arm26/reach.json");
+  SearchOptions search = p.optimisation;
+  search.quiet = true;
+  search.threads = 1;
+  const auto t0 = std::chrono::steady_clock::now();
+  const SearchReport found =
+      findModelEquilibria(model.model, model.muscles, p.postures, search);
+  const double optimise_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  header(
+      "Arm26 reaching (3 s, hybrid_kistemaker, shoulder 0 / elbow 30 -> 40 / 80 -> 10 / "
+      "110 deg at 0 and 1.5 s), beside its equilibria");
+  std::printf(
+      "| the three postures' equilibria, 1 thread | %.0f ms | | %ld static evaluations | "
+      "%ld simulations |\n",
+      1e3 * optimise_s, found.evaluations, found.simulations);
+  p.switch_times_s = {0.0, 1.5};
+  p.end_time_s = 3.0;
+  const ModelProtocol base = reachRunProtocol(
+      model.model, found.eps, ControllerRow(ControllerType::kHybridKistemaker), p);
+  const auto run = [&](const ModelProtocol& protocol,
+                       std::vector<std::vector<double>>* rows) {
+    return runModel(model.model, model.muscles, protocol,
+                    [&](const std::vector<double>& r) {
+                      if (rows) rows->push_back({r[0], r[1], r[3]});
+                    });
+  };
+  ModelProtocol tight = base;
+  tight.integrator.accuracy = 1e-9;
+  tight.dt_out_s = 0.01;
+  std::vector<std::vector<double>> reference;
+  run(tight, &reference);
+  for (const auto& [label, kind, accuracy, dt_out] :
+       {std::tuple<const char*, IntegratorKind, double, double>{
+            "dormand_prince, default accuracy, 1 ms rows", IntegratorKind::kDormandPrince,
+            base.integrator.accuracy, 0.001},
+        {"dormand_prince, default accuracy, 10 ms rows", IntegratorKind::kDormandPrince,
+         base.integrator.accuracy, 0.01},
+        {"rosenbrock_w 1e-4, 10 ms rows", IntegratorKind::kRosenbrockW, 1e-4, 0.01},
+        {"rosenbrock_w 1e-3, 10 ms rows", IntegratorKind::kRosenbrockW, 1e-3, 0.01}}) {
+    ModelProtocol protocol = base;
+    protocol.integrator.kind = kind;
+    protocol.integrator.accuracy = accuracy;
+    protocol.dt_out_s = dt_out;
+    std::vector<double> walls;
+    SimulationStats stats;
+    std::vector<std::vector<double>> rows;
+    for (int rep = 0; rep < 5; ++rep) {
+      rows.clear();
+      const auto start = std::chrono::steady_clock::now();
+      stats = run(protocol, &rows);
+      walls.push_back(
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+              .count());
+    }
+    double error = 0;  // on the 10 ms grid both share
+    const std::size_t stride = static_cast<std::size_t>(std::lround(0.01 / dt_out));
+    for (std::size_t k = 0; k < reference.size() && k * stride < rows.size(); ++k)
+      for (int c : {1, 2})
+        error = std::max(error, std::fabs(rows[k * stride][static_cast<std::size_t>(c)] -
+                                          reference[k][static_cast<std::size_t>(c)]));
+    char text[160];
+    std::snprintf(text, sizeof text, "%s (largest angle error %.2g deg)", label, error);
+    row(text, median(walls), 3.0, stats);
+  }
+}
+
 bool wanted(const std::vector<std::string>& only, const char* section) {
   return only.empty() || std::find(only.begin(), only.end(), section) != only.end();
 }
@@ -374,6 +454,7 @@ void benchAccuracy(const ArmModel& female, const EquilibriumSet& eps,
 
 int runBench(const std::vector<std::string>& only, const std::string& eps_path) {
   if (wanted(only, "models")) benchModels();
+  if (wanted(only, "reach")) benchReach();
   if (wanted(only, "muscle")) {
     header("Muscle");
     benchContractionDynamics();
@@ -552,7 +633,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> only;
   app.add_option("--only", only, "sections to run (default: all)")
       ->check(CLI::IsMember({"muscle", "kistemaker", "count", "integrators", "optimise",
-                             "lsdyna", "accuracy", "models"}));
+                             "lsdyna", "accuracy", "models", "reach"}));
   std::string eps_path;
   app.add_option("--eps", eps_path,
                  "the female arm's equilibria (eps.json) for the simulation cases, "

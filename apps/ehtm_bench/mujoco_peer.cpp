@@ -27,6 +27,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -37,6 +38,11 @@
 #include "bench_support.h"
 #include "common/units.h"
 #include "experiment/kistemaker_study.h"
+#include "experiment/reach_study.h"
+#include "multibody/model_file.h"
+#include "multibody/model_run.h"
+#include "multibody/simbody_model.h"
+#include "optimise/model_equilibrium.h"
 
 namespace {
 
@@ -227,6 +233,302 @@ MujocoRun runMujoco(const ArmModel& model, const ArmSetup& alpha, double start_a
   return run;
 }
 
+// Arm26 beside MuJoCo (issue 23): the chain generated from the read model's
+// Simbody system (each body's frame at q = 0 in its parent's, each pin a
+// hinge about its mobilizer's axis), each path point a site, each muscle a
+// spatial tendon through them with MuJoCo's wrapping where it has the
+// object: a cylinder as a cylinder geom, a sphere as a sphere; an
+// ellipsoid, which MuJoCo cannot wrap over, as a sphere of its mean
+// semi-axis. A quadrant becomes a side site on its side; a wrap whose range
+// is the whole path goes on the segment that passes nearest its centre at
+// the start posture, and a segment keeps only its nearest wrap (MuJoCo
+// takes one between two sites: TRIlong loses one of its three). One MuJoCo muscle per
+// muscle with F_max, its length range its tendon's over the postures (widened by a
+// tenth), driven by the total STIM our hybrid run gave each muscle, every 1 ms.
+struct ModelChain {
+  std::string xml;
+  std::vector<int> coordinate_qpos;  ///< per free model coordinate: its hinge's qpos
+};
+
+std::string vec3(const SimTK::Vec3& v) {
+  std::ostringstream o;
+  o.precision(17);
+  o << v[0] << ' ' << v[1] << ' ' << v[2];
+  return o.str();
+}
+
+std::string quat(const SimTK::Rotation& R) {
+  const SimTK::Quaternion q = R.convertRotationToQuaternion();
+  std::ostringstream o;
+  o.precision(17);
+  o << q[0] << ' ' << q[1] << ' ' << q[2] << ' ' << q[3];
+  return o.str();
+}
+
+ModelChain chainMjcf(const ModelFile& file, const SimbodyModel& system,
+                     const SimTK::State& start) {
+  const MultibodyModel& model = file.model;
+  const SimTK::SimbodyMatterSubsystem& matter = system.matter();
+  const std::size_t n = static_cast<std::size_t>(matter.getNumBodies());
+  std::vector<std::string> inside(n);
+  const auto bodyOf = [&](const std::string& name) {
+    return static_cast<std::size_t>(system.body(name).getMobilizedBodyIndex());
+  };
+  std::ostringstream o;
+  o.precision(17);
+  const auto flush = [&o](std::string& to) {
+    to += o.str();
+    o.str("");
+  };
+  for (const WrapObject& w : model.wrap_objects) {
+    const SimTK::Transform X = frameTransform(w.frame);
+    const bool cylinder = w.kind == WrapKind::kCylinder;
+    const double r = w.kind == WrapKind::kEllipsoid
+                         ? (w.dimensions_m[0] + w.dimensions_m[1] + w.dimensions_m[2]) / 3
+                         : w.radius_m;
+    o << "<geom name=\"" << w.name << "\" type=\"" << (cylinder ? "cylinder" : "sphere")
+      << "\" pos=\"" << vec3(X.p()) << "\" quat=\"" << quat(X.R()) << "\" size=\"" << r;
+    if (cylinder) o << ' ' << 0.5 * w.length_m;
+    o << "\" contype=\"0\" conaffinity=\"0\" mass=\"0\"/>\n";
+    if (w.quadrant != WrapQuadrant::kAll) {
+      SimTK::Vec3 side(0);
+      const int q = static_cast<int>(w.quadrant);  // +x, -x, +y, -y, +z, -z: 1..6
+      side[(q - 1) / 2] = (q % 2 == 1 ? 2.0 : -2.0) * r;
+      o << "<site name=\"" << w.name << "_side\" pos=\"" << vec3(X * side) << "\"/>\n";
+    }
+    flush(inside[bodyOf(w.frame.body)]);
+  }
+  std::ostringstream tendons, actuators;
+  tendons.precision(17);
+  actuators.precision(17);
+  for (std::size_t m = 0; m < model.muscles.size(); ++m) {
+    const ModelMuscle& mu = model.muscles[m];
+    std::vector<SimTK::Vec3> at;  // the points in ground at the start posture
+    for (std::size_t k = 0; k < mu.points.size(); ++k) {
+      const ModelPathPoint& pt = mu.points[k];
+      if (pt.kind != PathPointKind::kFixed)
+        throw std::runtime_error("the MuJoCo peer takes fixed path points only (" +
+                                 mu.name + ")");
+      const SimTK::Vec3 p(pt.location_m[0], pt.location_m[1], pt.location_m[2]);
+      o << "<site name=\"" << mu.name << '_' << k << "\" pos=\"" << vec3(p) << "\"/>\n";
+      flush(inside[bodyOf(pt.body)]);
+      at.push_back(system.body(pt.body).findStationLocationInGround(start, p));
+    }
+    // MuJoCo takes one wrap between two sites: a segment keeps its nearest.
+    std::vector<const WrapObject*> on(mu.points.size(), nullptr);
+    std::vector<double> nearest(mu.points.size(), 1e300);
+    for (const PathWrap& w : mu.wraps) {
+      const WrapObject& obj = model.wrap_objects[static_cast<std::size_t>(w.wrap_object)];
+      const SimTK::Vec3 c =
+          system.body(obj.frame.body)
+              .findStationLocationInGround(start, frameTransform(obj.frame).p());
+      const int first = w.range_begin > 0 ? w.range_begin - 1 : 0;
+      const int last =
+          w.range_end > 0 ? w.range_end - 1 : static_cast<int>(at.size()) - 1;
+      double best = 1e300;
+      int segment = first;
+      for (int k = first; k < last; ++k) {
+        const SimTK::Vec3 a = at[static_cast<std::size_t>(k)];
+        const SimTK::Vec3 b = at[static_cast<std::size_t>(k) + 1];
+        const double s = std::clamp(~(c - a) * (b - a) / (b - a).normSqr(), 0.0, 1.0);
+        const double d = (a + s * (b - a) - c).norm();
+        if (d < best) {
+          best = d;
+          segment = k;
+        }
+      }
+      if (best < nearest[static_cast<std::size_t>(segment)]) {
+        nearest[static_cast<std::size_t>(segment)] = best;
+        on[static_cast<std::size_t>(segment)] = &obj;
+      }
+    }
+    tendons << "<spatial name=\"" << mu.name << "\">\n";
+    for (std::size_t k = 0; k < mu.points.size(); ++k) {
+      tendons << "<site site=\"" << mu.name << '_' << k << "\"/>\n";
+      if (k + 1 == mu.points.size()) continue;
+      if (const WrapObject* w = on[k]) {
+        tendons << "<geom geom=\"" << w->name << '"';
+        if (w->quadrant != WrapQuadrant::kAll)
+          tendons << " sidesite=\"" << w->name << "_side\"";
+        tendons << "/>\n";
+      }
+    }
+    tendons << "</spatial>\n";
+    actuators << "<muscle name=\"" << mu.name << "\" tendon=\"" << mu.name
+              << "\" force=\"" << file.muscles[m].F_max
+              << "\" lengthrange=\"0.1 0.2\" ctrllimited=\"true\" ctrlrange=\"0 1\"/>\n";
+  }
+  // The bodies: each at its frame at q = 0 in its parent's, with its hinge.
+  ModelChain chain;
+  std::vector<int> parent(n, -1), qpos_of(n, -1);
+  std::vector<std::string> head(n);
+  int qpos = 0;
+  for (SimTK::MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b) {
+    const SimTK::MobilizedBody& mobod = matter.getMobilizedBody(b);
+    parent[b] = static_cast<int>(mobod.getParentMobilizedBody().getMobilizedBodyIndex());
+    const SimTK::Transform X_BM = mobod.getDefaultOutboardFrame();
+    const SimTK::Transform X_PB = mobod.getDefaultInboardFrame() * ~X_BM;
+    o << "<body name=\"b" << b << "\" pos=\"" << vec3(X_PB.p()) << "\" quat=\""
+      << quat(X_PB.R()) << "\">\n";
+    if (mobod.getNumU(start) == 1) {
+      o << "<joint type=\"hinge\" pos=\"" << vec3(X_BM.p()) << "\" axis=\""
+        << vec3(X_BM.R().z()) << "\"/>\n";
+      qpos_of[b] = qpos++;
+    } else if (mobod.getNumU(start) != 0) {
+      throw std::runtime_error("the MuJoCo peer takes pins and welds only");
+    }
+    for (const Body& mb : model.bodies) {
+      if (bodyOf(mb.name) != static_cast<std::size_t>(b) || !(mb.mass_kg > 0)) continue;
+      const auto& I = mb.inertia_kg_m2;
+      o << "<inertial pos=\"" << mb.com_m[0] << ' ' << mb.com_m[1] << ' ' << mb.com_m[2]
+        << "\" mass=\"" << mb.mass_kg << "\" fullinertia=\"" << I[0] << ' ' << I[1] << ' '
+        << I[2] << ' ' << I[3] << ' ' << I[4] << ' ' << I[5] << "\"/>\n";
+    }
+    flush(head[b]);
+  }
+  std::function<std::string(std::size_t)> tree = [&](std::size_t b) {
+    std::string x = inside[b];
+    for (std::size_t c = 1; c < n; ++c)
+      if (parent[c] == static_cast<int>(b)) x += head[c] + tree(c) + "</body>\n";
+    return x;
+  };
+  o << "<mujoco model=\"" << model.name << "\">\n<compiler angle=\"radian\"/>\n"
+    << "<option timestep=\"0.001\" integrator=\"Euler\" gravity=\""
+    << model.gravity_m_s2[0] << ' ' << model.gravity_m_s2[1] << ' '
+    << model.gravity_m_s2[2] << "\"/>\n<worldbody>\n"
+    << tree(0) << "</worldbody>\n<tendon>\n"
+    << tendons.str() << "</tendon>\n<actuator>\n"
+    << actuators.str() << "</actuator>\n</mujoco>\n";
+  chain.xml = o.str();
+  for (int c : freeCoordinates(model)) {
+    int found = -1;  // the hinge whose q the coordinate moves
+    for (SimTK::MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b) {
+      if (qpos_of[b] < 0) continue;
+      SimTK::State s = start;
+      const double before =
+          matter.getMobilizedBody(b).getOneQ(s, SimTK::MobilizerQIndex(0));
+      system.setCoordinate(s, c, system.coordinate(s, c) + 0.1);
+      if (matter.getMobilizedBody(b).getOneQ(s, SimTK::MobilizerQIndex(0)) != before)
+        found = qpos_of[b];
+    }
+    if (found < 0)
+      throw std::runtime_error("the MuJoCo peer: a coordinate without a hinge");
+    chain.coordinate_qpos.push_back(found);
+  }
+  return chain;
+}
+
+mjModel* loadXml(const std::string& xml) {
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  const char* name = "model.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0)
+    throw std::runtime_error("MuJoCo: cannot make the model file in memory");
+  const int index = mj_findFileVFS(vfs.get(), name);
+  std::copy(xml.begin(), xml.end(), static_cast<char*>(vfs->filedata[index]));
+  char error[1000] = "";
+  mjModel* m = mj_loadXML(name, vfs.get(), error, sizeof error);
+  mj_deleteVFS(vfs.get());
+  if (!m) throw std::runtime_error(std::string("MuJoCo: ") + error);
+  return m;
+}
+
+void runArm26Peer() {
+  const ModelFile file = readModelFile("models/opensim/arm26.osim");
+  ReachProtocol p = readReachProtocol("experiments/arm26/reach.json");
+  SearchOptions search = p.optimisation;
+  search.quiet = true;
+  const EquilibriumSet eps =
+      findModelEquilibria(file.model, file.muscles, p.postures, search).eps;
+  p.switch_times_s = {0.0, 1.5};
+  p.end_time_s = 3.0;
+  const ModelProtocol run = reachRunProtocol(
+      file.model, eps, ControllerRow(ControllerType::kHybridKistemaker), p);
+  const std::vector<std::string> columns = modelRunColumns(file.model);
+  std::vector<std::size_t> stim;
+  for (const ModelMuscle& m : file.model.muscles)
+    stim.push_back(static_cast<std::size_t>(
+        std::find(columns.begin(), columns.end(), m.name + "_stim") - columns.begin()));
+  std::vector<std::vector<double>> rows;
+  runModel(file.model, file.muscles, run,
+           [&](const std::vector<double>& r) { rows.push_back(r); });
+  std::vector<double> walls;
+  SimulationStats stats;
+  ModelProtocol quiet = run;
+  quiet.dt_out_s = run.duration_s;
+  for (int rep = 0; rep < 5; ++rep) {
+    const auto t0 = std::chrono::steady_clock::now();
+    stats = runModel(file.model, file.muscles, quiet, [](const std::vector<double>&) {});
+    walls.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  const double ours = bench::median(walls);
+
+  const SimbodyModel system(file.model);
+  SimTK::State start = system.defaultState();
+  system.setPosture(start, run.start_posture);
+  system.system().realize(start, SimTK::Stage::Position);
+  const ModelChain chain = chainMjcf(file, system, start);
+  MujocoArm arm;
+  arm.m = loadXml(chain.xml);
+  arm.d = mj_makeData(arm.m);
+  const std::vector<int> free = freeCoordinates(file.model);
+  const auto place = [&](const std::vector<double>& q) {
+    for (std::size_t i = 0; i < free.size(); ++i)
+      arm.d->qpos[chain.coordinate_qpos[i]] = q[static_cast<std::size_t>(free[i])];
+  };
+  std::vector<double> lo(file.muscles.size(), 1e9), hi(file.muscles.size(), -1e9);
+  for (const NamedPosture& posture : p.postures) {
+    place(modelPosture(file.model, posture, "reach"));
+    mj_fwdPosition(arm.m, arm.d);
+    for (std::size_t i = 0; i < file.muscles.size(); ++i) {
+      lo[i] = std::min(lo[i], arm.d->ten_length[i]);
+      hi[i] = std::max(hi[i], arm.d->ten_length[i]);
+    }
+  }
+  for (std::size_t i = 0; i < file.muscles.size(); ++i) {
+    const double margin = 0.1 * (hi[i] - lo[i]);
+    arm.m->actuator_lengthrange[2 * i] = lo[i] - margin;
+    arm.m->actuator_lengthrange[2 * i + 1] = hi[i] + margin;
+  }
+  walls.clear();
+  double shoulder = 0, elbow = 0;
+  for (int rep = 0; rep < kRepetitions; ++rep) {
+    mj_resetData(arm.m, arm.d);
+    place(run.start_posture);
+    for (int i = 0; i < arm.m->nu; ++i)
+      arm.d->act[i] = rows.front()[stim[static_cast<std::size_t>(i)]];
+    const auto t0 = std::chrono::steady_clock::now();
+    std::size_t k = 0;
+    while (arm.d->time < run.duration_s - 1e-9) {
+      while (k + 1 < rows.size() && rows[k + 1][0] <= arm.d->time + 1e-12) ++k;
+      for (int i = 0; i < arm.m->nu; ++i)
+        arm.d->ctrl[i] = rows[k][stim[static_cast<std::size_t>(i)]];
+      mj_step(arm.m, arm.d);
+    }
+    walls.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    shoulder = arm.d->qpos[chain.coordinate_qpos[0]] / kRadPerDeg;
+    elbow = arm.d->qpos[chain.coordinate_qpos[1]] / kRadPerDeg;
+  }
+  const double mujoco = bench::median(walls);
+  std::printf(
+      "\nArm26 reaching beside MuJoCo %s (3 s, hybrid_kistemaker; MuJoCo: the same chain "
+      "generated from the read model, Euler 1 ms, driven by our run's STIM; median of "
+      "%d)\n\n| case | ehtm-arm | steps | realizations | real-time factor | MuJoCo Euler "
+      "| "
+      "ratio |\n|---|---|---|---|---|---|---|\n"
+      "| Arm26, dormand_prince %g, one output row | %.2f ms | %ld | %ld | %.0fx | %.2f "
+      "ms | "
+      "%.2f |\n",
+      mj_versionString(), kRepetitions, run.integrator.accuracy, 1e3 * ours, stats.steps,
+      stats.realizations, run.duration_s / ours, 1e3 * mujoco, ours / mujoco);
+  std::printf(
+      "\nEnd posture at 3 s: ehtm-arm shoulder %.2f / elbow %.2f deg; MuJoCo %.2f / %.2f "
+      "deg (MuJoCo's rigid-tendon muscle, a sphere for each ellipsoid: not equal)\n",
+      rows.back()[1], rows.back()[3], shoulder, elbow);
+}
+
 int runPeers(const std::string& eps_path) {
   const ArmModel female = readArmModel("models/viva_female_arm.json");
   const KistemakerProtocol protocol =
@@ -279,6 +581,7 @@ int runPeers(const std::string& eps_path) {
       "%.2f deg (%ld steps each; different muscles, so not equal)\n",
       protocol.end_time_s, ours.angle_deg.value.back(), euler.end_angle_deg,
       rk4.end_angle_deg, euler.steps);
+  runArm26Peer();
   return 0;
 }
 
