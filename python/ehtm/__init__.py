@@ -23,7 +23,8 @@ from . import _ehtm
 from ._ehtm import InputError  # a ValueError: bad input, named by file or key and field
 
 __all__ = [
-    "Arm", "InputError", "Model", "ModelRun", "Muscle", "MuscleRun", "Run", "SimulationError", "find_equilibria",
+    "Arm", "InputError", "Model", "ModelRun", "Muscle", "MuscleRun", "Reach", "Run", "SimulationError",
+    "find_equilibria",
     "formats", "isometric", "kistemaker", "mse", "muscle_columns", "peak_velocity", "reflex",
     "settling_time",
     "simulate_muscle", "transfer", "tune", "Tuning",
