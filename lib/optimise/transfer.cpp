@@ -1,12 +1,15 @@
 #include "optimise/transfer.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "arm/arm_system.h"
 #include "common/input_error.h"
 #include "common/simulation_error.h"
 #include "common/units.h"
+#include "multibody/model_run.h"
 #include "muscle/activation_dynamics.h"
+#include "optimise/model_equilibrium.h"
 
 namespace ehtm {
 
@@ -32,13 +35,108 @@ double lambdaScale(const ArmMuscle& from, const ArmMuscle& to) {
          (from.params.l_CEopt + from.params.l_SEE0);
 }
 
-TransferResult transferEquilibria(const ArmModel& from, const EquilibriumSet& eps,
-                                  const ArmModel& to, const TransferSettings& settings) {
+namespace {
+
+void checkSettings(const TransferSettings& settings, const EquilibriumSet& eps) {
   transferTable().validate(settings, "transfer");
   checkDelay("transfer", "delay_s", settings.delay_s);
   validate(settings.integrator, "transfer: integrator");
   if (!(eps.t1_s > 0))
     throw outOfRange("transfer: " + eps.model, "t1_s", eps.t1_s, "(0, inf) s");
+}
+
+ControllerParameters hybrid(double stim, double lambda,
+                            const TransferSettings& settings) {
+  ControllerParameters c;
+  c.type = ControllerType::kHybridKistemaker;
+  c.stim_open = PiecewiseLinear::constant(stim);
+  c.lambda_m = PiecewiseLinear::constant(lambda);
+  c.kp = settings.kp;
+  c.kd_s = settings.kd_s;
+  c.delay_s = settings.delay_s;
+  return c;
+}
+
+}  // namespace
+
+TransferResult transferEquilibria(const MultibodyModel& from,
+                                  const std::vector<MuscleParameters>& from_muscles,
+                                  const EquilibriumSet& eps, const MultibodyModel& to,
+                                  const std::vector<MuscleParameters>& to_muscles,
+                                  const TransferSettings& settings) {
+  checkSettings(settings, eps);
+  std::vector<std::size_t> source;  // per target muscle: its source muscle
+  for (const ModelMuscle& m : to.muscles) {
+    const int i = from.muscleIndex(m.name);
+    if (i < 0)
+      throw InputError(to.source + ": muscle " + m.name + " has no counterpart in " +
+                       from.source);
+    source.push_back(static_cast<std::size_t>(i));
+  }
+  const std::vector<std::string> columns = modelRunColumns(to);
+  std::vector<std::size_t> stim_column;
+  for (const ModelMuscle& m : to.muscles)
+    stim_column.push_back(static_cast<std::size_t>(
+        std::find(columns.begin(), columns.end(), m.name + "_stim") - columns.begin()));
+  TransferResult result;
+  result.eps = eps;
+  result.eps.model = to.name;
+  result.eps.criterion = "transfer";
+  result.angle_error_deg.assign(settings.iterations, {});
+  for (std::size_t e = 0; e < result.eps.equilibria.size(); ++e) {
+    EquilibriumPoint& p = result.eps.equilibria[e];
+    const std::string ctx = "transfer: equilibria[" + std::to_string(e) + "]";
+    ModelProtocol run;
+    run.start_posture = modelPosture(to, p.posture_deg, ctx);
+    run.duration_s = run.dt_out_s = eps.t1_s;
+    run.integrator = settings.integrator;
+    run.gravity = eps.gravity;
+    run.initial_activation = InitialActivation::kSteady;
+    std::vector<double> stim, lambda;
+    for (std::size_t i = 0; i < to.muscles.size(); ++i) {
+      const MuscleParameters& a = from_muscles.at(source[i]);
+      const MuscleParameters& b = to_muscles.at(i);
+      stim.push_back(p.stimulation.at(to.muscles[i].name));
+      lambda.push_back(p.lambda_m.at(to.muscles[i].name) * (b.l_CEopt + b.l_SEE0) /
+                       (a.l_CEopt + a.l_SEE0));
+    }
+    for (int k = 0; k < settings.iterations; ++k) {
+      run.controllers.clear();
+      for (std::size_t i = 0; i < to.muscles.size(); ++i)
+        run.controllers.push_back(hybrid(stim[i], lambda[i], settings));
+      std::vector<double> end;
+      const SimulationStats stats = runModel(
+          to, to_muscles, run, [&](const std::vector<double>& row) { end = row; });
+      if (stats.failed)
+        throw SimulationError(
+            "transfer to " + to.source + ", " + ctx + ": " + stats.failure,
+            stats.simulated_time_s);
+      for (std::size_t i = 0; i < stim.size(); ++i) stim[i] = end[stim_column[i]];
+      double error = 0, fastest = 0;
+      for (int c : freeCoordinates(to)) {
+        const auto q = static_cast<std::size_t>(c);
+        const std::string& name = to.coordinates[q].name;
+        p.achieved_posture_deg[name] = end[1 + 2 * q];
+        error = std::max(error, std::fabs(end[1 + 2 * q] - p.posture_deg.at(name)));
+        if (std::fabs(end[2 + 2 * q]) > std::fabs(fastest)) fastest = end[2 + 2 * q];
+      }
+      p.achieved_speed_deg_s = fastest;
+      result.angle_error_deg[static_cast<std::size_t>(k)].push_back(error);
+    }
+    for (std::size_t i = 0; i < to.muscles.size(); ++i) {
+      p.stimulation[to.muscles[i].name] = stim[i];
+      p.lambda_m[to.muscles[i].name] = lambda[i];
+    }
+    p.group_stimulation.clear();
+    p.disturbance_displacement_deg = 0;
+    p.static_stiffness_N_m_per_rad = 0;
+  }
+  return result;
+}
+
+TransferResult transferEquilibria(const ArmModel& from, const EquilibriumSet& eps,
+                                  const ArmModel& to, const TransferSettings& settings) {
+  checkSettings(settings, eps);
   for (const ArmMuscle& m : to.muscles) {
     if (from.muscleIndex(m.id) < 0) {
       throw InputError(to.name + ": muscle " + m.id + " has no counterpart in " +
@@ -62,14 +160,7 @@ TransferResult transferEquilibria(const ArmModel& from, const EquilibriumSet& ep
       setup.gravity = eps.gravity;
       std::vector<double> activation;
       for (std::size_t i = 0; i < to.muscles.size(); ++i) {
-        ControllerParameters c;
-        c.type = ControllerType::kHybridKistemaker;
-        c.stim_open = PiecewiseLinear::constant(stim[i]);
-        c.lambda_m = PiecewiseLinear::constant(lambda[i]);
-        c.kp = settings.kp;
-        c.kd_s = settings.kd_s;
-        c.delay_s = settings.delay_s;
-        setup.controllers.push_back(c);
+        setup.controllers.push_back(hybrid(stim[i], lambda[i], settings));
         activation.push_back(
             steadyActivationState(to.muscles[i].params.activation, stim[i]));
       }

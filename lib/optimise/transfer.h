@@ -8,13 +8,15 @@
 //     rest at the target angle, open-loop stimulation = the current estimate
 //     (first: the source's), for t1; each muscle's final total stimulation
 //     becomes the next estimate. Repeated `iterations` times.
-// The angle error |phi(t1) - target| is recorded per iteration.
+// The angle error |phi(t1) - target| is recorded per iteration. Read models
+// (several coordinates) transfer the same way, posture by posture.
 
 #include <vector>
 
 #include "arm/arm_model.h"
 #include "common/field_table.h"
 #include "control/controller.h"
+#include "model/multibody_model.h"
 #include "optimise/eps_file.h"
 #include "sim/integrator_settings.h"
 
@@ -45,5 +47,16 @@ double lambdaScale(const ArmMuscle& from, const ArmMuscle& to);
 /// SimulationError if a run on the target arm fails.
 TransferResult transferEquilibria(const ArmModel& from, const EquilibriumSet& eps,
                                   const ArmModel& to, const TransferSettings& settings);
+
+/// The same between two read models with the same muscles (by name) and the
+/// free coordinates of the equilibria's postures: the hybrid from rest at
+/// each posture on the target model; the error per iteration is the largest
+/// distance of a free coordinate from its target [deg, or m]. InputError for
+/// a muscle or coordinate without a counterpart.
+TransferResult transferEquilibria(const MultibodyModel& from,
+                                  const std::vector<MuscleParameters>& from_muscles,
+                                  const EquilibriumSet& eps, const MultibodyModel& to,
+                                  const std::vector<MuscleParameters>& to_muscles,
+                                  const TransferSettings& settings);
 
 }  // namespace ehtm

@@ -4,7 +4,7 @@
 // of Simbody's potential energy, through the leg's patella coupler too; the
 // equilibria found over Arm26's postures balance every free coordinate and
 // hold in simulation; the equilibrium file of postures reads back and is
-// told apart from an elbow's.
+// told apart from an elbow's; they transfer to a stronger Arm26.
 
 #include <gtest/gtest.h>
 
@@ -19,6 +19,7 @@
 #include "optimise/model_equilibrium.h"
 #include "optimise/static_arm.h"
 #include "optimise/static_model.h"
+#include "optimise/transfer.h"
 #include "test_support.h"
 
 namespace ehtm {
@@ -169,6 +170,50 @@ TEST(ModelEquilibria, BadPosturesAndSettingsAreInputErrorsNamingThem) {
   EXPECT_TRUE(
       test::containsAll(error({{"r_shoulder_elev", 0}, {"r_elbow_flex", 30}}, fixed),
                         {"DELT", "not a muscle"}));
+}
+
+// Transfer between two read models of the same muscles: onto Arm26 itself
+// the lambda targets stay and the postures hold from the first iteration;
+// onto Arm26 with every muscle 30 % stronger the hybrid keeps each posture
+// within 1.5 deg.
+TEST(ModelTransfer, ArmTwentySixsEquilibriaTransferToAStrongerArmTwentySix) {
+  const ModelFile arm26 = readModelFile(test::sourcePath("models/opensim/arm26.osim"));
+  SearchOptions o;
+  o.starts = 1;
+  o.quiet = true;
+  const EquilibriumSet eps =
+      findModelEquilibria(arm26.model, arm26.muscles,
+                          {{{"r_shoulder_elev", 0}, {"r_elbow_flex", 30}},
+                           {{"r_shoulder_elev", 30}, {"r_elbow_flex", 70}}},
+                          o)
+          .eps;
+  TransferSettings settings;
+  const TransferResult same = transferEquilibria(arm26.model, arm26.muscles, eps,
+                                                 arm26.model, arm26.muscles, settings);
+  for (std::size_t e = 0; e < eps.equilibria.size(); ++e) {
+    for (const auto& [name, lambda] : eps.equilibria[e].lambda_m)
+      EXPECT_DOUBLE_EQ(same.eps.equilibria[e].lambda_m.at(name), lambda) << name;
+    EXPECT_LT(same.angle_error_deg.front()[e], 0.1);
+  }
+  std::vector<MuscleParameters> stronger = arm26.muscles;
+  for (MuscleParameters& m : stronger) m.F_max *= 1.3;
+  const TransferResult r = transferEquilibria(arm26.model, arm26.muscles, eps,
+                                              arm26.model, stronger, settings);
+  ASSERT_EQ(r.angle_error_deg.size(), 3u);
+  // At t1 the stronger arm is within 1.5 deg of every posture (measured 0.67
+  // and 1.0 deg, still moving at up to 3 deg/s; its own stimulations open
+  // loop drift 1.05 and 1.07 deg: Arm26's shoulder is soft, 11 N m/rad).
+  for (std::size_t e = 0; e < eps.equilibria.size(); ++e)
+    EXPECT_LT(r.angle_error_deg.back()[e], 1.5) << e;
+  EXPECT_EQ(r.eps.criterion, "transfer");
+  ModelFile other = arm26;
+  other.model.muscles[0].name = "DELT";
+  EXPECT_TRUE(test::containsAll(test::inputErrorOf([&] {
+                                  transferEquilibria(arm26.model, arm26.muscles, eps,
+                                                     other.model, other.muscles,
+                                                     settings);
+                                }),
+                                {"DELT", "no counterpart"}));
 }
 
 }  // namespace
