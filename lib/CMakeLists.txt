@@ -89,6 +89,7 @@ add_library(ehtm_optimise
   optimise/eps_file.cpp
   optimise/equilibrium_search.cpp
   optimise/model_equilibrium.cpp
+  optimise/multi_start.cpp
   optimise/static_arm.cpp
   optimise/static_model.cpp
   optimise/transfer.cpp

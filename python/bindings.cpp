@@ -177,6 +177,23 @@ json inputJson(const py::object& source, const std::string& what, std::string* c
                    py::str(source.get_type().attr("__name__")).cast<std::string>());
 }
 
+// The optimisation's fields from keyword arguments, quiet, on `threads`.
+SearchOptions searchOptionsOf(const py::dict& options, int threads) {
+  SearchOptions s;
+  searchTable().read(toJson(options, "find_equilibria"), s, "find_equilibria");
+  s.threads = threads;
+  s.quiet = true;
+  return s;
+}
+
+// The equilibrium file's content, with all_verified and evaluations.
+py::object searchReportDict(const SearchReport& r) {
+  json out = epsToJson(r.eps);
+  out["all_verified"] = r.all_verified;
+  out["evaluations"] = r.evaluations;
+  return py::module_::import("json").attr("loads")(out.dump());
+}
+
 // A Kistemaker protocol from a path or a dict; `context` names it.
 KistemakerProtocol kistemakerProtocolOf(const py::object& source, std::string* context) {
   return kistemakerProtocolFromJson(inputJson(source, "Kistemaker protocol", context),
@@ -451,34 +468,15 @@ PYBIND11_MODULE(_ehtm, m) {
            [](const ReadModel& r, const py::object& postures_source,
               const py::dict& options, int threads) {
              std::string context;
-             const json list = inputJson(postures_source, "postures", &context);
-             if (!list.is_array())
-               throw InputError(context +
-                                ": expected a list of postures (dicts of "
-                                "coordinate values)");
-             std::vector<NamedPosture> postures;
-             for (std::size_t i = 0; i < list.size(); ++i) {
-               const std::string pctx = context + ": posture " + std::to_string(i);
-               if (!list[i].is_object())
-                 throw InputError(pctx + ": expected a dict of coordinate values");
-               NamedPosture p;
-               for (const auto& [name, value] : list[i].items())
-                 p[name] = jsonNumber(value, pctx, name);
-               postures.push_back(p);
-             }
-             SearchOptions s;
-             searchTable().read(toJson(options, "find_equilibria"), s, "find_equilibria");
-             s.threads = threads;
-             s.quiet = true;
+             const std::vector<NamedPosture> postures = postureListFromJson(
+                 inputJson(postures_source, "postures", &context), context);
+             const SearchOptions s = searchOptionsOf(options, threads);
              SearchReport report;
              {
                CppCall cpp;
                report = findModelEquilibria(r.model, r.muscles, postures, s, context);
              }
-             json out = epsToJson(report.eps);
-             out["all_verified"] = report.all_verified;
-             out["evaluations"] = report.evaluations;
-             return py::module_::import("json").attr("loads")(out.dump());
+             return searchReportDict(report);
            })
       .def("reach",
            [](const ReadModel& r, const py::object& protocol_source,
@@ -598,19 +596,13 @@ PYBIND11_MODULE(_ehtm, m) {
 
   m.def("find_equilibria", [](const ArmModel& arm, const std::vector<double>& angles_deg,
                               const py::dict& options, int threads) {
-    SearchOptions s;
-    searchTable().read(toJson(options, "find_equilibria"), s, "find_equilibria");
-    s.threads = threads;
-    s.quiet = true;
+    const SearchOptions s = searchOptionsOf(options, threads);
     SearchReport r;
     {
       CppCall cpp;
       r = findEquilibria(arm, angles_deg, s, "find_equilibria: angles_deg");
     }
-    json out = epsToJson(r.eps);
-    out["all_verified"] = r.all_verified;
-    out["evaluations"] = r.evaluations;
-    return py::module_::import("json").attr("loads")(out.dump());
+    return searchReportDict(r);
   });
 
   m.def("kistemaker", [](const py::object& protocol_source, const ArmModel& source,

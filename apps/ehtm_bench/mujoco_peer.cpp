@@ -161,21 +161,26 @@ struct MujocoArm {
   }
 };
 
-// Loads the generated model from memory and sets each muscle's length range
-// to its tendon's over the joint range.
-void load(const ArmModel& model, const char* integrator, MujocoArm* arm) {
-  const std::string xml = mjcf(model, integrator);
+// A model from its MJCF text, through MuJoCo's virtual file system.
+mjModel* loadXml(const std::string& xml) {
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
-  const char* name = "arm.xml";
+  const char* name = "model.xml";
   if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0)
     throw std::runtime_error("MuJoCo: cannot make the model file in memory");
   const int index = mj_findFileVFS(vfs.get(), name);
   std::copy(xml.begin(), xml.end(), static_cast<char*>(vfs->filedata[index]));
   char error[1000] = "";
-  arm->m = mj_loadXML(name, vfs.get(), error, sizeof error);
+  mjModel* m = mj_loadXML(name, vfs.get(), error, sizeof error);
   mj_deleteVFS(vfs.get());
-  if (!arm->m) throw std::runtime_error(std::string("MuJoCo: ") + error);
+  if (!m) throw std::runtime_error(std::string("MuJoCo: ") + error);
+  return m;
+}
+
+// Loads the generated model from memory and sets each muscle's length range
+// to its tendon's over the joint range.
+void load(const ArmModel& model, const char* integrator, MujocoArm* arm) {
+  arm->m = loadXml(mjcf(model, integrator));
   arm->d = mj_makeData(arm->m);
   std::vector<double> lo(model.muscles.size(), 1e9), hi(model.muscles.size(), -1e9);
   for (int k = 0; k <= 150; ++k) {
@@ -416,21 +421,6 @@ ModelChain chainMjcf(const ModelFile& file, const SimbodyModel& system,
     chain.coordinate_qpos.push_back(found);
   }
   return chain;
-}
-
-mjModel* loadXml(const std::string& xml) {
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  const char* name = "model.xml";
-  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0)
-    throw std::runtime_error("MuJoCo: cannot make the model file in memory");
-  const int index = mj_findFileVFS(vfs.get(), name);
-  std::copy(xml.begin(), xml.end(), static_cast<char*>(vfs->filedata[index]));
-  char error[1000] = "";
-  mjModel* m = mj_loadXML(name, vfs.get(), error, sizeof error);
-  mj_deleteVFS(vfs.get());
-  if (!m) throw std::runtime_error(std::string("MuJoCo: ") + error);
-  return m;
 }
 
 void runArm26Peer() {

@@ -27,20 +27,7 @@ FieldTable<ReachProtocol>::Field posturesField() {
       "degrees for a rotation, metres for a translation");
   f.required = true;
   f.read = [](const nlohmann::json& v, ReachProtocol& p, const std::string& ctx) {
-    if (!v.is_array() || v.size() < 2 || v.size() > kMaxEquilibriumPostures)
-      throw wrongType(
-          ctx, "postures",
-          "an array of 2 to " + std::to_string(kMaxEquilibriumPostures) + " postures", v);
-    p.postures.clear();
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      const std::string pctx = ctx + ": postures[" + std::to_string(i) + "]";
-      if (!v[i].is_object())
-        throw wrongType(pctx, "posture", "an object of numbers", v[i]);
-      NamedPosture posture;
-      for (const auto& [name, x] : v[i].items())
-        posture[name] = jsonNumber(x, pctx, name);
-      p.postures.push_back(posture);
-    }
+    p.postures = postureListFromJson(v, ctx + ": field 'postures'", 2);
   };
   f.write = [](const ReachProtocol& p, nlohmann::json& j) { j["postures"] = p.postures; };
   return f;

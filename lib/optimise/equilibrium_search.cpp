@@ -10,14 +10,13 @@
 #include <limits>
 #include <mutex>
 #include <nlopt.hpp>
-#include <random>
-#include <thread>
 
 #include "common/input_error.h"
 #include "common/simulation_error.h"
 #include "common/units.h"
 #include "muscle/activation_dynamics.h"
 #include "muscle/initial_equilibrium.h"
+#include "optimise/multi_start.h"
 #include "optimise/static_arm.h"
 
 namespace ehtm {
@@ -125,18 +124,10 @@ double balance(unsigned, const double* u, double*, void* data) {
   }
 }
 
-struct AngleResult {
-  EquilibriumPoint point;
-  long evaluations = 0, failures = 0, simulations = 0;
-  bool verified = false;
-  std::string error;             ///< the search found no balance
-  std::exception_ptr exception;  ///< anything else that went wrong
-};
-
-AngleResult searchAngle(const ArmModel& model, double angle_deg, unsigned seed,
-                        const SearchOptions& options, std::mutex& print_mutex,
-                        std::chrono::steady_clock::time_point start) {
-  AngleResult r;
+TargetResult searchAngle(const ArmModel& model, double angle_deg, unsigned seed,
+                         const SearchOptions& options, std::mutex& print_mutex,
+                         std::chrono::steady_clock::time_point start) {
+  TargetResult r;
   const StaticArm arm(model, angle_deg * kRadPerDeg);
   const std::vector<std::string> groups = model.groups();
   Problem problem{&model, &arm, &options, {}, {}, {}};
@@ -152,47 +143,23 @@ AngleResult searchAngle(const ArmModel& model, double angle_deg, unsigned seed,
       problem.free_groups.push_back(static_cast<int>(g));
   }
   const unsigned n = static_cast<unsigned>(problem.free_groups.size());
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  double best = std::numeric_limits<double>::infinity();
-  std::vector<double> best_u;
-  for (int k = 0; k <= options.starts; ++k) {
-    std::vector<double> u(n, 0.3);
-    if (k > 0) {
-      for (double& x : u) x = unit(rng);
-    }
-    nlopt::opt opt(nlopt::LN_COBYLA, n);
-    opt.set_lower_bounds(std::vector<double>(n, 0.0));
-    opt.set_upper_bounds(std::vector<double>(n, 1.0));
-    opt.set_min_objective(objective, &problem);
-    opt.add_equality_constraint(balance, &problem, kTorqueTolerance);
-    opt.set_xtol_rel(1e-7);
-    opt.set_maxeval(3000);
-    double value = 0;
-    try {
-      opt.optimize(u, value);
-    } catch (const std::exception&) {
-      // COBYLA ends with roundoff or a limit: u holds its last point; judged below.
-    }
-    checkInterrupt();  // between starts: NLopt would swallow it inside
-    const double residual = std::fabs(balance(n, u.data(), nullptr, &problem));
-    const bool feasible = residual < 1e-4;
-    const double v = objective(n, u.data(), nullptr, &problem);
-    if (feasible && v < best) {
-      best = v;
-      best_u = u;
-    }
-    if (!options.quiet) {
-      std::lock_guard<std::mutex> lock(print_mutex);
-      std::fprintf(
-          stderr,
-          "  [%5.1f deg] start %d/%d: objective %.6g, |torque| %.2e N m, best %.6g, "
-          "%ld evaluations, %.2f s\n",
-          angle_deg, k + 1, options.starts + 1, v, residual, best, problem.evaluations,
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-              .count());
-    }
-  }
+  char where[32];
+  std::snprintf(where, sizeof where, "[%5.1f deg]", angle_deg);
+  const MultiStartProblem search{
+      n,
+      [&](nlopt::opt& opt) {
+        opt.set_min_objective(objective, &problem);
+        opt.add_equality_constraint(balance, &problem, kTorqueTolerance);
+      },
+      [&](const std::vector<double>& u) {
+        const double residual = std::fabs(balance(n, u.data(), nullptr, &problem));
+        return std::pair{objective(n, u.data(), nullptr, &problem), residual};
+      },
+      [&] { return problem.evaluations; },
+      where,
+      "|torque| [N m]"};
+  const std::vector<double> best_u =
+      multiStart(search, seed, options, print_mutex, start);
   r.evaluations = problem.evaluations;
   r.failures = problem.failures;
   if (best_u.empty()) {
@@ -290,54 +257,13 @@ SearchReport findEquilibria(const ArmModel& model, const std::vector<double>& an
   if (options.fixed_groups.size() >= groups.size()) {
     throw InputError("every group of " + model.name + " is fixed: nothing to optimise");
   }
-  std::vector<AngleResult> results(angles_deg.size());
-  std::mutex print_mutex;
-  std::vector<std::thread> pool;
-  std::size_t next = 0;
-  std::mutex next_mutex;
-  const int threads =
-      std::max(1, std::min<int>(options.threads, static_cast<int>(angles_deg.size())));
-  for (int t = 0; t < threads; ++t) {
-    pool.emplace_back([&] {
-      for (;;) {
-        std::size_t i;
-        {
-          std::lock_guard<std::mutex> lock(next_mutex);
-          if (next >= angles_deg.size()) return;
-          i = next++;
-        }
-        // Each angle's random starts come from seed + i: the result does not
-        // depend on the thread count.
-        try {
-          results[i] =
-              searchAngle(model, angles_deg[i], options.seed + static_cast<unsigned>(i),
-                          options, print_mutex, start);
-        } catch (...) {  // rethrown, as it was, on the calling thread
-          results[i].exception = std::current_exception();
-        }
-      }
-    });
-  }
-  for (std::thread& t : pool) t.join();
-
-  SearchReport report;
-  report.eps.model = model.name;
-  report.eps.criterion = criterionName(options.criterion);
-  report.eps.seed = options.seed;
-  report.eps.t1_s = options.t1_s;
-  report.eps.gravity = options.gravity;
-  for (AngleResult& r : results) {
-    if (r.exception) std::rethrow_exception(r.exception);
-    if (!r.error.empty()) throw SimulationError(r.error);
-    report.evaluations += r.evaluations;
-    report.failures += r.failures;
-    report.simulations += r.simulations;
-    report.all_verified = report.all_verified && r.verified;
-    report.eps.equilibria.push_back(r.point);
-  }
-  report.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return report;
+  EquilibriumSet eps = equilibriumHeader(model.name, options);
+  return searchTargets(
+      angles_deg.size(), options, eps,
+      [&](std::size_t i, unsigned seed, std::mutex& print) {
+        return searchAngle(model, angles_deg[i], seed, options, print, start);
+      },
+      start);
 }
 
 }  // namespace ehtm

@@ -9,8 +9,6 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <nlopt.hpp>
-#include <random>
-#include <thread>
 
 #include "common/field_table.h"
 #include "common/input_error.h"
@@ -19,6 +17,7 @@
 #include "common/units.h"
 #include "multibody/model_run.h"
 #include "muscle/initial_equilibrium.h"
+#include "optimise/multi_start.h"
 #include "optimise/static_model.h"
 
 namespace ehtm {
@@ -90,21 +89,13 @@ std::string postureText(const NamedPosture& p) {
   return s;
 }
 
-struct PostureResult {
-  EquilibriumPoint point;
-  long evaluations = 0, failures = 0, simulations = 0;
-  bool verified = false;
-  std::string error;
-  std::exception_ptr exception;
-};
-
-PostureResult searchPosture(const MultibodyModel& model,
-                            const std::vector<MuscleParameters>& muscles,
-                            const NamedPosture& named, const std::vector<double>& q,
-                            unsigned seed, const SearchOptions& options,
-                            std::mutex& print_mutex,
-                            std::chrono::steady_clock::time_point start) {
-  PostureResult r;
+TargetResult searchPosture(const MultibodyModel& model,
+                           const std::vector<MuscleParameters>& muscles,
+                           const NamedPosture& named, const std::vector<double>& q,
+                           unsigned seed, const SearchOptions& options,
+                           std::mutex& print_mutex,
+                           std::chrono::steady_clock::time_point start) {
+  TargetResult r;
   MultibodyModel m = model;
   if (!options.gravity) m.gravity_m_s2 = {0, 0, 0};
   const SimbodyModel system(m);
@@ -119,47 +110,23 @@ PostureResult searchPosture(const MultibodyModel& model,
   }
   const auto n = static_cast<unsigned>(problem.free_muscles.size());
   const auto constraints = static_cast<unsigned>(statics.free().size());
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  double best = std::numeric_limits<double>::infinity();
-  std::vector<double> best_x;
   const std::string where = "[" + postureText(named) + "]";
-  for (int k = 0; k <= options.starts; ++k) {
-    std::vector<double> x(n, 0.3);
-    if (k > 0)
-      for (double& v : x) v = unit(rng);
-    nlopt::opt opt(nlopt::LN_COBYLA, n);
-    opt.set_lower_bounds(std::vector<double>(n, 0.0));
-    opt.set_upper_bounds(std::vector<double>(n, 1.0));
-    opt.set_min_objective(objective, &problem);
-    opt.add_equality_mconstraint(balance, &problem,
-                                 std::vector<double>(constraints, kForceTolerance));
-    opt.set_xtol_rel(1e-7);
-    opt.set_maxeval(3000);
-    double value = 0;
-    try {
-      opt.optimize(x, value);
-    } catch (const std::exception&) {
-      // COBYLA ends with roundoff or a limit: x holds its last point; judged below.
-    }
-    checkInterrupt();  // between starts: NLopt would swallow it inside
-    const double residual = largestImbalance(problem, x);
-    const double v = objective(n, x.data(), nullptr, &problem);
-    if (residual < 1e-4 && v < best) {
-      best = v;
-      best_x = x;
-    }
-    if (!options.quiet) {
-      std::lock_guard<std::mutex> lock(print_mutex);
-      std::fprintf(stderr,
-                   "  %s start %d/%d: objective %.6g, largest imbalance %.2e, best "
-                   "%.6g, %ld evaluations, %.2f s\n",
-                   where.c_str(), k + 1, options.starts + 1, v, residual, best,
-                   problem.evaluations,
-                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-                       .count());
-    }
-  }
+  const MultiStartProblem search{
+      n,
+      [&](nlopt::opt& opt) {
+        opt.set_min_objective(objective, &problem);
+        opt.add_equality_mconstraint(balance, &problem,
+                                     std::vector<double>(constraints, kForceTolerance));
+      },
+      [&](const std::vector<double>& x) {
+        const double residual = largestImbalance(problem, x);
+        return std::pair{objective(n, x.data(), nullptr, &problem), residual};
+      },
+      [&] { return problem.evaluations; },
+      where,
+      "largest imbalance"};
+  const std::vector<double> best_x =
+      multiStart(search, seed, options, print_mutex, start);
   r.evaluations = problem.evaluations;
   r.failures = problem.failures;
   if (best_x.empty()) {
@@ -234,26 +201,34 @@ std::vector<double> modelPosture(const MultibodyModel& model, const NamedPosture
   return q;
 }
 
-std::vector<NamedPosture> readPostureList(const std::string& path,
-                                          const MultibodyModel& model) {
-  const nlohmann::json j = readJsonFile(path);
-  if (!j.is_array() || j.empty() || j.size() > kMaxEquilibriumPostures)
-    throw InputError(path + ": expected a JSON list of 1 to " +
-                     std::to_string(kMaxEquilibriumPostures) +
+std::vector<NamedPosture> postureListFromJson(const nlohmann::json& j,
+                                              const std::string& context,
+                                              std::size_t min_size) {
+  if (!j.is_array() || j.size() < min_size || j.size() > kMaxEquilibriumPostures)
+    throw InputError(context + ": expected a JSON list of " + std::to_string(min_size) +
+                     " to " + std::to_string(kMaxEquilibriumPostures) +
                      " postures (objects of coordinate values), got " +
                      (j.is_array() ? std::to_string(j.size()) + " entries"
                                    : std::string(j.type_name())));
   std::vector<NamedPosture> postures;
   for (std::size_t i = 0; i < j.size(); ++i) {
-    const std::string ctx = path + ": posture " + std::to_string(i);
+    const std::string ctx = context + ": posture " + std::to_string(i);
     if (!j[i].is_object())
       throw InputError(ctx + ": expected an object of coordinate values, got " +
                        std::string(j[i].type_name()));
     NamedPosture p;
     for (const auto& [name, value] : j[i].items()) p[name] = jsonNumber(value, ctx, name);
-    modelPosture(model, p, ctx);
     postures.push_back(p);
   }
+  return postures;
+}
+
+std::vector<NamedPosture> readPostureList(const std::string& path,
+                                          const MultibodyModel& model) {
+  const std::vector<NamedPosture> postures =
+      postureListFromJson(readJsonFile(path), path);
+  for (std::size_t i = 0; i < postures.size(); ++i)
+    modelPosture(model, postures[i], path + ": posture " + std::to_string(i));
   return postures;
 }
 
@@ -315,53 +290,16 @@ SearchReport findModelEquilibria(const MultibodyModel& model,
   for (std::size_t i = 0; i < postures.size(); ++i)
     q.push_back(modelPosture(model, postures[i], ctx + ": posture " + std::to_string(i)));
 
-  std::vector<PostureResult> results(postures.size());
-  std::mutex print_mutex, next_mutex;
-  std::size_t next = 0;
-  std::vector<std::thread> pool;
-  const int threads =
-      std::max(1, std::min<int>(options.threads, static_cast<int>(postures.size())));
-  for (int t = 0; t < threads; ++t) {
-    pool.emplace_back([&] {
-      for (;;) {
-        std::size_t i;
-        {
-          std::lock_guard<std::mutex> lock(next_mutex);
-          if (next >= postures.size()) return;
-          i = next++;
-        }
-        try {
-          results[i] = searchPosture(model, muscles, postures[i], q[i],
-                                     options.seed + static_cast<unsigned>(i), options,
-                                     print_mutex, start);
-        } catch (...) {  // rethrown, as it was, on the calling thread
-          results[i].exception = std::current_exception();
-        }
-      }
-    });
-  }
-  for (std::thread& t : pool) t.join();
-
-  SearchReport report;
-  report.eps.model = model.name;
-  report.eps.criterion = criterionName(options.criterion);
-  report.eps.seed = options.seed;
-  report.eps.t1_s = options.t1_s;
-  report.eps.gravity = options.gravity;
-  report.eps.eps_angle_deg = options.eps_angle_deg;
-  report.eps.eps_speed_deg_s = options.eps_speed_deg_s;
-  for (PostureResult& r : results) {
-    if (r.exception) std::rethrow_exception(r.exception);
-    if (!r.error.empty()) throw SimulationError(r.error);
-    report.evaluations += r.evaluations;
-    report.failures += r.failures;
-    report.simulations += r.simulations;
-    report.all_verified = report.all_verified && r.verified;
-    report.eps.equilibria.push_back(r.point);
-  }
-  report.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return report;
+  EquilibriumSet eps = equilibriumHeader(model.name, options);
+  eps.eps_angle_deg = options.eps_angle_deg;
+  eps.eps_speed_deg_s = options.eps_speed_deg_s;
+  return searchTargets(
+      postures.size(), options, eps,
+      [&](std::size_t i, unsigned seed, std::mutex& print) {
+        return searchPosture(model, muscles, postures[i], q[i], seed, options, print,
+                             start);
+      },
+      start);
 }
 
 }  // namespace ehtm

@@ -21,6 +21,7 @@
 // Postures run in parallel, one Simbody system per thread; posture i's
 // random starts come from seed + i, whatever the thread count.
 
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,13 @@ using NamedPosture = std::map<std::string, double>;
 /// its range, a coordinate that is not free or not in the model.
 std::vector<double> modelPosture(const MultibodyModel& model, const NamedPosture& p,
                                  const std::string& context);
+
+/// A JSON list of min_size to kMaxEquilibriumPostures postures, each an
+/// object of numbers by coordinate name (not yet checked against a model).
+/// InputError naming `context` and the entry.
+std::vector<NamedPosture> postureListFromJson(const nlohmann::json& j,
+                                              const std::string& context,
+                                              std::size_t min_size = 1);
 
 /// POSTURES.json: a non-empty JSON list of postures (at most kMaxPostures),
 /// [{"r_shoulder_elev": 30, "r_elbow_flex": 90}, ...]. InputError naming the

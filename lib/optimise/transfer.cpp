@@ -57,6 +57,20 @@ ControllerParameters hybrid(double stim, double lambda,
   return c;
 }
 
+// A transferred point: the target's final stimulations and scaled targets;
+// what only the optimiser measures (groups, disturbance, stiffness) is gone.
+void storeTransferred(const std::vector<std::string>& muscles,
+                      const std::vector<double>& stim, const std::vector<double>& lambda,
+                      EquilibriumPoint* p) {
+  for (std::size_t i = 0; i < muscles.size(); ++i) {
+    p->stimulation[muscles[i]] = stim[i];
+    p->lambda_m[muscles[i]] = lambda[i];
+  }
+  p->group_stimulation.clear();
+  p->disturbance_displacement_deg = 0;
+  p->static_stiffness_N_m_per_rad = 0;
+}
+
 }  // namespace
 
 TransferResult transferEquilibria(const MultibodyModel& from,
@@ -123,13 +137,9 @@ TransferResult transferEquilibria(const MultibodyModel& from,
       p.achieved_speed_deg_s = fastest;
       result.angle_error_deg[static_cast<std::size_t>(k)].push_back(error);
     }
-    for (std::size_t i = 0; i < to.muscles.size(); ++i) {
-      p.stimulation[to.muscles[i].name] = stim[i];
-      p.lambda_m[to.muscles[i].name] = lambda[i];
-    }
-    p.group_stimulation.clear();
-    p.disturbance_displacement_deg = 0;
-    p.static_stiffness_N_m_per_rad = 0;
+    std::vector<std::string> names;
+    for (const ModelMuscle& m : to.muscles) names.push_back(m.name);
+    storeTransferred(names, stim, lambda, &p);
   }
   return result;
 }
@@ -182,13 +192,9 @@ TransferResult transferEquilibria(const ArmModel& from, const EquilibriumSet& ep
       p.achieved_speed_deg_s = arm.angularSpeed(end) * kDegPerRad;
       result.angle_error_deg[k].push_back(std::fabs(p.achieved_angle_deg - p.target_deg));
     }
-    for (std::size_t i = 0; i < to.muscles.size(); ++i) {
-      p.stimulation[to.muscles[i].id] = stim[i];
-      p.lambda_m[to.muscles[i].id] = lambda[i];
-    }
-    p.group_stimulation.clear();
-    p.disturbance_displacement_deg = 0;
-    p.static_stiffness_N_m_per_rad = 0;
+    std::vector<std::string> ids;
+    for (const ArmMuscle& m : to.muscles) ids.push_back(m.id);
+    storeTransferred(ids, stim, lambda, &p);
   }
   return result;
 }

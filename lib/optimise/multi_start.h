@@ -1,0 +1,62 @@
+#pragma once
+// The machinery both equilibrium searches share (the elbow's angles,
+// optimise/equilibrium_search.h; a read model's postures,
+// optimise/model_equilibrium.h): NLopt's COBYLA from a fixed start and
+// seeded random ones, and the targets run in parallel into one report.
+
+#include <chrono>
+#include <cstddef>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <nlopt.hpp>
+#include <string>
+#include <vector>
+
+#include "optimise/equilibrium_search.h"
+
+namespace ehtm {
+
+/// One start's problem: the objective and the constraints are set on `opt`
+/// by `setup`; `judge` gives a point's objective and its largest constraint
+/// violation (after the run, not counted as an evaluation of the search).
+struct MultiStartProblem {
+  unsigned variables{0};
+  std::function<void(nlopt::opt&)> setup;
+  std::function<std::pair<double, double>(const std::vector<double>&)> judge;
+  std::function<long()> evaluations;  ///< for the progress line
+  std::string where;                  ///< names the target in the progress line
+  std::string residual_name;          ///< "|torque|", "largest imbalance"
+};
+
+/// The best point whose violation is below kFeasibleResidual, from the
+/// fixed start (0.3 each) and options.starts random ones in [0, 1] drawn
+/// from `seed`; empty if none is feasible. Ctrl-C is checked between starts.
+inline constexpr double kFeasibleResidual = 1e-4;
+std::vector<double> multiStart(const MultiStartProblem& problem, unsigned seed,
+                               const SearchOptions& options, std::mutex& print,
+                               std::chrono::steady_clock::time_point start);
+
+/// One target's result.
+struct TargetResult {
+  EquilibriumPoint point;
+  long evaluations = 0, failures = 0, simulations = 0;
+  bool verified = false;
+  std::string error;  ///< no start reached the balance
+  std::exception_ptr exception;
+};
+
+/// An equilibrium file's header: the model's name and the options' criterion,
+/// seed, t1 and gravity (the points are added by searchTargets).
+EquilibriumSet equilibriumHeader(const std::string& model, const SearchOptions& options);
+
+/// search(i, seed + i, print) for every target i on options.threads threads
+/// (the result does not depend on their number), gathered in order into a
+/// report on `eps` (its header set by the caller); a target's exception is
+/// rethrown here, a target without balance is a SimulationError.
+SearchReport searchTargets(
+    std::size_t targets, const SearchOptions& options, EquilibriumSet eps,
+    const std::function<TargetResult(std::size_t, unsigned, std::mutex&)>& search,
+    std::chrono::steady_clock::time_point start);
+
+}  // namespace ehtm
