@@ -92,10 +92,8 @@ nlohmann::json epsToJson(const EquilibriumSet& eps) {
   nlohmann::json j = epsTable().write(eps);
   // Each form writes its own fields only (an elbow's files stay as they were).
   const bool postures = eps.postures();
-  if (!postures) {
-    j.erase("eps_angle_deg");
-    j.erase("eps_speed_deg_s");
-  }
+  if (!postures || !std::isfinite(eps.eps_angle_deg)) j.erase("eps_angle_deg");
+  if (!postures || !std::isfinite(eps.eps_speed_deg_s)) j.erase("eps_speed_deg_s");
   const std::vector<std::string> elbow{"target_deg", "achieved_angle_deg"},
       model{"posture_deg", "achieved_posture_deg"};
   for (nlohmann::json& p : j["equilibria"]) {

@@ -206,6 +206,12 @@ TEST(ModelTransfer, ArmTwentySixsEquilibriaTransferToAStrongerArmTwentySix) {
   for (std::size_t e = 0; e < eps.equilibria.size(); ++e)
     EXPECT_LT(r.angle_error_deg.back()[e], 1.5) << e;
   EXPECT_EQ(r.eps.criterion, "transfer");
+  // A file that states no tolerances (written by hand) writes none back.
+  EquilibriumSet unstated = r.eps;
+  unstated.eps_angle_deg = unstated.eps_speed_deg_s = NAN;
+  const std::string text = epsToJson(unstated).dump();
+  EXPECT_EQ(text.find("null"), std::string::npos) << text;
+  EXPECT_EQ(text.find("eps_angle_deg"), std::string::npos);
   ModelFile other = arm26;
   other.model.muscles[0].name = "DELT";
   EXPECT_TRUE(test::containsAll(test::inputErrorOf([&] {
