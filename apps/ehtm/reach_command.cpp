@@ -15,7 +15,7 @@ namespace {
 struct ReachCommandOptions {
   std::string model{"models/opensim/arm26.osim"};
   std::string protocol{"experiments/arm26/reach.json"};
-  std::string out{"results/arm26_reach"};
+  std::string out{"arm26_reach"};
   std::string eps;
   ReachOptions study;
 };
