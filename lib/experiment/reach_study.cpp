@@ -4,16 +4,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <filesystem>
-#include <mutex>
 #include <nlohmann/json.hpp>
-#include <thread>
 
 #include "common/field_table.h"
 #include "common/format_cell.h"
 #include "common/input_error.h"
 #include "common/output_file.h"
+#include "common/parallel_for.h"
 #include "common/simulation_error.h"
 #include "experiment/command_schedule.h"
 #include "multibody/model_run.h"
@@ -353,47 +351,25 @@ ReachResult runReachStudy(const ModelFile& file, const ReachProtocol& p,
 
   const std::vector<int> free = freeCoordinates(model);
   r.rows.resize(p.controllers.size());
-  std::vector<std::exception_ptr> errors(p.controllers.size());
-  std::size_t next = 0;
-  std::mutex mutex;
-  std::vector<std::thread> pool;
-  const int threads = std::min<int>(o.threads, static_cast<int>(p.controllers.size()));
-  for (int t = 0; t < threads; ++t) {
-    pool.emplace_back([&] {
-      for (;;) {
-        std::size_t i;
-        {
-          std::lock_guard<std::mutex> lock(mutex);
-          if (next >= p.controllers.size()) return;
-          i = next++;
-        }
-        try {
-          ReachRowResult& row = r.rows[i];
-          row.row = p.controllers[i];
-          row.coordinate_deg.resize(n);
-          row.speed_deg_s.resize(n);
-          const auto collect = [&](const std::vector<double>& values) {
-            for (std::size_t c = 0; c < n; ++c) {
-              row.coordinate_deg[c].t.push_back(values[0]);
-              row.coordinate_deg[c].value.push_back(values[valueColumn(free[c])]);
-              row.speed_deg_s[c].t.push_back(values[0]);
-              row.speed_deg_s[c].value.push_back(values[valueColumn(free[c]) + 1]);
-            }
-          };
-          row.stats = o.out_dir.empty()
-                          ? runModel(model, file.muscles, runs[i], collect)
-                          : simulateModelCsv(model, file.muscles, runs[i],
-                                             (dir / (row.row.label() + ".csv")).string(),
-                                             collect);
-        } catch (...) {
-          errors[i] = std::current_exception();
-        }
+  parallelFor(p.controllers.size(), o.threads, [&](std::size_t i) {
+    ReachRowResult& row = r.rows[i];
+    row.row = p.controllers[i];
+    row.coordinate_deg.resize(n);
+    row.speed_deg_s.resize(n);
+    const auto collect = [&](const std::vector<double>& values) {
+      for (std::size_t c = 0; c < n; ++c) {
+        row.coordinate_deg[c].t.push_back(values[0]);
+        row.coordinate_deg[c].value.push_back(values[valueColumn(free[c])]);
+        row.speed_deg_s[c].t.push_back(values[0]);
+        row.speed_deg_s[c].value.push_back(values[valueColumn(free[c]) + 1]);
       }
-    });
-  }
-  for (std::thread& t : pool) t.join();
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
+    };
+    row.stats =
+        o.out_dir.empty()
+            ? runModel(model, file.muscles, runs[i], collect)
+            : simulateModelCsv(model, file.muscles, runs[i],
+                               (dir / (row.row.label() + ".csv")).string(), collect);
+  });
   for (ReachRowResult& row : r.rows) row.score = scoreRow(r, row, p);
   r.markdown = tableMarkdown(r, p);
   if (!o.out_dir.empty()) {

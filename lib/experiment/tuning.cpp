@@ -3,7 +3,6 @@
 #include "common/interrupt.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -11,11 +10,11 @@
 #include <nlohmann/json.hpp>
 #include <nlopt.hpp>
 #include <random>
-#include <thread>
 
 #include "common/format_cell.h"
 #include "common/input_error.h"
 #include "common/output_file.h"
+#include "common/parallel_for.h"
 #include "common/simulation_error.h"
 
 namespace ehtm {
@@ -399,51 +398,38 @@ TuningResult tuneKistemaker(const KistemakerProtocol& p, const ArmModel& source,
   std::vector<Task> tasks;
   for (std::size_t r = 0; r < rows.size(); ++r)
     for (int s = 0; s < p.tuning.starts; ++s) tasks.push_back({r, s, {}, 0});
-  std::atomic<std::size_t> next{0};
-  std::vector<std::exception_ptr> errors(tasks.size());
-  const auto work = [&] {
-    for (std::size_t t = next++; t < tasks.size(); t = next++) {
-      Task& task = tasks[t];
-      const auto begin = std::chrono::steady_clock::now();
-      try {
-        const ControllerRow& row = p.controllers[rows[task.row]];
-        const std::vector<TuningParameter>& q = parameters[task.row];
-        std::vector<double> x0;
-        for (const TuningParameter& param : q) x0.push_back(param.start);
-        if (task.start > 0) {  // seeded uniform starts inside the bounds
-          std::mt19937 rng(p.tuning.seed + 1000003u * static_cast<unsigned>(task.row) +
-                           static_cast<unsigned>(task.start));
-          for (std::size_t i = 0; i < q.size(); ++i)
-            x0[i] = std::uniform_real_distribution<double>(q[i].lower, q[i].upper)(rng);
-        }
-        const std::string name =
-            row.label() + " (start " + std::to_string(task.start + 1) + ")";
-        progress("tuning " + name + ": " + std::to_string(q.size()) + " parameters");
-        task.found = minimiseBounded(
-            [&](const std::vector<double>& x) {
-              return tuningObjective(source, eq.source, withParameters(row, q, x), p,
-                                     result.reference);
-            },
-            q, x0, p.tuning,
-            [&](int evaluations, double best) {
-              progress("  " + name + ": " + std::to_string(evaluations) + "/" +
-                       std::to_string(p.tuning.max_evaluations) +
-                       " simulations, best MSE " + formatCell(best, "%.3f") + " deg^2");
-            });
-      } catch (...) {
-        errors[t] = std::current_exception();
-      }
-      task.wall_time_s =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-    }
-  };
   const int threads =
       std::max(1, std::min<int>(o.study.threads, static_cast<int>(tasks.size())));
-  std::vector<std::thread> pool;
-  for (int i = 0; i < threads; ++i) pool.emplace_back(work);
-  for (std::thread& t : pool) t.join();
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
+  parallelFor(tasks.size(), threads, [&](std::size_t t) {
+    Task& task = tasks[t];
+    const auto begin = std::chrono::steady_clock::now();
+    const ControllerRow& row = p.controllers[rows[task.row]];
+    const std::vector<TuningParameter>& q = parameters[task.row];
+    std::vector<double> x0;
+    for (const TuningParameter& param : q) x0.push_back(param.start);
+    if (task.start > 0) {  // seeded uniform starts inside the bounds
+      std::mt19937 rng(p.tuning.seed + 1000003u * static_cast<unsigned>(task.row) +
+                       static_cast<unsigned>(task.start));
+      for (std::size_t i = 0; i < q.size(); ++i)
+        x0[i] = std::uniform_real_distribution<double>(q[i].lower, q[i].upper)(rng);
+    }
+    const std::string name =
+        row.label() + " (start " + std::to_string(task.start + 1) + ")";
+    progress("tuning " + name + ": " + std::to_string(q.size()) + " parameters");
+    task.found = minimiseBounded(
+        [&](const std::vector<double>& x) {
+          return tuningObjective(source, eq.source, withParameters(row, q, x), p,
+                                 result.reference);
+        },
+        q, x0, p.tuning,
+        [&](int evaluations, double best) {
+          progress("  " + name + ": " + std::to_string(evaluations) + "/" +
+                   std::to_string(p.tuning.max_evaluations) + " simulations, best MSE " +
+                   formatCell(best, "%.3f") + " deg^2");
+        });
+    task.wall_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  });
 
   result.tuned = p;
   for (std::size_t r = 0; r < rows.size(); ++r) {

@@ -3,9 +3,9 @@
 #include <cstdio>
 #include <limits>
 #include <random>
-#include <thread>
 
 #include "common/interrupt.h"
+#include "common/parallel_for.h"
 #include "common/simulation_error.h"
 
 namespace ehtm {
@@ -69,29 +69,14 @@ SearchReport searchTargets(
     const std::function<TargetResult(std::size_t, unsigned, std::mutex&)>& search,
     std::chrono::steady_clock::time_point start) {
   std::vector<TargetResult> results(targets);
-  std::mutex print, next_mutex;
-  std::size_t next = 0;
-  std::vector<std::thread> pool;
-  const int threads =
-      std::max(1, std::min<int>(options.threads, static_cast<int>(targets)));
-  for (int t = 0; t < threads; ++t) {
-    pool.emplace_back([&] {
-      for (;;) {
-        std::size_t i;
-        {
-          std::lock_guard<std::mutex> lock(next_mutex);
-          if (next >= targets) return;
-          i = next++;
-        }
-        try {
-          results[i] = search(i, options.seed + static_cast<unsigned>(i), print);
-        } catch (...) {  // rethrown, as it was, on the calling thread
-          results[i].exception = std::current_exception();
-        }
-      }
-    });
-  }
-  for (std::thread& t : pool) t.join();
+  std::mutex print;
+  parallelFor(targets, options.threads, [&](std::size_t i) {
+    try {
+      results[i] = search(i, options.seed + static_cast<unsigned>(i), print);
+    } catch (...) {  // rethrown below in the targets' order, beside their errors
+      results[i].exception = std::current_exception();
+    }
+  });
 
   SearchReport report;
   report.eps = std::move(eps);
