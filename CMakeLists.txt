@@ -13,21 +13,57 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
-# Speed for the optimised builds: -O3 and link-time optimisation, which
-# inlines the small functions of the muscle, controller and arm libraries
-# into the direct right-hand side across their files (docs/performance.md: 11.3 to
-# 10.0 ms on the delayed Kistemaker run). Floating point stays IEEE (no
-# fast-math, no FMA on the x86-64 baseline): the results are those of -O2 bit
-# for bit (the MainJob test's checksums).
+# Speed for the optimised builds: -O3, and link-time optimisation of the
+# simulation core (muscle, control, ode, sim, arm: lib/CMakeLists.txt), which
+# inlines their small functions into the direct right-hand side across files
+# (docs/performance.md: 11.3 to 10.0 ms on the delayed Kistemaker run). The
+# rest (files, studies, the command line) is compiled as usual: link-time
+# optimisation of the whole program doubled the first build's link and bought
+# nothing measurable (docs/performance.md, "The first result"). Floating point
+# stays IEEE (no fast-math, no FMA on the x86-64 baseline): the results are
+# those of -O2 bit for bit (the MainJob test's checksums).
 string(REPLACE "-O2" "-O3" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
 include(CheckIPOSupported)
 check_ipo_supported(RESULT ehtm_lto OUTPUT ehtm_lto_why LANGUAGES CXX)
-if(ehtm_lto)
-  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION_RELWITHDEBINFO ON)
-  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
-else()
+if(NOT ehtm_lto)
   message(STATUS "no link-time optimisation: ${ehtm_lto_why}")
 endif()
+# Link-time optimisation of the given libraries in the optimised builds. Their
+# objects carry both GCC's intermediate code and machine code ("fat"), so that
+# a test links them as they are and only the programs that users time
+# (ehtm_link_optimised: ehtm, the Python module, the benchmarks) run the
+# link-time step, which took 17 to 40 s for each of the eleven test programs
+# (ehtm_link_plain: 2 s).
+function(ehtm_link_time_optimise)
+  if(NOT ehtm_lto)
+    return()
+  endif()
+  foreach(t ${ARGN})
+    set_target_properties(${t} PROPERTIES INTERPROCEDURAL_OPTIMIZATION_RELWITHDEBINFO ON
+                                          INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
+    target_compile_options(${t} PRIVATE
+      $<$<AND:$<CXX_COMPILER_ID:GNU>,$<CONFIG:Release,RelWithDebInfo>>:-ffat-lto-objects>)
+  endforeach()
+endfunction()
+function(ehtm_link_optimised target)
+  if(ehtm_lto)
+    target_link_options(${target} PRIVATE
+      $<$<AND:$<CXX_COMPILER_ID:GNU>,$<CONFIG:Release,RelWithDebInfo>>:-flto=auto>)
+  endif()
+endfunction()
+# The others link the machine code as it is: GCC's linker plugin would run the
+# link-time step on any object with intermediate code in it unless told not to.
+function(ehtm_link_plain target)
+  if(ehtm_lto)
+    target_link_options(${target} PRIVATE
+      $<$<AND:$<CXX_COMPILER_ID:GNU>,$<CONFIG:Release,RelWithDebInfo>>:-fno-lto>)
+  endif()
+endfunction()
+
+# Build time: Simbody's and GoogleTest's headers take 3.5 and 2 s to parse in
+# every file that includes them; the tests parse them once, into one
+# precompiled header that the test programs share (tests/CMakeLists.txt).
+# The code generated is the same.
 
 find_package(Simbody 3.7 REQUIRED CONFIG)   # SimTKcommon SimTKmath SimTKsimbody
 find_package(NLopt REQUIRED CONFIG)         # NLopt::nlopt

@@ -18,9 +18,15 @@ add_executable(ehtm
 target_include_directories(ehtm PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ehtm PRIVATE ehtm_experiment ehtm_lsdyna_arm ehtm_multibody CLI11::CLI11
   ehtm_warnings)
+# Build time: CLI11 is header-only, and each command's file compiled alone
+# generated its code again (6 of a file's 10 s); two batches of the commands'
+# files generate it twice.
+set_target_properties(ehtm PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+ehtm_link_optimised(ehtm)
 
 add_executable(ehtm_bench ehtm_bench/main.cpp)
 target_link_libraries(ehtm_bench PRIVATE ehtm_multibody ehtm_experiment ehtm_lsdyna_arm CLI11::CLI11 ehtm_warnings)
+ehtm_link_optimised(ehtm_bench)
 
 # The tuner's algorithms against pagmo's CMA-ES (scripts/bench.sh installs
 # libpagmo-dev); only a benchmark, so only where pagmo is found.
@@ -28,6 +34,7 @@ find_package(pagmo QUIET CONFIG)
 if(pagmo_FOUND)
   add_executable(ehtm_bench_tuning ehtm_bench/tuning_peers.cpp)
   target_link_libraries(ehtm_bench_tuning PRIVATE ehtm_experiment Pagmo::pagmo ehtm_warnings)
+  ehtm_link_optimised(ehtm_bench_tuning)
 endif()
 
 # ehtm-arm beside MuJoCo on the same elbow (scripts/bench.sh installs
@@ -40,4 +47,5 @@ if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
   add_executable(ehtm_bench_mujoco ehtm_bench/mujoco_peer.cpp)
   target_include_directories(ehtm_bench_mujoco SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
   target_link_libraries(ehtm_bench_mujoco PRIVATE ehtm_experiment ehtm_multibody CLI11::CLI11 ${MUJOCO_LIBRARY} ehtm_warnings)
+  ehtm_link_optimised(ehtm_bench_mujoco)
 endif()

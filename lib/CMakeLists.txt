@@ -160,3 +160,18 @@ target_link_libraries(ehtm_experiment PUBLIC ehtm_optimise ehtm_multibody ehtm_r
 # An arm's rows as umat41 cards (lsdyna/export_arm.h), above the study.
 add_library(ehtm_lsdyna_arm lsdyna/export_arm.cpp)
 target_link_libraries(ehtm_lsdyna_arm PUBLIC ehtm_lsdyna ehtm_experiment PRIVATE ehtm_warnings)
+
+# Build time (docs/performance.md, "The first result"): the simulation core
+# optimised across its files at link time (CMakeLists.txt:
+# ehtm_link_time_optimise), and each library compiled in batches of up to
+# eight files (a unity build), so that the headers' inline code
+# (nlohmann-json, Simbody, Eigen) is generated once a batch, not once a file.
+# lib/ode stays file by file: its methods share constant names.
+ehtm_link_time_optimise(ehtm_muscle ehtm_control ehtm_ode ehtm_sim ehtm_arm)
+foreach(t ehtm_common ehtm_muscle ehtm_model ehtm_control ehtm_multibody ehtm_sim
+          ehtm_arm ehtm_optimise ehtm_lsdyna ehtm_report ehtm_experiment)
+  set_target_properties(${t} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+endforeach()
+# Files whose file-local names are another file's in the same target.
+set_source_files_properties(optimise/model_equilibrium.cpp PROPERTIES
+  SKIP_UNITY_BUILD_INCLUSION ON)

@@ -12,6 +12,7 @@ find_package(pybind11 2.10 CONFIG REQUIRED)
 set(EHTM_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/ehtm)
 pybind11_add_module(_ehtm bindings.cpp)
 target_link_libraries(_ehtm PRIVATE ehtm_experiment ehtm_multibody ehtm_warnings)
+ehtm_link_optimised(_ehtm)
 set_target_properties(_ehtm PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${EHTM_PYTHON_DIR})
 
 file(GLOB EHTM_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ehtm/*.py)

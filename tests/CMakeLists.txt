@@ -9,7 +9,23 @@ function(ehtm_test name)
                                              ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main ehtm_warnings)
   target_compile_definitions(${name} PRIVATE EHTM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  ehtm_link_plain(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
+  # One precompiled header for the test programs that see Simbody (built
+  # with the first of them, sim_tests), GoogleTest's alone for the others.
+  set(simbody OFF)
+  foreach(lib ${T_LIBS})
+    if(lib MATCHES "^ehtm_(sim|arm|multibody|optimise|experiment|report|lsdyna_arm)$")
+      set(simbody ON)
+    endif()
+  endforeach()
+  if(simbody AND TARGET sim_tests AND NOT name STREQUAL "sim_tests")
+    target_precompile_headers(${name} REUSE_FROM sim_tests)
+  elseif(simbody)
+    target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <Simbody.h>)
+  else()
+    target_precompile_headers(${name} PRIVATE <gtest/gtest.h>)
+  endif()
 endfunction()
 
 ehtm_test(common_tests SOURCES common/cubic_hermite_test.cpp common/piecewise_linear_test.cpp

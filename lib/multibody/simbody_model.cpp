@@ -75,8 +75,9 @@ SimTK::Vec3 constantTranslation(const Joint& j) {
 
 // A custom joint without coordinates is a fixed transform X_FM.
 SimTK::Transform constantTransform(const Joint& j) {
-  SimTK::Rotation R;  // identity
-  for (int k = 0; k < 3; ++k) {
+  SimTK::Rotation R(j.transform[0].function.value(0.0),
+                    SimTK::UnitVec3(vec(j.transform[0].axis)));
+  for (int k = 1; k < 3; ++k) {
     const TransformAxis& a = j.transform[k];
     R = R * SimTK::Rotation(a.function.value(0.0), SimTK::UnitVec3(vec(a.axis)));
   }

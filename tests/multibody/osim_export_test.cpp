@@ -168,9 +168,10 @@ TEST(OsimExport, TheDocumentUsesOnlyOpenSimsElementsAndItsSocketsResolve) {
                          .getRequiredElement("objects")
                          .getAllElements())
       EXPECT_TRUE(bodies.count(p.getRequiredElementValue("socket_parent_frame")));
-    if (Element set = path_element.getOptionalElement("PathWrapSet"); set.isValid())
+    if (Element set = path_element.getOptionalElement("PathWrapSet"); set.isValid()) {
       for (Element w : set.getRequiredElement("objects").getAllElements())
         EXPECT_TRUE(wraps.count(w.getRequiredElementValue("wrap_object")));
+    }
   }
   EXPECT_EQ(muscles, static_cast<int>(source.model.muscles.size()));
 }

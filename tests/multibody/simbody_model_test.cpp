@@ -85,7 +85,7 @@ TEST(SimbodyModel, ACustomJointsTranslationsMoveTheChildAlongTheParentFramesAxes
     const SimTK::Transform X_GF(SimTK::Rotation(0.2, SimTK::ZAxis), SimTK::Vec3(0, 1, 0));
     const SimTK::Transform X_FM(SimTK::Rotation(q, SimTK::ZAxis),
                                 SimTK::Vec3((q + 1) * (q + 1) / 1000, 0.002, 0));
-    const SimTK::Transform X_BM(SimTK::Rotation(), SimTK::Vec3(0, 0.05, 0));
+    const SimTK::Transform X_BM(SimTK::Vec3(0, 0.05, 0));  // no rotation
     const SimTK::Transform expected = X_GF * X_FM * ~X_BM;
     const SimTK::Transform X = m.body("link").getBodyTransform(s);
     EXPECT_LT((X.p() - expected.p()).norm(), 1e-15) << q;
