@@ -1,5 +1,6 @@
 // ehtm_bench_mujoco: ehtm-arm beside MuJoCo on the same elbow, timed in one
-// run. A benchmark, not a test, and not a dependency of the product: it is
+// run, MuJoCo on two models of it (below, and Holzbaur et al.'s geometry:
+// models/mujoco/holzbaur2005_elbow.xml). A benchmark, not a test, and not a dependency of the product: it is
 // built only where libmujoco-dev is installed (scripts/bench.sh installs it).
 //
 // The MuJoCo model is generated from our arm model file: the forearm's mass,
@@ -104,13 +105,13 @@ Vec3d sideSite(const ArmModel& model, const ArmMuscle& m, std::size_t crossing) 
 }
 
 // The MJCF of the arm (see the file's comment).
-std::string mjcf(const ArmModel& model, const char* integrator) {
+std::string mjcf(const ArmModel& model) {
   const ElbowJoint& e = model.elbow;
   const ForearmSegment& f = model.forearm;
   std::ostringstream x;
   x.precision(17);
   x << "<mujoco model=\"" << model.name << "\">\n<compiler angle=\"radian\"/>\n"
-    << "<option timestep=\"0.001\" integrator=\"" << integrator << "\" gravity=\""
+    << "<option timestep=\"0.001\" gravity=\""
     << vec(model.gravity_m_s2) << "\"/>\n<worldbody>\n";
   std::ostringstream forearm_sites, tendons, actuators;
   forearm_sites.precision(17);
@@ -177,25 +178,46 @@ mjModel* loadXml(const std::string& xml) {
   return m;
 }
 
-// Loads the generated model from memory and sets each muscle's length range
-// to its tendon's over the joint range.
-void load(const ArmModel& model, const char* integrator, MujocoArm* arm) {
-  arm->m = loadXml(mjcf(model, integrator));
-  arm->d = mj_makeData(arm->m);
-  std::vector<double> lo(model.muscles.size(), 1e9), hi(model.muscles.size(), -1e9);
+// Sets each muscle's length range to its tendon's over the elbow's range.
+void setLengthRanges(const ArmModel& model, MujocoArm* arm) {
+  const int n = arm->m->nu;
+  std::vector<double> lo(static_cast<std::size_t>(n), 1e9), hi(lo.size(), -1e9);
   for (int k = 0; k <= 150; ++k) {
     arm->d->qpos[0] = model.elbow.range_min_rad +
                       (model.elbow.range_max_rad - model.elbow.range_min_rad) * k / 150.0;
     mj_fwdPosition(arm->m, arm->d);
-    for (std::size_t i = 0; i < model.muscles.size(); ++i) {
-      lo[i] = std::min(lo[i], arm->d->ten_length[i]);
-      hi[i] = std::max(hi[i], arm->d->ten_length[i]);
+    for (int i = 0; i < n; ++i) {
+      const double l = arm->d->ten_length[arm->m->actuator_trnid[2 * i]];
+      lo[static_cast<std::size_t>(i)] = std::min(lo[static_cast<std::size_t>(i)], l);
+      hi[static_cast<std::size_t>(i)] = std::max(hi[static_cast<std::size_t>(i)], l);
     }
   }
-  for (std::size_t i = 0; i < model.muscles.size(); ++i) {
-    arm->m->actuator_lengthrange[2 * i] = lo[i];
-    arm->m->actuator_lengthrange[2 * i + 1] = hi[i];
+  for (int i = 0; i < n; ++i) {
+    arm->m->actuator_lengthrange[2 * i] = lo[static_cast<std::size_t>(i)];
+    arm->m->actuator_lengthrange[2 * i + 1] = hi[static_cast<std::size_t>(i)];
   }
+}
+
+// The two elbows MuJoCo runs: the one generated from our arm file (the
+// file's comment), and Holzbaur et al.'s own geometry as MJCF
+// (models/mujoco/holzbaur2005_elbow.xml, scripts/make_holzbaur_mjcf.py:
+// fixed via points only, the triceps without its cylinder, MoBL-ARMS's
+// forearm), with the elbow range and length ranges of our arm.
+enum class MujocoElbow { kGenerated, kHolzbaur };
+constexpr const char* kHolzbaurMjcf = "models/mujoco/holzbaur2005_elbow.xml";
+
+void load(const ArmModel& model, MujocoElbow elbow, int integrator, MujocoArm* arm) {
+  if (elbow == MujocoElbow::kGenerated) {
+    arm->m = loadXml(mjcf(model));
+  } else {
+    char error[1000] = "";
+    arm->m = mj_loadXML(kHolzbaurMjcf, nullptr, error, sizeof error);
+    if (!arm->m)
+      throw std::runtime_error(std::string("MuJoCo: ") + kHolzbaurMjcf + ": " + error);
+  }
+  arm->m->opt.integrator = integrator;
+  arm->d = mj_makeData(arm->m);
+  setLengthRanges(model, arm);
 }
 
 // Repetitions of every timed run, ours and MuJoCo's; the tables show the
@@ -209,23 +231,34 @@ struct MujocoRun {
   long steps{};
 };
 
-// The protocol's open-loop stimulations for `end_time_s` at MuJoCo's fixed step.
-MujocoRun runMujoco(const ArmModel& model, const ArmSetup& alpha, double start_angle_rad,
-                    double end_time_s, const char* integrator) {
+// The protocol's open-loop stimulations for `end_time_s` at MuJoCo's fixed
+// step, each actuator driven by our muscle of its name.
+MujocoRun runMujoco(const ArmModel& model, MujocoElbow elbow, const ArmSetup& alpha,
+                    double start_angle_rad, double end_time_s, int integrator) {
   MujocoArm arm;
-  load(model, integrator, &arm);
+  load(model, elbow, integrator, &arm);
+  std::vector<std::size_t> ours;
+  for (int i = 0; i < arm.m->nu; ++i) {
+    const std::string name = mj_id2name(arm.m, mjOBJ_ACTUATOR, i);
+    std::size_t k = 0;
+    while (k < model.muscles.size() && model.muscles[k].id != name) ++k;
+    if (k == model.muscles.size())
+      throw std::runtime_error("MuJoCo actuator " + name + " is none of the arm's muscles");
+    ours.push_back(k);
+  }
   std::vector<double> best;
   MujocoRun run;
   for (int rep = 0; rep < kRepetitions; ++rep) {
     mj_resetData(arm.m, arm.d);
     arm.d->qpos[0] = start_angle_rad;
     for (int i = 0; i < arm.m->nu; ++i)
-      arm.d->act[i] = alpha.controllers[i].stim_open.value(-1);
+      arm.d->act[i] = alpha.controllers[ours[static_cast<std::size_t>(i)]].stim_open.value(-1);
     const auto t0 = std::chrono::steady_clock::now();
     long steps = 0;
     while (arm.d->time < end_time_s - 1e-9) {
       for (int i = 0; i < arm.m->nu; ++i)
-        arm.d->ctrl[i] = alpha.controllers[i].stim_open.value(arm.d->time);
+        arm.d->ctrl[i] =
+            alpha.controllers[ours[static_cast<std::size_t>(i)]].stim_open.value(arm.d->time);
       mj_step(arm.m, arm.d);
       ++steps;
     }
@@ -526,16 +559,37 @@ int runPeers(const std::string& eps_path) {
   const EquilibriumSet eps = bench::benchEquilibria(protocol, female, eps_path);
   const ArmSetup alpha = kistemakerSetup(female, eps, ControllerType::kAlpha, protocol);
   const double start = protocol.start_angle_deg * kRadPerDeg;
-  const MujocoRun euler = runMujoco(female, alpha, start, protocol.end_time_s, "Euler");
-  const MujocoRun rk4 = runMujoco(female, alpha, start, protocol.end_time_s, "RK4");
+  struct Peer {
+    const char* label;
+    MujocoRun euler, rk4;
+  };
+  const Peer peers[] = {
+      {"generated from our arm file (paths, the triceps' cylinder)",
+       runMujoco(female, MujocoElbow::kGenerated, alpha, start, protocol.end_time_s,
+                 mjINT_EULER),
+       runMujoco(female, MujocoElbow::kGenerated, alpha, start, protocol.end_time_s,
+                 mjINT_RK4)},
+      {"Holzbaur et al.'s geometry (models/mujoco/holzbaur2005_elbow.xml)",
+       runMujoco(female, MujocoElbow::kHolzbaur, alpha, start, protocol.end_time_s,
+                 mjINT_EULER),
+       runMujoco(female, MujocoElbow::kHolzbaur, alpha, start, protocol.end_time_s,
+                 mjINT_RK4)},
+  };
+  std::printf(
+      "\nMuJoCo %s on the elbow, two models (%g s Kistemaker protocol, the female "
+      "arm's alpha stimulations, fixed 1 ms step; median of %d)\n\n| MuJoCo model | "
+      "Euler | RK4 | end angle, Euler |\n|---|---|---|---|\n",
+      mj_versionString(), protocol.end_time_s, kRepetitions);
+  for (const Peer& peer : peers)
+    std::printf("| %s | %.2f ms | %.2f ms | %.2f deg |\n", peer.label,
+                1e3 * peer.euler.wall_s, 1e3 * peer.rk4.wall_s, peer.euler.end_angle_deg);
+  const double generated = peers[0].euler.wall_s, holzbaur = peers[1].euler.wall_s;
 
   std::printf(
-      "\nehtm-arm beside MuJoCo %s on the same elbow (female arm, %g s Kistemaker "
-      "protocol; MuJoCo: the alpha run's stimulations, fixed 1 ms step; median of %d)\n\n"
-      "| ehtm-arm case | integrator | ehtm-arm | steps | realizations | MuJoCo Euler | "
-      "MuJoCo RK4 | ratio to Euler | ratio to RK4 "
-      "|\n|---|---|---|---|---|---|---|---|---|\n",
-      mj_versionString(), protocol.end_time_s, kRepetitions);
+      "\nehtm-arm beside them (the ratios are to MuJoCo's Euler time on each model; "
+      "issue 25's targets: at most 0.25 without delay, 0.5 with a 25 ms delay)\n\n"
+      "| ehtm-arm case | integrator | ehtm-arm | steps | realizations | ratio, generated "
+      "| ratio, Holzbaur |\n|---|---|---|---|---|---|---|\n");
   struct Case {
     const char* label;
     ControllerType type;
@@ -555,22 +609,21 @@ int runPeers(const std::string& eps_path) {
       double wall = 0;
       const KistemakerRun run =
           bench::timedKistemaker(female, eps, c.type, p, &wall, kRepetitions);
-      std::printf(
-          "| %s | %s %g | %.2f ms | %ld | %ld | %.2f ms | %.2f ms | %.2f | %.2f |\n",
-          c.label, integratorName(kind), p.integrator.accuracy, 1e3 * wall,
-          run.stats.steps, run.stats.realizations, 1e3 * euler.wall_s, 1e3 * rk4.wall_s,
-          wall / euler.wall_s, wall / rk4.wall_s);
+      std::printf("| %s | %s %g | %.2f ms | %ld | %ld | %.2f | %.2f |\n", c.label,
+                  integratorName(kind), p.integrator.accuracy, 1e3 * wall,
+                  run.stats.steps, run.stats.realizations, wall / generated,
+                  wall / holzbaur);
     }
   }
   double wall = 0;
   const KistemakerRun ours = bench::timedKistemaker(female, eps, ControllerType::kAlpha,
                                                     protocol, &wall, kRepetitions);
   std::printf(
-      "\nEnd angle of the alpha run at %g s: ehtm-arm %.2f deg; MuJoCo Euler %.2f deg, "
-      "RK4 "
-      "%.2f deg (%ld steps each; different muscles, so not equal)\n",
-      protocol.end_time_s, ours.angle_deg.value.back(), euler.end_angle_deg,
-      rk4.end_angle_deg, euler.steps);
+      "\nEnd angle of the alpha run at %g s: ehtm-arm %.2f deg; MuJoCo Euler %.2f deg "
+      "(generated), %.2f deg (Holzbaur) (%ld steps each; different muscles and "
+      "forearms, so not equal)\n",
+      protocol.end_time_s, ours.angle_deg.value.back(), peers[0].euler.end_angle_deg,
+      peers[1].euler.end_angle_deg, peers[0].euler.steps);
   runArm26Peer();
   return 0;
 }
