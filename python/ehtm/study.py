@@ -533,12 +533,34 @@ def _muscle_defaults(params_json):
     return ehtm.Muscle(json.loads(params_json)).to_dict()
 
 
+def _with_own_muscle_params(model):
+    """The model with each muscle's params (and their activation) copied: all
+    that a sample changes, at a tenth of a deep copy's cost."""
+    muscles = []
+    for m in model["muscles"]:
+        p = dict(m["params"])
+        if isinstance(p.get("activation"), dict):
+            p["activation"] = dict(p["activation"])
+        muscles.append(dict(m, params=p))
+    return dict(model, muscles=muscles)
+
+
+def _defaults_of(base, muscle_id):
+    """A base muscle's full fields (Table 1's defaults filled in); run_chunk
+    reads them once a chunk into base["muscle_defaults"]."""
+    known = base.get("muscle_defaults")
+    if known is not None:
+        return known[muscle_id]
+    params = next(m["params"] for m in base["model"]["muscles"] if m["id"] == muscle_id)
+    return _muscle_defaults(json.dumps(params, sort_keys=True))
+
+
 def _apply(values, params, base):
     """The inputs of one sample: (model dict, protocol dict, variation)."""
-    model = copy.deepcopy(base["model"]) if any(
+    model = _with_own_muscle_params(base["model"]) if any(
         q["path"].startswith("muscles.") for q in params) else base["model"]
-    protocol = copy.deepcopy(base["protocol"])
-    base_params = {m["id"]: m["params"] for m in base["model"]["muscles"]}
+    protocol = copy.deepcopy(base["protocol"]) if any(
+        q["path"].split(".")[0] in ("protocol", "row") for q in params) else base["protocol"]
     variation = {"stimulation_scale": 1.0, "elbow_load_N_m": 0.0}
     for v, q in zip(values, params):
         parts = q["path"].split(".")
@@ -553,7 +575,7 @@ def _apply(values, params, base):
                     if key in target:
                         current = target[key]
                     else:
-                        full = _muscle_defaults(json.dumps(base_params[m["id"]], sort_keys=True))
+                        full = _defaults_of(base, m["id"])
                         current = full["activation"][key] if len(parts) == 4 else full[key]
                     target[key] = current * v
                 else:
@@ -624,6 +646,10 @@ def run_chunk(base, params, outputs, chunk):
     """A chunk on a worker: [(sample id, values)] -> rows (id, values, outputs, error)."""
     if base["kind"] in ("kistemaker", "simulate") and "arm" not in base:
         base = dict(base, arm=_worker_arm(json.dumps(base["model"], sort_keys=True)))
+    if base["kind"] in ("kistemaker", "simulate") and "muscle_defaults" not in base:
+        base = dict(base, muscle_defaults={
+            m["id"]: _muscle_defaults(json.dumps(m["params"], sort_keys=True))
+            for m in base["model"]["muscles"]})
     rows = []
     for sample_id, values in chunk:
         outs, error = evaluate(values, params, outputs, base)
