@@ -66,9 +66,12 @@ void ArmDynamics::derivatives(const ArmStepContext& context, double t, const dou
   const double q = y[layout_.q], u = y[layout_.u];
   const Eigen::Matrix3d R = kinematics_.rotation(q);
   double tau = passiveTorque(context, t, q, u, R);
+  thread_local std::vector<PathKinematics> paths;
+  paths.resize(static_cast<std::size_t>(muscleCount()));
+  kinematics_.paths(R, paths.data());
   for (int i = 0; i < muscleCount(); ++i) {
     const Muscle& m = muscles_[i];
-    const PathKinematics k = kinematics_.path(i, R);
+    const PathKinematics& k = paths[static_cast<std::size_t>(i)];
     const int fibre = layout_.fibre[i], activation = layout_.activation[i];
     const MuscleHistory* h = context.histories.empty() ? nullptr : context.histories[i];
     const MuscleEvaluation e = evaluateMuscle(

@@ -2,7 +2,9 @@
 
 #include <Eigen/Geometry>
 
+#include <array>
 #include <string>
+#include <utility>
 
 #include "arm/eigen_vec3.h"
 #include "common/input_error.h"
@@ -35,6 +37,23 @@ ElbowRoute::ElbowRoute(const ArmMuscle& muscle)
   }
 }
 
+namespace {
+
+bool sameCylinder(const std::optional<WrapCylinder>& a, const std::optional<WrapCylinder>& b) {
+  if (!a || !b) return !a && !b;
+  return a->center_m == b->center_m && a->axis == b->axis && a->radius_m == b->radius_m &&
+         a->sense == b->sense;
+}
+
+// Two crossings that give the same numbers at every angle.
+bool sameCrossing(const ElbowRoute& ra, const ElbowCrossing& a, const ElbowRoute& rb,
+                  const ElbowCrossing& b) {
+  return a.from == b.from && a.to == b.to && a.from_forearm == b.from_forearm &&
+         a.to_forearm == b.to_forearm && sameCylinder(ra.wrap, rb.wrap);
+}
+
+}  // namespace
+
 ElbowKinematics::ElbowKinematics(const ArmModel& model)
     : axis_(toEigen(model.elbow.axis).normalized()),
       elbow_m_(toEigen(model.elbow.location_m)),
@@ -48,26 +67,73 @@ ElbowKinematics::ElbowKinematics(const ArmModel& model)
   inertia_kg_m2_ =
       axis_.dot(I_com * axis_) + f.mass_kg * axis_.cross(com_m_ - elbow_m_).squaredNorm();
   for (const ArmMuscle& m : model.muscles) routes_.emplace_back(m);
+  std::vector<std::pair<int, int>> first;  // a distinct crossing: (route, crossing)
+  for (std::size_t r = 0; r < routes_.size(); ++r) {
+    std::vector<int>& of = distinct_of_.emplace_back();
+    for (std::size_t c = 0; c < routes_[r].crossings.size(); ++c) {
+      std::size_t k = 0;
+      while (k < first.size() &&
+             !sameCrossing(routes_[r], routes_[r].crossings[c], routes_[first[k].first],
+                           routes_[first[k].first].crossings[first[k].second]))
+        ++k;
+      if (k == first.size()) first.emplace_back(static_cast<int>(r), static_cast<int>(c));
+      of.push_back(static_cast<int>(k));
+    }
+  }
+  distinct_count_ = static_cast<int>(first.size());
 }
 
 Eigen::Matrix3d ElbowKinematics::rotation(double q_rad) const {
   return Eigen::AngleAxisd(q_rad, axis_).toRotationMatrix();
 }
 
+PathKinematics ElbowKinematics::crossing(const ElbowRoute& route, const ElbowCrossing& c,
+                                         const Eigen::Matrix3d& R) const {
+  const Eigen::Vector3d a = c.from_forearm ? place(c.from, R) : c.from,
+                        b = c.to_forearm ? place(c.to, R) : c.to;
+  const WrappedSegment w = route.segment(c, a, b);
+  // The tension pulls the proximal end along u_start and the distal end back
+  // along u_end; its torque about the axis per newton. A crossing has one
+  // end on the forearm.
+  const double r = c.from_forearm ? axis_.dot((a - elbow_m_).cross(w.u_start))
+                                  : -axis_.dot((b - elbow_m_).cross(w.u_end));
+  return {w.length_m, r};
+}
+
 PathKinematics ElbowKinematics::path(int i, const Eigen::Matrix3d& R) const {
   const ElbowRoute& route = routes_[i];
   PathKinematics k{route.constant_length_m, 0.0};
   for (const ElbowCrossing& c : route.crossings) {
-    const Eigen::Vector3d a = c.from_forearm ? place(c.from, R) : c.from,
-                          b = c.to_forearm ? place(c.to, R) : c.to;
-    const WrappedSegment w = route.segment(c, a, b);
-    k.length_m += w.length_m;
-    // The tension pulls the proximal end along u_start and the distal end
-    // back along u_end; its torque about the axis per newton.
-    if (c.from_forearm) k.moment_arm_m += axis_.dot((a - elbow_m_).cross(w.u_start));
-    if (c.to_forearm) k.moment_arm_m -= axis_.dot((b - elbow_m_).cross(w.u_end));
+    const PathKinematics part = crossing(route, c, R);
+    k.length_m += part.length_m;
+    k.moment_arm_m += part.moment_arm_m;
   }
   return k;
+}
+
+void ElbowKinematics::paths(const Eigen::Matrix3d& R, PathKinematics* out) const {
+  std::array<PathKinematics, kMaxSharedCrossings> known;
+  std::array<bool, kMaxSharedCrossings> done{};
+  for (std::size_t i = 0; i < routes_.size(); ++i) {
+    const ElbowRoute& route = routes_[i];
+    PathKinematics k{route.constant_length_m, 0.0};
+    for (std::size_t c = 0; c < route.crossings.size(); ++c) {
+      const int d = distinct_of_[i][c];
+      PathKinematics part;
+      if (d < kMaxSharedCrossings && done[static_cast<std::size_t>(d)]) {
+        part = known[static_cast<std::size_t>(d)];
+      } else {
+        part = crossing(route, route.crossings[c], R);
+        if (d < kMaxSharedCrossings) {
+          known[static_cast<std::size_t>(d)] = part;
+          done[static_cast<std::size_t>(d)] = true;
+        }
+      }
+      k.length_m += part.length_m;
+      k.moment_arm_m += part.moment_arm_m;
+    }
+    out[i] = k;
+  }
 }
 
 double ElbowKinematics::gravityTorque(const Eigen::Matrix3d& R) const {

@@ -66,6 +66,11 @@ class ElbowKinematics {
   }
   PathKinematics path(int i, double q_rad) const { return path(i, rotation(q_rad)); }
   PathKinematics path(int i, const Eigen::Matrix3d& R) const;
+  /// Every muscle's path at rotation R into out[0, muscleCount()), the same
+  /// numbers as path(i, R), with each distinct elbow crossing computed once:
+  /// the triceps' three heads share theirs over the cylinder (the direct
+  /// right-hand side's way).
+  void paths(const Eigen::Matrix3d& R, PathKinematics* out) const;
   /// The forearm's weight about the axis [N m] (+ flexion) at rotation R.
   double gravityTorque(const Eigen::Matrix3d& R) const;
   /// The torque about the axis of a force [N] at a forearm point [m].
@@ -79,6 +84,16 @@ class ElbowKinematics {
   Eigen::Vector3d axis_, elbow_m_, com_m_, weight_N_;
   double inertia_kg_m2_{};
   std::vector<ElbowRoute> routes_;
+  /// One crossing's length and moment-arm term.
+  PathKinematics crossing(const ElbowRoute& route, const ElbowCrossing& c,
+                          const Eigen::Matrix3d& R) const;
+  /// paths() remembers this many distinct crossings and computes any further
+  /// ones per muscle.
+  static constexpr int kMaxSharedCrossings = 64;
+  /// Per route and crossing: the index of the first equal crossing of any
+  /// route (same ends, bodies and cylinder), numbered in order of appearance.
+  std::vector<std::vector<int>> distinct_of_;
+  int distinct_count_{0};
 };
 
 }  // namespace ehtm

@@ -185,6 +185,32 @@ TEST(ArmDynamics, PathsAndInertiaAreTheSimbodySystemsAndTheMomentArmIsMinusDlDq)
   EXPECT_NEAR(arm.dynamics().inertia(), M(0, 0), 1e-14);
 }
 
+// The direct side's all-paths evaluation shares the crossings that equal
+// each other (the triceps' three heads over one cylinder), and gives each
+// muscle's path bit for bit; a muscle whose crossing differs by a
+// micrometre gets its own.
+TEST(ArmDynamics, AllPathsAtOnceAreEachPathBitForBit) {
+  for (ArmModel model : {test::femaleArm(), test::maleArm()}) {
+    model.muscles[5].path.back().p_m[0] += 1e-6;  // TRLA's insertion apart
+    const ElbowKinematics k(model);
+    std::vector<PathKinematics> all(static_cast<std::size_t>(k.muscleCount()));
+    for (int step = 0; step <= 300; ++step) {
+      const Eigen::Matrix3d R = k.rotation(step * 0.5 * kRadPerDeg);
+      k.paths(R, all.data());
+      for (int i = 0; i < k.muscleCount(); ++i) {
+        const PathKinematics one = k.path(i, R);
+        EXPECT_EQ(all[static_cast<std::size_t>(i)].length_m, one.length_m) << i;
+        EXPECT_EQ(all[static_cast<std::size_t>(i)].moment_arm_m, one.moment_arm_m) << i;
+      }
+    }
+    // The moved insertion changed TRLA's crossing (so the loop above saw it
+    // computed apart from TRLO's, not shared).
+    const double q = 120 * kRadPerDeg;
+    EXPECT_NE(k.path(5, q).length_m - k.route(5).constant_length_m,
+              k.path(4, q).length_m - k.route(4).constant_length_m);
+  }
+}
+
 TEST(ArmDynamics, ARunSteppedWithItGivesTheSameAnglesThroughEitherOutputPath) {
   // dormand_prince steps with the direct side; outputs realized for forces
   // (run) and outputs read from the state vector (runAngles) agree bit for bit.
