@@ -40,6 +40,7 @@ ehtm_test(muscle_tests
     muscle/hill3_muscle_test.cpp
     muscle/initial_equilibrium_test.cpp
     muscle/muscle_file_test.cpp
+    muscle/table1_power_test.cpp
   LIBS ehtm_muscle)
 
 ehtm_test(ode_tests SOURCES ode/dormand_prince_test.cpp ode/rosenbrock_w_test.cpp LIBS ehtm_ode)

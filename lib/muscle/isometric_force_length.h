@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include "muscle/table1_power.h"
+
 #include "muscle/muscle_parameters.h"
 
 namespace ehtm {
@@ -15,7 +17,7 @@ inline double isometricForceLength(const MuscleParameters& p, double l_CE) {
   const bool descending = l_CE >= p.l_CEopt;
   const double width = descending ? p.dW_des : p.dW_asc;
   const double exponent = descending ? p.nu_CEdes : p.nu_CEasc;
-  return std::exp(-std::pow(std::fabs(strain / width), exponent));
+  return std::exp(-tablePower(std::fabs(strain / width), exponent));
 }
 
 }  // namespace ehtm

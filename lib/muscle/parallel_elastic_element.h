@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "muscle/table1_power.h"
+
 #include "muscle/muscle_model.h"
 
 namespace ehtm {
@@ -12,7 +14,7 @@ namespace ehtm {
 inline double parallelElasticForce(const MuscleModel& muscle, double l_CE) {
   const DerivedConstants& d = muscle.derived();
   if (l_CE < d.l_PEE0) return 0.0;
-  return d.K_PEE * std::pow(l_CE - d.l_PEE0, muscle.params().nu_PEE);
+  return d.K_PEE * tablePower(l_CE - d.l_PEE0, muscle.params().nu_PEE);
 }
 
 }  // namespace ehtm

@@ -7,6 +7,8 @@
 
 #include <cmath>
 
+#include "muscle/table1_power.h"
+
 #include "muscle/muscle_model.h"
 
 namespace ehtm {
@@ -15,7 +17,7 @@ inline double serialElasticForce(const MuscleModel& muscle, double l_SEE) {
   const MuscleParameters& p = muscle.params();
   const DerivedConstants& d = muscle.derived();
   if (l_SEE <= p.l_SEE0) return 0.0;
-  if (l_SEE < d.l_SEEnll) return d.K_SEEnl * std::pow(l_SEE - p.l_SEE0, d.nu_SEE);
+  if (l_SEE < d.l_SEEnll) return d.K_SEEnl * tablePower(l_SEE - p.l_SEE0, d.nu_SEE);
   return p.dF_SEE0 + d.K_SEEl * (l_SEE - d.l_SEEnll);
 }
 
@@ -25,7 +27,7 @@ inline double serialElasticStiffness(const MuscleModel& muscle, double l_SEE) {
   const DerivedConstants& d = muscle.derived();
   if (l_SEE <= p.l_SEE0) return 0.0;
   if (l_SEE < d.l_SEEnll)
-    return d.nu_SEE * d.K_SEEnl * std::pow(l_SEE - p.l_SEE0, d.nu_SEE - 1);
+    return d.nu_SEE * d.K_SEEnl * tablePower(l_SEE - p.l_SEE0, d.nu_SEE - 1);
   return d.K_SEEl;
 }
 

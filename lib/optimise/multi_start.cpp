@@ -27,7 +27,7 @@ std::vector<double> multiStart(const MultiStartProblem& problem, unsigned seed,
     opt.set_upper_bounds(std::vector<double>(n, 1.0));
     problem.setup(opt);
     opt.set_xtol_rel(1e-7);
-    opt.set_maxeval(3000);
+    opt.set_maxeval(kEvaluationsPerStart);
     double value = 0;
     try {
       opt.optimize(x, value);
