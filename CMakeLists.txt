@@ -18,8 +18,9 @@ endif()
 # inlines their small functions into the direct right-hand side across files
 # (docs/performance.md: 11.3 to 10.0 ms on the delayed Kistemaker run). The
 # rest (files, studies, the command line) is compiled as usual: link-time
-# optimisation of the whole program doubled the first build's link and bought
-# nothing measurable (docs/performance.md, "The first result"). Floating point
+# optimisation of the whole program took 61 s of one core at the first build's
+# link (the core alone: 15 s) and bought no measurable speed
+# (docs/performance.md, "The first result"). Floating point
 # stays IEEE (no fast-math, no FMA on the x86-64 baseline): the results are
 # those of -O2 bit for bit (the MainJob test's checksums).
 string(REPLACE "-O2" "-O3" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")

@@ -80,7 +80,6 @@ ElbowKinematics::ElbowKinematics(const ArmModel& model)
       of.push_back(static_cast<int>(k));
     }
   }
-  distinct_count_ = static_cast<int>(first.size());
 }
 
 Eigen::Matrix3d ElbowKinematics::rotation(double q_rad) const {

@@ -93,7 +93,6 @@ class ElbowKinematics {
   /// Per route and crossing: the index of the first equal crossing of any
   /// route (same ends, bodies and cylinder), numbered in order of appearance.
   std::vector<std::vector<int>> distinct_of_;
-  int distinct_count_{0};
 };
 
 }  // namespace ehtm
