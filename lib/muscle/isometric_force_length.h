@@ -6,9 +6,8 @@
 
 #include <cmath>
 
-#include "muscle/table1_power.h"
-
 #include "muscle/muscle_parameters.h"
+#include "muscle/table1_power.h"
 
 namespace ehtm {
 

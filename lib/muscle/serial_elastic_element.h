@@ -7,9 +7,8 @@
 
 #include <cmath>
 
-#include "muscle/table1_power.h"
-
 #include "muscle/muscle_model.h"
+#include "muscle/table1_power.h"
 
 namespace ehtm {
 

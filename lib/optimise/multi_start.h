@@ -29,16 +29,17 @@ struct MultiStartProblem {
   std::string residual_name;          ///< "|torque|", "largest imbalance"
 };
 
-/// The best point whose violation is below kFeasibleResidual, from the
-/// fixed start (0.3 each) and options.starts random ones in [0, 1] drawn
-/// from `seed`; empty if none is feasible. Ctrl-C is checked between starts.
-inline constexpr double kFeasibleResidual = 1e-4;
 /// COBYLA's evaluations per start. At 3,000, four or five of the elbow's
 /// seven starts stopped short of converging and one start alone found the
 /// best point at 95 deg, so the last bits of the muscle's forces chose the
 /// main job's equilibria; at 10,000 three to five starts reach it
 /// (docs/performance.md, "The muscle's powers").
 inline constexpr int kEvaluationsPerStart = 10000;
+
+/// The best point whose violation is below kFeasibleResidual, from the
+/// fixed start (0.3 each) and options.starts random ones in [0, 1] drawn
+/// from `seed`; empty if none is feasible. Ctrl-C is checked between starts.
+inline constexpr double kFeasibleResidual = 1e-4;
 std::vector<double> multiStart(const MultiStartProblem& problem, unsigned seed,
                                const SearchOptions& options, std::mutex& print,
                                std::chrono::steady_clock::time_point start);
