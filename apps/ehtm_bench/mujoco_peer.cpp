@@ -1,7 +1,8 @@
 // ehtm_bench_mujoco: ehtm-arm beside MuJoCo on the same elbow, timed in one
 // run, MuJoCo on two models of it (below, and Holzbaur et al.'s geometry:
-// models/mujoco/holzbaur2005_elbow.xml). A benchmark, not a test, and not a dependency of the product: it is
-// built only where libmujoco-dev is installed (scripts/bench.sh installs it).
+// models/mujoco/holzbaur2005_elbow.xml). A benchmark, not a test, and not a
+// dependency of the product: it is built only where libmujoco-dev is
+// installed (scripts/bench.sh installs it).
 //
 // The MuJoCo model is generated from our arm model file: the forearm's mass,
 // centre of mass and inertia, gravity, the elbow's axis and range, each

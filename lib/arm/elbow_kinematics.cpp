@@ -2,7 +2,6 @@
 
 #include <Eigen/Geometry>
 
-#include <array>
 #include <string>
 #include <utility>
 
@@ -67,16 +66,15 @@ ElbowKinematics::ElbowKinematics(const ArmModel& model)
   inertia_kg_m2_ =
       axis_.dot(I_com * axis_) + f.mass_kg * axis_.cross(com_m_ - elbow_m_).squaredNorm();
   for (const ArmMuscle& m : model.muscles) routes_.emplace_back(m);
-  std::vector<std::pair<int, int>> first;  // a distinct crossing: (route, crossing)
   for (std::size_t r = 0; r < routes_.size(); ++r) {
     std::vector<int>& of = distinct_of_.emplace_back();
     for (std::size_t c = 0; c < routes_[r].crossings.size(); ++c) {
       std::size_t k = 0;
-      while (k < first.size() &&
-             !sameCrossing(routes_[r], routes_[r].crossings[c], routes_[first[k].first],
-                           routes_[first[k].first].crossings[first[k].second]))
+      while (k < distinct_.size() &&
+             !sameCrossing(routes_[r], routes_[r].crossings[c], routes_[distinct_[k].first],
+                           routes_[distinct_[k].first].crossings[distinct_[k].second]))
         ++k;
-      if (k == first.size()) first.emplace_back(static_cast<int>(r), static_cast<int>(c));
+      if (k == distinct_.size()) distinct_.emplace_back(r, c);
       of.push_back(static_cast<int>(k));
     }
   }
@@ -111,25 +109,17 @@ PathKinematics ElbowKinematics::path(int i, const Eigen::Matrix3d& R) const {
 }
 
 void ElbowKinematics::paths(const Eigen::Matrix3d& R, PathKinematics* out) const {
-  std::array<PathKinematics, kMaxSharedCrossings> known;
-  std::array<bool, kMaxSharedCrossings> done{};
+  thread_local std::vector<PathKinematics> parts;
+  parts.resize(distinct_.size());
+  for (std::size_t d = 0; d < distinct_.size(); ++d) {
+    const ElbowRoute& route = routes_[distinct_[d].first];
+    parts[d] = crossing(route, route.crossings[distinct_[d].second], R);
+  }
   for (std::size_t i = 0; i < routes_.size(); ++i) {
-    const ElbowRoute& route = routes_[i];
-    PathKinematics k{route.constant_length_m, 0.0};
-    for (std::size_t c = 0; c < route.crossings.size(); ++c) {
-      const int d = distinct_of_[i][c];
-      PathKinematics part;
-      if (d < kMaxSharedCrossings && done[static_cast<std::size_t>(d)]) {
-        part = known[static_cast<std::size_t>(d)];
-      } else {
-        part = crossing(route, route.crossings[c], R);
-        if (d < kMaxSharedCrossings) {
-          known[static_cast<std::size_t>(d)] = part;
-          done[static_cast<std::size_t>(d)] = true;
-        }
-      }
-      k.length_m += part.length_m;
-      k.moment_arm_m += part.moment_arm_m;
+    PathKinematics k{routes_[i].constant_length_m, 0.0};
+    for (int d : distinct_of_[i]) {
+      k.length_m += parts[static_cast<std::size_t>(d)].length_m;
+      k.moment_arm_m += parts[static_cast<std::size_t>(d)].moment_arm_m;
     }
     out[i] = k;
   }

@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "arm/arm_model.h"
@@ -87,11 +88,10 @@ class ElbowKinematics {
   /// One crossing's length and moment-arm term.
   PathKinematics crossing(const ElbowRoute& route, const ElbowCrossing& c,
                           const Eigen::Matrix3d& R) const;
-  /// paths() remembers this many distinct crossings and computes any further
-  /// ones per muscle.
-  static constexpr int kMaxSharedCrossings = 64;
-  /// Per route and crossing: the index of the first equal crossing of any
-  /// route (same ends, bodies and cylinder), numbered in order of appearance.
+  /// The distinct crossings (route, crossing), in order of appearance: two
+  /// with the same ends, bodies and cylinder are one.
+  std::vector<std::pair<std::size_t, std::size_t>> distinct_;
+  /// Per route and crossing: its index in distinct_.
   std::vector<std::vector<int>> distinct_of_;
 };
 

@@ -527,10 +527,10 @@ def _select(model, selector):
     return chosen
 
 
-# The defaults of a muscle field not written in the model (Table 1), from the C++ table.
-@functools.lru_cache(maxsize=64)
-def _muscle_defaults(params_json):
-    return ehtm.Muscle(json.loads(params_json)).to_dict()
+def _muscle_defaults(model):
+    """Each muscle's full fields, by id: the defaults of those not written in
+    the model (Table 1), from the C++ table. Read once, into the base."""
+    return {m["id"]: ehtm.Muscle(m["params"]).to_dict() for m in model["muscles"]}
 
 
 def _with_own_muscle_params(model):
@@ -543,16 +543,6 @@ def _with_own_muscle_params(model):
             p["activation"] = dict(p["activation"])
         muscles.append(dict(m, params=p))
     return dict(model, muscles=muscles)
-
-
-def _defaults_of(base, muscle_id):
-    """A base muscle's full fields (Table 1's defaults filled in); run_chunk
-    reads them once a chunk into base["muscle_defaults"]."""
-    known = base.get("muscle_defaults")
-    if known is not None:
-        return known[muscle_id]
-    params = next(m["params"] for m in base["model"]["muscles"] if m["id"] == muscle_id)
-    return _muscle_defaults(json.dumps(params, sort_keys=True))
 
 
 def _apply(values, params, base):
@@ -575,7 +565,7 @@ def _apply(values, params, base):
                     if key in target:
                         current = target[key]
                     else:
-                        full = _defaults_of(base, m["id"])
+                        full = base["muscle_defaults"][m["id"]]
                         current = full["activation"][key] if len(parts) == 4 else full[key]
                     target[key] = current * v
                 else:
@@ -646,10 +636,6 @@ def run_chunk(base, params, outputs, chunk):
     """A chunk on a worker: [(sample id, values)] -> rows (id, values, outputs, error)."""
     if base["kind"] in ("kistemaker", "simulate") and "arm" not in base:
         base = dict(base, arm=_worker_arm(json.dumps(base["model"], sort_keys=True)))
-    if base["kind"] in ("kistemaker", "simulate") and "muscle_defaults" not in base:
-        base = dict(base, muscle_defaults={
-            m["id"]: _muscle_defaults(json.dumps(m["params"], sort_keys=True))
-            for m in base["model"]["muscles"]})
     rows = []
     for sample_id, values in chunk:
         outs, error = evaluate(values, params, outputs, base)
@@ -674,7 +660,8 @@ def prepare_base(study, out_dir, log):
     if b["kind"] == "simulate":
         # Checked once on the client: a bad base is an input error before any worker.
         ehtm.Arm(model).simulate(protocol)
-        return {"kind": "simulate", "model": model, "protocol": protocol}
+        return {"kind": "simulate", "model": model, "protocol": protocol,
+                "muscle_defaults": _muscle_defaults(model)}
     if b["equilibria"]:
         eps = _read_json(b["equilibria"])
     else:
@@ -688,6 +675,7 @@ def prepare_base(study, out_dir, log):
     labels = ehtm._ehtm.kistemaker_row_labels(protocol)
     protocol.setdefault("controllers", labels)  # the default rows, written out for row.* paths
     return {"kind": "kistemaker", "model": model, "protocol": protocol, "equilibria": eps,
+            "muscle_defaults": _muscle_defaults(model),
             "controller": b["controller"], "row_index": labels.index(b["controller"])}
 
 
