@@ -112,8 +112,8 @@ std::string mjcf(const ArmModel& model) {
   std::ostringstream x;
   x.precision(17);
   x << "<mujoco model=\"" << model.name << "\">\n<compiler angle=\"radian\"/>\n"
-    << "<option timestep=\"0.001\" gravity=\""
-    << vec(model.gravity_m_s2) << "\"/>\n<worldbody>\n";
+    << "<option timestep=\"0.001\" gravity=\"" << vec(model.gravity_m_s2)
+    << "\"/>\n<worldbody>\n";
   std::ostringstream forearm_sites, tendons, actuators;
   forearm_sites.precision(17);
   for (const ArmMuscle& m : model.muscles) {
@@ -230,38 +230,50 @@ struct MujocoRun {
   double wall_s{};
   double end_angle_deg{};
   long steps{};
+  std::vector<double> angle_deg;  ///< every kOutputStep_s from the start
 };
 
+// The grid on which runs are compared [s] (the protocol's output step).
+constexpr double kOutputStep_s = 0.01;
+
 // The protocol's open-loop stimulations for `end_time_s` at MuJoCo's fixed
-// step, each actuator driven by our muscle of its name.
+// step `dt_s` (a divisor of kOutputStep_s), each actuator driven by our
+// muscle of its name; `reps` timed repetitions.
 MujocoRun runMujoco(const ArmModel& model, MujocoElbow elbow, const ArmSetup& alpha,
-                    double start_angle_rad, double end_time_s, int integrator) {
+                    double start_angle_rad, double end_time_s, int integrator,
+                    double dt_s = 1e-3, int reps = kRepetitions) {
   MujocoArm arm;
   load(model, elbow, integrator, &arm);
+  arm.m->opt.timestep = dt_s;
+  const long per_output = std::lround(kOutputStep_s / dt_s);
   std::vector<std::size_t> ours;
   for (int i = 0; i < arm.m->nu; ++i) {
     const std::string name = mj_id2name(arm.m, mjOBJ_ACTUATOR, i);
     std::size_t k = 0;
     while (k < model.muscles.size() && model.muscles[k].id != name) ++k;
     if (k == model.muscles.size())
-      throw std::runtime_error("MuJoCo actuator " + name + " is none of the arm's muscles");
+      throw std::runtime_error("MuJoCo actuator " + name +
+                               " is none of the arm's muscles");
     ours.push_back(k);
   }
   std::vector<double> best;
   MujocoRun run;
-  for (int rep = 0; rep < kRepetitions; ++rep) {
+  for (int rep = 0; rep < reps; ++rep) {
     mj_resetData(arm.m, arm.d);
     arm.d->qpos[0] = start_angle_rad;
     for (int i = 0; i < arm.m->nu; ++i)
-      arm.d->act[i] = alpha.controllers[ours[static_cast<std::size_t>(i)]].stim_open.value(-1);
+      arm.d->act[i] =
+          alpha.controllers[ours[static_cast<std::size_t>(i)]].stim_open.value(-1);
+    run.angle_deg.assign(1, start_angle_rad / kRadPerDeg);
     const auto t0 = std::chrono::steady_clock::now();
     long steps = 0;
     while (arm.d->time < end_time_s - 1e-9) {
       for (int i = 0; i < arm.m->nu; ++i)
         arm.d->ctrl[i] =
-            alpha.controllers[ours[static_cast<std::size_t>(i)]].stim_open.value(arm.d->time);
+            alpha.controllers[ours[static_cast<std::size_t>(i)]].stim_open.value(
+                arm.d->time);
       mj_step(arm.m, arm.d);
-      ++steps;
+      if (++steps % per_output == 0) run.angle_deg.push_back(arm.d->qpos[0] / kRadPerDeg);
     }
     best.push_back(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
@@ -270,6 +282,69 @@ MujocoRun runMujoco(const ArmModel& model, MujocoElbow elbow, const ArmSetup& al
   }
   run.wall_s = bench::median(best);
   return run;
+}
+
+double largestDifference(const std::vector<double>& a, const std::vector<double>& b) {
+  double d = 0;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
+    d = std::max(d, std::fabs(a[i] - b[i]));
+  return d;
+}
+
+// The largest angle error [deg] of our run against rk_merson 1e-9 on the
+// output grid (the accuracy benchmark's measure).
+double ourAngleError(const ArmModel& model, const EquilibriumSet& eps,
+                     ControllerType type, const KistemakerProtocol& p,
+                     const KistemakerRun& run) {
+  KistemakerProtocol tight = p;
+  tight.integrator = {IntegratorKind::kRungeKuttaMerson, 1e-9};
+  const KistemakerRun ref = runKistemaker(model, eps, type, tight, {});
+  double d = 0;
+  for (std::size_t i = 0; i < ref.angle_deg.t.size(); ++i)
+    d = std::max(d, std::fabs(sampleAt(run.angle_deg, ref.angle_deg.t[i]) -
+                              ref.angle_deg.value[i]));
+  return d;
+}
+
+// MuJoCo's own accuracy on its model: Euler and RK4 at steps of 1 ms / 2^k
+// against RK4 at 1/128 ms (which RK4 at 1/64 ms meets to the printed
+// difference), so that the ratio can also be read at equal accuracy.
+struct MujocoStepRun {
+  int integrator;
+  double dt_s, wall_s, error_deg;
+};
+struct MujocoAccuracy {
+  double reference_check_deg{};
+  std::vector<MujocoStepRun> runs;
+};
+
+MujocoAccuracy mujocoAccuracy(const ArmModel& model, MujocoElbow elbow,
+                              const ArmSetup& alpha, double start, double end_time_s) {
+  const auto run = [&](int integrator, double dt, int reps) {
+    return runMujoco(model, elbow, alpha, start, end_time_s, integrator, dt, reps);
+  };
+  MujocoAccuracy a;
+  const MujocoRun ref = run(mjINT_RK4, 1e-3 / 128, 1);
+  a.reference_check_deg =
+      largestDifference(run(mjINT_RK4, 1e-3 / 64, 1).angle_deg, ref.angle_deg);
+  for (int integrator : {mjINT_EULER, mjINT_RK4}) {
+    for (int k = 0; k <= (integrator == mjINT_EULER ? 6 : 2); ++k) {
+      const double dt = 1e-3 / (1 << k);
+      const MujocoRun r = run(integrator, dt, k < 3 ? 7 : 3);
+      a.runs.push_back(
+          {integrator, dt, r.wall_s, largestDifference(r.angle_deg, ref.angle_deg)});
+    }
+  }
+  return a;
+}
+
+// The first (longest-step, fastest) run of `integrator` whose error is at most
+// `error_deg`; nullptr if none is.
+const MujocoStepRun* firstWithin(const MujocoAccuracy& a, int integrator,
+                                 double error_deg) {
+  for (const MujocoStepRun& r : a.runs)
+    if (r.integrator == integrator && r.error_deg <= error_deg) return &r;
+  return nullptr;
 }
 
 // Arm26 beside MuJoCo (issue 23): the chain generated from the read model's
@@ -553,6 +628,59 @@ void runArm26Peer() {
       rows.back()[1], rows.back()[3], shoulder, elbow);
 }
 
+// One of our runs at the default integrator: its time, its largest angle
+// error against rk_merson 1e-9, and issue 25's accuracy target for it.
+struct OurDefault {
+  const char* label;
+  double wall_s, error_deg, target_deg;
+};
+
+// The ratios at equal accuracy: each of our default runs against MuJoCo's
+// fastest fixed-step run (Euler or RK4, 1 ms / 2^k) whose error against its
+// own converged run is within our run's accuracy target, on each model.
+void printEqualAccuracy(const ArmModel& model, const ArmSetup& alpha, double start,
+                        double end_time_s, const std::vector<OurDefault>& ours) {
+  const MujocoElbow elbows[] = {MujocoElbow::kGenerated, MujocoElbow::kHolzbaur};
+  const char* names[] = {"generated", "Holzbaur"};
+  MujocoAccuracy acc[2];
+  std::printf(
+      "\nAccuracy of each run: the largest angle error on the 10 ms grid against the "
+      "same model's converged run (MuJoCo: RK4 at 1/128 ms; ehtm-arm: rk_merson 1e-9), "
+      "alpha stimulations for MuJoCo\n\n| MuJoCo model | integrator | step | error (deg) "
+      "| wall time |\n|---|---|---|---|---|\n");
+  for (int m = 0; m < 2; ++m) {
+    acc[m] = mujocoAccuracy(model, elbows[m], alpha, start, end_time_s);
+    for (const MujocoStepRun& r : acc[m].runs)
+      std::printf("| %s | %s | 1/%ld ms | %.3g | %.2f ms |\n", names[m],
+                  r.integrator == mjINT_EULER ? "Euler" : "RK4",
+                  std::lround(1e-3 / r.dt_s), r.error_deg, 1e3 * r.wall_s);
+    std::printf("| %s | RK4 1/64 ms against the reference | | %.2g | |\n", names[m],
+                acc[m].reference_check_deg);
+  }
+  std::printf(
+      "\nehtm-arm's default runs at equal accuracy: each against MuJoCo's fastest run "
+      "above whose error is within the run's accuracy target\n\n| ehtm-arm case | error "
+      "(deg) | target (deg) | ehtm-arm | MuJoCo, generated | ratio | MuJoCo, Holzbaur | "
+      "ratio |\n|---|---|---|---|---|---|---|---|\n");
+  for (const OurDefault& o : ours) {
+    std::printf("| %s | %.2g | %g | %.2f ms", o.label, o.error_deg, o.target_deg,
+                1e3 * o.wall_s);
+    for (const MujocoAccuracy& a : acc) {
+      const MujocoStepRun* e = firstWithin(a, mjINT_EULER, o.target_deg);
+      const MujocoStepRun* r = firstWithin(a, mjINT_RK4, o.target_deg);
+      const MujocoStepRun* best = !e ? r : !r ? e : (e->wall_s < r->wall_s ? e : r);
+      if (best)
+        std::printf(" | %s 1/%ld ms, %.2f ms | %.2f",
+                    best->integrator == mjINT_EULER ? "Euler" : "RK4",
+                    std::lround(1e-3 / best->dt_s), 1e3 * best->wall_s,
+                    o.wall_s / best->wall_s);
+      else
+        std::printf(" | none within %g deg | ", o.target_deg);
+    }
+    std::printf(" |\n");
+  }
+}
+
 int runPeers(const std::string& eps_path) {
   const ArmModel female = readArmModel("models/viva_female_arm.json");
   const KistemakerProtocol protocol =
@@ -596,6 +724,7 @@ int runPeers(const std::string& eps_path) {
     ControllerType type;
     double delay_s;
   };
+  std::vector<OurDefault> defaults;
   for (IntegratorKind kind :
        {IntegratorKind::kRungeKuttaMerson, IntegratorKind::kRosenbrockW,
         IntegratorKind::kDormandPrince}) {
@@ -614,8 +743,12 @@ int runPeers(const std::string& eps_path) {
                   integratorName(kind), p.integrator.accuracy, 1e3 * wall,
                   run.stats.steps, run.stats.realizations, wall / generated,
                   wall / holzbaur);
+      if (kind == IntegratorSettings{}.kind)
+        defaults.push_back({c.label, wall, ourAngleError(female, eps, c.type, p, run),
+                            c.delay_s > 0 ? 0.02 : 0.01});
     }
   }
+  printEqualAccuracy(female, alpha, start, protocol.end_time_s, defaults);
   double wall = 0;
   const KistemakerRun ours = bench::timedKistemaker(female, eps, ControllerType::kAlpha,
                                                     protocol, &wall, kRepetitions);
