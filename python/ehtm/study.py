@@ -8,8 +8,8 @@ random, seeded) or `sensitivity` (Saltelli's scheme with OpenTURNS: first-order
 and total Sobol indices with bootstrap confidence intervals).
 
 Samples go to Dask workers in chunks: an embedded LocalCluster on 127.0.0.1 by
-default (one worker process per core), or any running `dask scheduler` by its
-address. Rows are appended to `results.csv.part` as chunks arrive (flushed and
+default (one in-process worker with a thread per core: the C++ runs release the
+GIL), or any running `dask scheduler` by its address. Rows are appended to `results.csv.part` as chunks arrive (flushed and
 synced per chunk); `--resume` skips the sample ids already there. When every
 sample is in, `results.csv` is written sorted by sample id, so the same study
 and seed give the same file whatever the number of workers. A sample that
@@ -844,15 +844,18 @@ def _run_on_dask(study, base, pending, partial, done, workers, scheduler, securi
     else:
         n = workers or os.cpu_count() or 1
         try:
-            cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+            # Threads, not processes: every sample's run is C++ that releases
+            # the GIL, so threads run in parallel without the worker processes'
+            # start (about 0.8 s of a quick study) or a copy of the base each.
+            cluster = LocalCluster(n_workers=1, threads_per_worker=n, processes=False,
                                    host="127.0.0.1", dashboard_address=None, security=security,
-                                   protocol="tls://" if security else None)
+                                   protocol="tls://" if security else "tcp://")
             client = Client(cluster, security=security)
         except (OSError, ValueError) as e:  # ssl.SSLError is an OSError
             raise InputError(f"the local cluster did not start: {e} (--tls-* files?)") from None
-        where = f"a local cluster of {n} worker processes on 127.0.0.1"
-    n_workers = len(client.scheduler_info()["workers"])
-    log(f"running on {where} ({n_workers} workers), chunks of {study['chunk_size']}")
+        where = f"a local cluster of {n} worker threads on 127.0.0.1"
+    n_workers = sum(w["nthreads"] for w in client.scheduler_info()["workers"].values())
+    log(f"running on {where} ({n_workers} worker threads), chunks of {study['chunk_size']}")
     t_cluster = time.monotonic() - t0
     # The task by its importable name: under `python3 -m ehtm.study` this
     # module is __main__, which a worker's __main__ is not.
@@ -917,7 +920,7 @@ def main(argv=None):
     run = sub.add_parser("run", help="run a study file")
     run.add_argument("study", help="the study file (JSON)")
     run.add_argument("--out", required=True, help="output folder")
-    run.add_argument("--workers", type=int, help="local worker processes (default: one per core)")
+    run.add_argument("--workers", type=int, help="threads of the local worker (default: one per core)")
     run.add_argument("--scheduler", help="address of a running dask scheduler, "
                      "e.g. tcp://HOST:8786 or tls://HOST:8786")
     run.add_argument("--quick", action="store_true", help="the study's quick_size")

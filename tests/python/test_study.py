@@ -103,7 +103,7 @@ def test_a_real_cluster_on_localhost_gives_the_one_worker_results(tmp_path):
         remote = run_cli("run", s, "--out", str(tmp_path / "remote"), "--scheduler", address,
                          "--no-progress")
         assert remote.returncode == 0, remote.stderr
-        assert "(2 workers)" in remote.stderr
+        assert "(2 worker threads)" in remote.stderr
     finally:
         for p in procs:
             p.terminate()
