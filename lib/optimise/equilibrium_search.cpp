@@ -3,6 +3,7 @@
 #include "common/interrupt.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -80,7 +81,7 @@ struct Problem {
   std::vector<int> group_of_muscle;  ///< index into the group vector
   std::vector<int> free_groups;      ///< groups that are variables, in order
   std::vector<double> fixed_value;   ///< per group: its fixed stimulation, or -1
-  long evaluations = 0, failures = 0;
+  std::atomic<long> evaluations{0}, failures{0};  // the starts run in parallel
 
   std::vector<double> groupStim(const double* x) const {
     std::vector<double> u = fixed_value;
@@ -155,7 +156,6 @@ TargetResult searchAngle(const ArmModel& model, double angle_deg, unsigned seed,
         const double residual = std::fabs(balance(n, u.data(), nullptr, &problem));
         return std::pair{objective(n, u.data(), nullptr, &problem), residual};
       },
-      [&] { return problem.evaluations; },
       where,
       "|torque| [N m]"};
   const std::vector<double> best_u =

@@ -1,6 +1,7 @@
 #include "optimise/model_equilibrium.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -35,7 +36,7 @@ struct Problem {
   const SearchOptions* options;
   std::vector<int> free_muscles;    ///< muscles that are variables, in order
   std::vector<double> fixed_value;  ///< per muscle: its fixed stimulation, or -1
-  long evaluations = 0, failures = 0;
+  std::atomic<long> evaluations{0}, failures{0};  // the starts run in parallel
 
   std::vector<double> stim(const double* x) const {
     std::vector<double> u = fixed_value;
@@ -122,7 +123,6 @@ TargetResult searchPosture(const MultibodyModel& model,
         const double residual = largestImbalance(problem, x);
         return std::pair{objective(n, x.data(), nullptr, &problem), residual};
       },
-      [&] { return problem.evaluations; },
       where,
       "largest imbalance"};
   const std::vector<double> best_x =

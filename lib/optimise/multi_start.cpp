@@ -14,14 +14,16 @@ std::vector<double> multiStart(const MultiStartProblem& problem, unsigned seed,
                                const SearchOptions& options, std::mutex& print,
                                std::chrono::steady_clock::time_point start) {
   const unsigned n = problem.variables;
+  // Every start's point first, in the order the seed gives them, so that the
+  // starts can run on any thread.
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  double best = std::numeric_limits<double>::infinity();
-  std::vector<double> best_x;
-  for (int k = 0; k <= options.starts; ++k) {
-    std::vector<double> x(n, 0.3);
-    if (k > 0)
-      for (double& v : x) v = unit(rng);
+  std::vector<std::vector<double>> x(static_cast<std::size_t>(options.starts) + 1,
+                                     std::vector<double>(n, 0.3));
+  for (std::size_t k = 1; k < x.size(); ++k)
+    for (double& v : x[k]) v = unit(rng);
+  std::vector<std::pair<double, double>> judged(x.size());
+  parallelFor(x.size(), options.threads, [&](std::size_t k) {
     nlopt::opt opt(nlopt::LN_COBYLA, n);
     opt.set_lower_bounds(std::vector<double>(n, 0.0));
     opt.set_upper_bounds(std::vector<double>(n, 1.0));
@@ -30,25 +32,29 @@ std::vector<double> multiStart(const MultiStartProblem& problem, unsigned seed,
     opt.set_maxeval(kEvaluationsPerStart);
     double value = 0;
     try {
-      opt.optimize(x, value);
+      opt.optimize(x[k], value);
     } catch (const std::exception&) {
       // COBYLA ends with roundoff or a limit: x holds its last point; judged below.
     }
     checkInterrupt();  // between starts: NLopt would swallow it inside
-    const auto [v, residual] = problem.judge(x);
-    if (residual < kFeasibleResidual && v < best) {
-      best = v;
-      best_x = x;
-    }
+    judged[k] = problem.judge(x[k]);
     if (!options.quiet) {
       std::lock_guard<std::mutex> lock(print);
-      std::fprintf(stderr,
-                   "  %s start %d/%d: objective %.6g, %s %.2e, best %.6g, %ld "
-                   "evaluations, %.2f s\n",
-                   problem.where.c_str(), k + 1, options.starts + 1, v,
-                   problem.residual_name.c_str(), residual, best, problem.evaluations(),
+      std::fprintf(stderr, "  %s start %zu/%zu: objective %.6g, %s %.2e, %.2f s\n",
+                   problem.where.c_str(), k + 1, x.size(), judged[k].first,
+                   problem.residual_name.c_str(), judged[k].second,
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
                        .count());
+    }
+  });
+  // The best feasible point, the first of equals in the starts' order.
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<double> best_x;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    const auto [v, residual] = judged[k];
+    if (residual < kFeasibleResidual && v < best) {
+      best = v;
+      best_x = x[k];
     }
   }
   return best_x;

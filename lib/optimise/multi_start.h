@@ -19,12 +19,12 @@ namespace ehtm {
 
 /// One start's problem: the objective and the constraints are set on `opt`
 /// by `setup`; `judge` gives a point's objective and its largest constraint
-/// violation (after the run, not counted as an evaluation of the search).
+/// violation (after the run). Both are called from several threads at once
+/// (the starts run in parallel): what they share must be read-only or atomic.
 struct MultiStartProblem {
   unsigned variables{0};
   std::function<void(nlopt::opt&)> setup;
   std::function<std::pair<double, double>(const std::vector<double>&)> judge;
-  std::function<long()> evaluations;  ///< for the progress line
   std::string where;                  ///< names the target in the progress line
   std::string residual_name;          ///< "|torque|", "largest imbalance"
 };
@@ -38,7 +38,9 @@ inline constexpr int kEvaluationsPerStart = 10000;
 
 /// The best point whose violation is below kFeasibleResidual, from the
 /// fixed start (0.3 each) and options.starts random ones in [0, 1] drawn
-/// from `seed`; empty if none is feasible. Ctrl-C is checked between starts.
+/// from `seed` (the first of equals in that order); empty if none is
+/// feasible. The starts run on options.threads threads; the result does not
+/// depend on their number. Ctrl-C is checked after each start.
 inline constexpr double kFeasibleResidual = 1e-4;
 std::vector<double> multiStart(const MultiStartProblem& problem, unsigned seed,
                                const SearchOptions& options, std::mutex& print,
