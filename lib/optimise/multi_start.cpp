@@ -24,6 +24,7 @@ std::vector<double> multiStart(const MultiStartProblem& problem, unsigned seed,
     for (double& v : x[k]) v = unit(rng);
   std::vector<std::pair<double, double>> judged(x.size());
   parallelFor(x.size(), options.threads, [&](std::size_t k) {
+    checkInterrupt();  // no start begins after Ctrl-C
     nlopt::opt opt(nlopt::LN_COBYLA, n);
     opt.set_lower_bounds(std::vector<double>(n, 0.0));
     opt.set_upper_bounds(std::vector<double>(n, 1.0));
@@ -36,7 +37,7 @@ std::vector<double> multiStart(const MultiStartProblem& problem, unsigned seed,
     } catch (const std::exception&) {
       // COBYLA ends with roundoff or a limit: x holds its last point; judged below.
     }
-    checkInterrupt();  // between starts: NLopt would swallow it inside
+    checkInterrupt();  // NLopt would swallow it inside
     judged[k] = problem.judge(x[k]);
     if (!options.quiet) {
       std::lock_guard<std::mutex> lock(print);

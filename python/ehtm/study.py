@@ -20,6 +20,7 @@ The file format is declared once, in FIELDS below; `ehtm-study format` prints it
 """
 
 import argparse
+import concurrent.futures
 import copy
 import csv
 import functools
@@ -27,6 +28,7 @@ import io
 import json
 import math
 import os
+import signal
 import sys
 import time
 
@@ -34,7 +36,7 @@ import numpy as np
 
 import ehtm
 from ehtm import InputError
-from ehtm.study_report import write_atomic, write_report
+from ehtm.study_report import keeps_ctrl_c, write_atomic, write_report
 
 METHODS = ("grid", "sample", "sensitivity")
 SAMPLERS = ("sobol", "random")
@@ -484,8 +486,7 @@ def _to_range(u, q):
     return lo + u * (hi - lo)
 
 
-def _distribution(study):
-    import openturns as ot
+def _distribution(ot, study):
     marginals = []
     for q in study["parameters"]:
         lo, hi = q["range"]
@@ -509,9 +510,14 @@ def make_samples(study, size):
         else:
             u = np.random.default_rng(study["seed"]).random((size, d))
         return np.array([[_to_range(x, q) for x, q in zip(row, params)] for row in u])
+    return _saltelli_design(study, size)
+
+
+@keeps_ctrl_c
+def _saltelli_design(study, size):
     import openturns as ot
     ot.RandomGenerator.SetSeed(study["seed"])
-    design = ot.SobolIndicesExperiment(_distribution(study), size, False).generate()
+    design = ot.SobolIndicesExperiment(_distribution(ot, study), size, False).generate()
     return np.array(design)
 
 
@@ -796,8 +802,6 @@ def run_study(path, out_dir, workers=None, scheduler=None, quick=False, resume=F
     log(f"{study['method']} study of {len(study['parameters'])} parameters: {len(samples)} "
         f"samples (seed {study['seed']}), outputs {', '.join(study['outputs'])}")
     started = time.monotonic()
-    base = prepare_base(study, out_dir, log)
-    check_parameters(study, base)
     done = read_partial(partial, study) if resume else {}
     if resume and not done and os.path.exists(final):
         done = read_partial(final, study)
@@ -806,12 +810,28 @@ def run_study(path, out_dir, workers=None, scheduler=None, quick=False, resume=F
             raise InputError(f"{partial}: sample {sample_id} is not this study's (another seed, "
                              "size or --quick?)")
     pending = [(i, samples[i].tolist()) for i in range(len(samples)) if i not in done]
-    if done:
-        log(f"resuming: {len(done)} samples done, {len(pending)} to go")
     timings = {"samples": len(samples), "run": len(pending)}
-    if pending:
-        timings.update(_run_on_dask(study, base, pending, partial, done, workers, scheduler,
-                                    security, progress, log))
+    # The cluster starts (or the scheduler is reached) on a thread while the
+    # base's equilibria are found here: their C++ releases the GIL.
+    with concurrent.futures.ThreadPoolExecutor(1) as pool:
+        # The pool's thread, and Dask's threads started from it, never take
+        # Ctrl-C: the main thread does (a thread's mask is its creator's).
+        signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+        try:
+            connecting = pool.submit(_connect, workers, scheduler, security) if pending else None
+        finally:
+            signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+        try:
+            base = prepare_base(study, out_dir, log)
+            check_parameters(study, base)
+            if done:
+                log(f"resuming: {len(done)} samples done, {len(pending)} to go")
+            if connecting:
+                timings.update(_run_on_dask(study, base, pending, partial, done, connecting,
+                                            progress, log))
+        finally:
+            if connecting:
+                _disconnect(connecting)
     rows = [done[i] for i in sorted(done)]
     lines = io.StringIO()
     w = csv.writer(lines, lineterminator="\n")
@@ -830,81 +850,91 @@ def run_study(path, out_dir, workers=None, scheduler=None, quick=False, resume=F
     return result
 
 
-def _run_on_dask(study, base, pending, partial, done, workers, scheduler, security, progress,
-                 log):
-    from distributed import Client, LocalCluster, as_completed
-    cluster = None
+def _connect(workers, scheduler, security):
+    """(client, cluster or None, where, seconds taken)."""
+    from distributed import Client, LocalCluster
     t0 = time.monotonic()
     if scheduler:
         try:
             client = Client(scheduler, security=security, timeout=30)
         except (OSError, TimeoutError, ValueError) as e:
             raise InputError(f"--scheduler {scheduler}: cannot connect ({e})") from None
-        where = f"scheduler {scheduler}"
-    else:
-        n = workers or os.cpu_count() or 1
-        try:
-            # Threads, not processes: every sample's run is C++ that releases
-            # the GIL, so threads run in parallel without the worker processes'
-            # start (about 0.8 s of a quick study) or a copy of the base each.
-            cluster = LocalCluster(n_workers=1, threads_per_worker=n, processes=False,
-                                   host="127.0.0.1", dashboard_address=None, security=security,
-                                   protocol="tls://" if security else "tcp://")
-            client = Client(cluster, security=security)
-        except (OSError, ValueError) as e:  # ssl.SSLError is an OSError
-            raise InputError(f"the local cluster did not start: {e} (--tls-* files?)") from None
-        where = f"a local cluster of {n} worker threads on 127.0.0.1"
+        return client, None, f"scheduler {scheduler}", time.monotonic() - t0
+    n = workers or os.cpu_count() or 1
+    try:
+        # Threads, not processes: every sample's run is C++ that releases
+        # the GIL, so threads run in parallel without the worker processes'
+        # start (about 0.8 s of a quick study) or a copy of the base each.
+        cluster = LocalCluster(n_workers=1, threads_per_worker=n, processes=False,
+                               host="127.0.0.1", dashboard_address=None, security=security,
+                               protocol="tls://" if security else "tcp://")
+        client = Client(cluster, security=security)
+    except (OSError, ValueError) as e:  # ssl.SSLError is an OSError
+        raise InputError(f"the local cluster did not start: {e} (--tls-* files?)") from None
+    return client, cluster, f"a local cluster of {n} worker threads on 127.0.0.1", \
+        time.monotonic() - t0
+
+
+def _disconnect(connecting):
+    """Closes what _connect opened (once it has: a failed start opened nothing,
+    and its error is _run_on_dask's to raise, or the base's went first)."""
+    try:
+        client, cluster, _, _ = connecting.result()
+    except Exception:  # noqa: BLE001
+        return
+    client.close()
+    if cluster is not None:
+        cluster.close()
+
+
+def _run_on_dask(study, base, pending, partial, done, connecting, progress, log):
+    from distributed import as_completed
+    client, _, where, t_cluster = connecting.result()
     n_workers = sum(w["nthreads"] for w in client.scheduler_info()["workers"].values())
     log(f"running on {where} ({n_workers} worker threads), chunks of {study['chunk_size']}")
-    t_cluster = time.monotonic() - t0
     # The task by its importable name: under `python3 -m ehtm.study` this
     # module is __main__, which a worker's __main__ is not.
     from ehtm.study import run_chunk as task
-    try:
-        base_future = client.scatter(base, broadcast=True)
-        k = study["chunk_size"]
-        chunks = (pending[i:i + k] for i in range(0, len(pending), k))
+    base_future = client.scatter(base, broadcast=True)
+    k = study["chunk_size"]
+    chunks = (pending[i:i + k] for i in range(0, len(pending), k))
 
-        def submit(chunk):
-            return client.submit(task, base_future, study["parameters"], study["outputs"], chunk,
-                                 pure=False)
+    def submit(chunk):
+        return client.submit(task, base_future, study["parameters"], study["outputs"], chunk,
+                             pure=False)
 
-        # A bounded number of chunks in flight, so that a study of millions of
-        # samples never holds them all in the scheduler (or here) at once.
-        in_flight = max(4, 4 * n_workers)
-        futures = as_completed([submit(c) for _, c in zip(range(in_flight), chunks)])
-        new_file = not os.path.exists(partial) or os.path.getsize(partial) == 0
-        bar = None
-        if progress:
-            from tqdm import tqdm
-            bar = tqdm(total=len(pending) + len(done), initial=len(done), unit="sample",
-                       file=sys.stderr, smoothing=0.1)
-        t1 = time.monotonic()
-        with open(partial, "w" if new_file else "a", newline="") as f:
-            w = csv.writer(f, lineterminator="\n")
-            if new_file:  # on the disk before any chunk, so that a resume finds it
-                w.writerow(_header(study))
-                f.flush()
-                os.fsync(f.fileno())
-            for future in futures:
-                chunk_rows = future.result()
-                following = next(chunks, None)
-                if following is not None:
-                    futures.add(submit(following))
-                for r in chunk_rows:
-                    w.writerow(_format_row(r))
-                    done[r[0]] = r
-                f.flush()
-                os.fsync(f.fileno())
-                if bar:
-                    bar.update(len(chunk_rows))
-        if bar:
-            bar.close()
-        t_run = time.monotonic() - t1
-    finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
+    # A bounded number of chunks in flight, so that a study of millions of
+    # samples never holds them all in the scheduler (or here) at once.
+    in_flight = max(4, 4 * n_workers)
+    futures = as_completed([submit(c) for _, c in zip(range(in_flight), chunks)])
+    new_file = not os.path.exists(partial) or os.path.getsize(partial) == 0
+    bar = None
+    if progress:
+        from tqdm import tqdm
+        bar = tqdm(total=len(pending) + len(done), initial=len(done), unit="sample",
+                   file=sys.stderr, smoothing=0.1)
+    t1 = time.monotonic()
+    with open(partial, "w" if new_file else "a", newline="") as f:
+        w = csv.writer(f, lineterminator="\n")
+        if new_file:  # on the disk before any chunk, so that a resume finds it
+            w.writerow(_header(study))
+            f.flush()
+            os.fsync(f.fileno())
+        for future in futures:
+            chunk_rows = future.result()
+            following = next(chunks, None)
+            if following is not None:
+                futures.add(submit(following))
+            for r in chunk_rows:
+                w.writerow(_format_row(r))
+                done[r[0]] = r
+            f.flush()
+            os.fsync(f.fileno())
+            if bar:
+                bar.update(len(chunk_rows))
+    if bar:
+        bar.close()
+    t_run = time.monotonic() - t1
     return {"cluster_s": t_cluster, "run_s": t_run, "workers": n_workers,
             "rate_per_s": len(pending) / t_run if t_run > 0 else math.nan}
 

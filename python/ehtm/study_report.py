@@ -2,10 +2,36 @@
 OpenTURNS from Saltelli's design (the study's estimator, bootstrap
 intervals), indices.csv, indices.md, indices.png and report.md."""
 
+import functools
 import math
 import os
+import signal
+import threading
 
 import numpy as np
+
+
+def keeps_ctrl_c(f):
+    """f, which uses OpenTURNS, with Python's Ctrl-C kept. Each call into
+    OpenTURNS (a destructor's too) installs a SIGINT handler of its own,
+    which throws a C++ exception wherever the signal lands: an abort, exit
+    134, even in a study waiting on its workers. So Ctrl-C waits while f
+    runs, and Python's handler is put back once f has returned (its
+    OpenTURNS objects gone): the KeyboardInterrupt comes then."""
+    @functools.wraps(f)
+    def call(*args, **kwargs):
+        main = threading.current_thread() is threading.main_thread()
+        handler = signal.getsignal(signal.SIGINT) if main else None
+        if main:
+            signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+        try:
+            return f(*args, **kwargs)
+        finally:
+            if main:
+                if handler is not None:
+                    signal.signal(signal.SIGINT, handler)
+                signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+    return call
 
 
 ESTIMATOR_NAMES = {"saltelli": "Saltelli", "martinez": "Martinez", "jansen": "Jansen",
@@ -22,6 +48,7 @@ def write_atomic(path, text):
     os.replace(path + ".part", path)
 
 
+@keeps_ctrl_c
 def sobol_indices(study, samples, outputs_matrix, size):
     """First-order and total indices with their intervals, per output:
     {output: {"first": [...], "first_lo": [...], ...}} or {output: {"error": text}}."""

@@ -152,6 +152,30 @@ def test_a_killed_study_resumes_with_nothing_lost_or_twice(tmp_path):
     assert not partial.exists()
 
 
+def test_ctrl_c_ends_a_sensitivity_study_with_130_and_its_rows_kept(tmp_path):
+    # OpenTURNS (the design) installs a SIGINT handler of its own that aborted.
+    s = fixture_study(tmp_path, method="sensitivity", size=256, chunk_size=2)
+    out = tmp_path / "out"
+    partial = out / "results.csv.part"
+    p = subprocess.Popen([sys.executable, "-m", "ehtm.study", "run", s, "--out", str(out),
+                          "--workers", "1", "--no-progress"], env=ENV,
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         start_new_session=True)
+    try:
+        deadline = time.monotonic() + 60
+        while not (partial.exists() and len(partial.read_text().splitlines()) > 3):
+            assert p.poll() is None and time.monotonic() < deadline, "no rows came"
+            time.sleep(0.01)
+        os.kill(p.pid, signal.SIGINT)
+        _, err = p.communicate(timeout=30)
+    finally:
+        if p.poll() is None:
+            os.killpg(p.pid, signal.SIGKILL)
+    assert p.returncode == 130, err
+    assert "interrupted" in err and "results.csv.part" in err
+    assert len(read_rows(partial)) > 3 and not (out / "results.csv").exists()
+
+
 def test_a_failed_sample_is_recorded_and_the_study_goes_on(tmp_path):
     s = fixture_study(tmp_path, method="grid", parameters=[
         {"name": "l_SEE0", "path": "muscles.BRAC.l_SEE0", "mode": "scale", "range": [1.0, 3.0],
