@@ -95,6 +95,25 @@ TEST(EquilibriumSearch, FemaleArmReachesTheThreeAnglesAndTheFileHoldsAgain) {
   }
 }
 
+// The starts of each target run in parallel; the best is chosen in the
+// starts' order, so the threads change neither the point nor the counts.
+TEST(EquilibriumSearch, TheResultDoesNotDependOnTheNumberOfThreads) {
+  const ArmModel model = test::femaleArm();
+  SearchOptions o = quietOptions();
+  o.threads = 1;
+  const SearchReport one = findEquilibria(model, {95, 145}, o);
+  o.threads = 3;
+  const SearchReport three = findEquilibria(model, {95, 145}, o);
+  ASSERT_EQ(one.eps.equilibria.size(), 2u);
+  ASSERT_EQ(three.eps.equilibria.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(one.eps.equilibria[i].stimulation, three.eps.equilibria[i].stimulation);
+    EXPECT_EQ(one.eps.equilibria[i].lambda_m, three.eps.equilibria[i].lambda_m);
+  }
+  EXPECT_EQ(one.evaluations, three.evaluations);
+  EXPECT_EQ(one.failures, three.failures);
+}
+
 TEST(EquilibriumSearch, StiffnessCriterionGivesTheSmallerDisturbanceDisplacement) {
   const ArmModel model = test::femaleArm();
   SearchOptions o = quietOptions();
