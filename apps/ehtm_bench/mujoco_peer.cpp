@@ -17,8 +17,10 @@
 // (time constants 10/40 ms; ours: Hatze's, Table 1), its own force-length and
 // force-velocity curves scaled to the tendon's length range, and a joint
 // limit as a soft constraint instead of our linear stop. It integrates with a
-// fixed 1 ms step and no error control; ours adapts its step to an accuracy
-// of 1e-5 and runs the richer muscle with its controller inside.
+// fixed 1 ms step and no error control; ours adapts its step to the default
+// accuracy and runs the richer muscle with its controller inside. So the
+// program also measures each engine's angle error against its own converged
+// run and prints our ratios at equal accuracy beside the 1 ms ones.
 //
 // Usage: ehtm_bench_mujoco [--eps FILE]   (run from the repository root)
 
