@@ -24,7 +24,7 @@ target_link_libraries(ehtm PRIVATE ehtm_experiment ehtm_lsdyna_arm ehtm_multibod
 set_target_properties(ehtm PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 ehtm_link_optimised(ehtm)
 
-add_executable(ehtm_bench ehtm_bench/main.cpp)
+add_executable(ehtm_bench ehtm_bench/main.cpp ehtm_bench/stiffness.cpp)
 target_link_libraries(ehtm_bench PRIVATE ehtm_multibody ehtm_experiment ehtm_lsdyna_arm CLI11::CLI11 ehtm_warnings)
 ehtm_link_optimised(ehtm_bench)
 

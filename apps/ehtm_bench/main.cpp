@@ -8,11 +8,12 @@
 // controller on the female arm (rk_merson and dormand_prince, without and
 // with a 25 ms delay, 1 and 10 ms outputs); the same with 1, 9, 36 and 90
 // muscles; each integrator (Simbody's, rosenbrock_w, dormand_prince) at a few
-// accuracies with its largest angle error against a tight reference; the optimisation of
+// accuracies with its largest angle error against a tight reference; what
+// sets the default integrator's steps (stiffness.h); the optimisation of
 // the three equilibria on 1 and 2 threads; read OpenSim models (Arm26, the
 // leg) beside the elbow; Arm26 reaching under the hybrid. `--only SECTION...`
 // runs some of them (muscle, kistemaker, count, integrators, optimise, lsdyna,
-// accuracy, models, reach); `--eps FILE` takes
+// accuracy, stiffness, models, reach); `--eps FILE` takes
 // the female arm's equilibria from a file instead of optimising them.
 
 #include <CLI/CLI.hpp>
@@ -46,6 +47,7 @@
 #include "optimise/equilibrium_search.h"
 #include "optimise/model_equilibrium.h"
 #include "sim/single_muscle.h"
+#include "stiffness.h"
 
 namespace {
 
@@ -463,7 +465,8 @@ int runBench(const std::vector<std::string>& only, const std::string& eps_path) 
   }
   if (!wanted(only, "muscle") && !wanted(only, "kistemaker") && !wanted(only, "count") &&
       !wanted(only, "integrators") && !wanted(only, "optimise") &&
-      !wanted(only, "lsdyna") && !wanted(only, "accuracy")) {
+      !wanted(only, "lsdyna") && !wanted(only, "accuracy") &&
+      !wanted(only, "stiffness")) {
     return 0;
   }
 
@@ -480,6 +483,7 @@ int runBench(const std::vector<std::string>& only, const std::string& eps_path) 
 
   if (wanted(only, "lsdyna")) benchLsDyna(female, eps, p);
   if (wanted(only, "accuracy")) benchAccuracy(female, eps, p);
+  if (wanted(only, "stiffness")) bench::benchStiffness(female, eps, p);
 
   if (wanted(only, "kistemaker")) {
     header(
@@ -633,7 +637,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> only;
   app.add_option("--only", only, "sections to run (default: all)")
       ->check(CLI::IsMember({"muscle", "kistemaker", "count", "integrators", "optimise",
-                             "lsdyna", "accuracy", "models", "reach"}));
+                             "lsdyna", "accuracy", "stiffness", "models", "reach"}));
   std::string eps_path;
   app.add_option("--eps", eps_path,
                  "the female arm's equilibria (eps.json) for the simulation cases, "
