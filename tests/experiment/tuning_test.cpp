@@ -41,11 +41,13 @@ TEST(Tuning, TheSearchFindsTheMinimaOfAnalyticFunctions) {
   }
 }
 
-// A study on the frozen two-muscle arm (BRAC, TRLA) between its fixture
-// equilibria at 60 and 90 deg, with the cache in a temporary folder.
+// A study on the frozen two-muscle arm (BRAC, TRLA) between its equilibria
+// at 60 and 90 deg, optimised into a fresh temporary folder (the tuner's
+// cache). With the fixture's equilibria written there and no cache key, the
+// tuner optimised its own on a fresh machine and missed the references.
 struct SmallStudy {
   ArmModel model = test::twoMuscleArm();
-  EquilibriumSet eps = readEpsFile(test::dataPath("two_muscle_eps.json"), model);
+  EquilibriumSet eps;  ///< the source arm's, as the tuner finds them in dir
   KistemakerProtocol protocol;
   std::string dir;
 
@@ -59,9 +61,13 @@ struct SmallStudy {
     protocol.target_arm.label = "small_b";
     protocol.tuning.per_group_gains = false;
     dir = test::tempPath(name);
+    std::filesystem::remove_all(dir);  // no cache of an earlier run
     std::filesystem::create_directories(dir);
-    for (const char* label : {"small_a", "small_b"})
-      writeEpsFile(eps, dir + "/" + label + "_eps.json");
+    // Optimised and cached in dir, so that the references made from them
+    // and the tuner's runs start from the same equilibria.
+    KistemakerStudyOptions o;
+    o.out_dir = dir;
+    eps = kistemakerSourceEquilibria(protocol, model, o);
   }
   Signal angleOf(const ControllerRow& row) const {
     return runKistemaker(model, eps, row, protocol, {}).angle_deg;
@@ -79,7 +85,7 @@ TEST(Tuning, RecoversTheParametersThatMadeTheReference) {
   truth.kd_s = 0.4;
   truth.lambda_shift_duration_s = 0.15;
   study.protocol.controllers = {ControllerType::kLambda};
-  study.protocol.tuning.max_evaluations = 300;
+  study.protocol.tuning.max_evaluations = 1000;  // it stops on xtol_rel first
   study.protocol.tuning.xtol_rel = 1e-6;
   TuningOptions o;
   o.study.out_dir = study.dir;
