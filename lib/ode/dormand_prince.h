@@ -11,14 +11,14 @@
 // First same as last: the seventh stage is f(t + h, y_new), the next step's
 // first, so an accepted step costs six evaluations of f.
 //
-// Why it fits the arm: on the arm's protocols the accuracy of the forearm's
-// motion sets the steps, not the fibres' stiffness (docs/performance.md): an
-// explicit method of order 5 takes fewer steps for the same accuracy than
-// Simbody's RK Merson (order 4, five evaluations), and its stability region
-// reaches about -3.3 / h on the real axis, which covers the fibre and
-// activation modes at the steps the motion allows. One step reads f only
-// inside [t, t + h], so a delayed feedback reads only its accepted history
-// (the delay line's contract, step <= delay).
+// Why it fits the arm: an explicit method of order 5 takes fewer steps for
+// the same accuracy than Simbody's RK Merson (order 4, five evaluations), and
+// its stability region reaches about -3.3 / h on the real axis. At rest and
+// under delay accuracy sets the steps; in the movements of an undelayed
+// hybrid run that bound on the active muscles' activation mode does
+// (docs/performance.md, "Why an explicit method cannot meet them"). One
+// step reads f only inside [t, t + h], so a delayed feedback reads only its
+// accepted history (the delay line's contract, step <= delay).
 //
 // Error control as ode/ode_method.h says (error estimate of order 4), with
 // Lund's PI stabilisation of the step (as in Hairer's dopri5, beta = 0.04):
