@@ -44,6 +44,22 @@ def run_cli(*args, **kw):
                           capture_output=True, text=True, timeout=120, **kw)
 
 
+def start_study(study_file, out, **kw):
+    """`ehtm-study run` on one worker thread, in a session of its own; the
+    caller stops it."""
+    return subprocess.Popen([sys.executable, "-m", "ehtm.study", "run", study_file, "--out",
+                             str(out), "--workers", "1", "--no-progress"], env=ENV,
+                            start_new_session=True, **kw)
+
+
+def wait_for_rows(p, partial, rows):
+    """Until `partial` holds more than `rows` lines (60 s at most, p alive)."""
+    deadline = time.monotonic() + 60
+    while not (partial.exists() and len(partial.read_text().splitlines()) > rows):
+        assert p.poll() is None and time.monotonic() < deadline, "no rows came"
+        time.sleep(0.01)
+
+
 def test_ishigami_indices_are_recovered_within_their_intervals(tmp_path):
     r = study.run_study(os.path.join(DATA, "ishigami_study.json"), str(tmp_path / "out"),
                         workers=2, progress=False, log=lambda line: None)
@@ -123,20 +139,14 @@ def test_a_killed_study_resumes_with_nothing_lost_or_twice(tmp_path):
     assert whole.returncode == 0, whole.stderr
     out = tmp_path / "killed"
     partial = out / "results.csv.part"
-    p = subprocess.Popen([sys.executable, "-m", "ehtm.study", "run", s, "--out", str(out),
-                          "--workers", "1", "--no-progress"], env=ENV,
-                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                         start_new_session=True)
+    p = start_study(s, out, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
-        deadline = time.monotonic() + 60
-        while not (partial.exists() and len(partial.read_text().splitlines()) > 9):
-            assert p.poll() is None and time.monotonic() < deadline, "no rows came"
-            time.sleep(0.01)
+        wait_for_rows(p, partial, 9)
         os.kill(p.pid, signal.SIGKILL)  # the client, at once
         p.wait(timeout=10)
     finally:
         try:
-            os.killpg(p.pid, signal.SIGKILL)  # and its local cluster's workers
+            os.killpg(p.pid, signal.SIGKILL)  # and whatever it started
         except ProcessLookupError:
             pass
     assert not (out / "results.csv").exists()  # nothing cut short under the final name
@@ -157,15 +167,9 @@ def test_ctrl_c_ends_a_sensitivity_study_with_130_and_its_rows_kept(tmp_path):
     s = fixture_study(tmp_path, method="sensitivity", size=256, chunk_size=2)
     out = tmp_path / "out"
     partial = out / "results.csv.part"
-    p = subprocess.Popen([sys.executable, "-m", "ehtm.study", "run", s, "--out", str(out),
-                          "--workers", "1", "--no-progress"], env=ENV,
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                         start_new_session=True)
+    p = start_study(s, out, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
-        deadline = time.monotonic() + 60
-        while not (partial.exists() and len(partial.read_text().splitlines()) > 3):
-            assert p.poll() is None and time.monotonic() < deadline, "no rows came"
-            time.sleep(0.01)
+        wait_for_rows(p, partial, 3)
         os.kill(p.pid, signal.SIGINT)
         _, err = p.communicate(timeout=30)
     finally:
