@@ -126,7 +126,8 @@ double balance(unsigned, const double* u, double*, void* data) {
 }
 
 TargetResult searchAngle(const ArmModel& model, double angle_deg, unsigned seed,
-                         const SearchOptions& options, std::mutex& print_mutex,
+                         const SearchOptions& options, int start_threads,
+                         std::mutex& print_mutex,
                          std::chrono::steady_clock::time_point start) {
   TargetResult r;
   const StaticArm arm(model, angle_deg * kRadPerDeg);
@@ -156,10 +157,9 @@ TargetResult searchAngle(const ArmModel& model, double angle_deg, unsigned seed,
         const double residual = std::fabs(balance(n, u.data(), nullptr, &problem));
         return std::pair{objective(n, u.data(), nullptr, &problem), residual};
       },
-      where,
-      "|torque| [N m]"};
+      where, "|torque| [N m]"};
   const std::vector<double> best_u =
-      multiStart(search, seed, options, print_mutex, start);
+      multiStart(search, seed, options, start_threads, print_mutex, start);
   r.evaluations = problem.evaluations;
   r.failures = problem.failures;
   if (best_u.empty()) {
@@ -260,8 +260,9 @@ SearchReport findEquilibria(const ArmModel& model, const std::vector<double>& an
   EquilibriumSet eps = equilibriumHeader(model.name, options);
   return searchTargets(
       angles_deg.size(), options, eps,
-      [&](std::size_t i, unsigned seed, std::mutex& print) {
-        return searchAngle(model, angles_deg[i], seed, options, print, start);
+      [&](std::size_t i, unsigned seed, int start_threads, std::mutex& print) {
+        return searchAngle(model, angles_deg[i], seed, options, start_threads, print,
+                           start);
       },
       start);
 }

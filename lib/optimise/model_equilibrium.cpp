@@ -93,7 +93,7 @@ std::string postureText(const NamedPosture& p) {
 TargetResult searchPosture(const MultibodyModel& model,
                            const std::vector<MuscleParameters>& muscles,
                            const NamedPosture& named, const std::vector<double>& q,
-                           unsigned seed, const SearchOptions& options,
+                           unsigned seed, const SearchOptions& options, int start_threads,
                            std::mutex& print_mutex,
                            std::chrono::steady_clock::time_point start) {
   TargetResult r;
@@ -123,10 +123,9 @@ TargetResult searchPosture(const MultibodyModel& model,
         const double residual = largestImbalance(problem, x);
         return std::pair{objective(n, x.data(), nullptr, &problem), residual};
       },
-      where,
-      "largest imbalance"};
+      where, "largest imbalance"};
   const std::vector<double> best_x =
-      multiStart(search, seed, options, print_mutex, start);
+      multiStart(search, seed, options, start_threads, print_mutex, start);
   r.evaluations = problem.evaluations;
   r.failures = problem.failures;
   if (best_x.empty()) {
@@ -295,9 +294,9 @@ SearchReport findModelEquilibria(const MultibodyModel& model,
   eps.eps_speed_deg_s = options.eps_speed_deg_s;
   return searchTargets(
       postures.size(), options, eps,
-      [&](std::size_t i, unsigned seed, std::mutex& print) {
-        return searchPosture(model, muscles, postures[i], q[i], seed, options, print,
-                             start);
+      [&](std::size_t i, unsigned seed, int start_threads, std::mutex& print) {
+        return searchPosture(model, muscles, postures[i], q[i], seed, options,
+                             start_threads, print, start);
       },
       start);
 }

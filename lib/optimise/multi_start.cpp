@@ -1,5 +1,6 @@
 #include "optimise/multi_start.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <limits>
 #include <random>
@@ -11,7 +12,8 @@
 namespace ehtm {
 
 std::vector<double> multiStart(const MultiStartProblem& problem, unsigned seed,
-                               const SearchOptions& options, std::mutex& print,
+                               const SearchOptions& options, int threads,
+                               std::mutex& print,
                                std::chrono::steady_clock::time_point start) {
   const unsigned n = problem.variables;
   // Every start's point first, in the order the seed gives them, so that the
@@ -23,7 +25,7 @@ std::vector<double> multiStart(const MultiStartProblem& problem, unsigned seed,
   for (std::size_t k = 1; k < x.size(); ++k)
     for (double& v : x[k]) v = unit(rng);
   std::vector<std::pair<double, double>> judged(x.size());
-  parallelFor(x.size(), options.threads, [&](std::size_t k) {
+  parallelFor(x.size(), threads, [&](std::size_t k) {
     checkInterrupt();  // no start begins after Ctrl-C
     nlopt::opt opt(nlopt::LN_COBYLA, n);
     opt.set_lower_bounds(std::vector<double>(n, 0.0));
@@ -73,13 +75,19 @@ EquilibriumSet equilibriumHeader(const std::string& model, const SearchOptions& 
 
 SearchReport searchTargets(
     std::size_t targets, const SearchOptions& options, EquilibriumSet eps,
-    const std::function<TargetResult(std::size_t, unsigned, std::mutex&)>& search,
+    const std::function<TargetResult(std::size_t, unsigned, int, std::mutex&)>& search,
     std::chrono::steady_clock::time_point start) {
   std::vector<TargetResult> results(targets);
   std::mutex print;
+  const int running =
+      std::max(1, static_cast<int>(std::min<std::size_t>(
+                      static_cast<std::size_t>(options.threads), targets)));
+  const int start_threads = static_cast<int>(
+      std::clamp<long long>(2LL * options.threads / running, 1, options.threads));
   parallelFor(targets, options.threads, [&](std::size_t i) {
     try {
-      results[i] = search(i, options.seed + static_cast<unsigned>(i), print);
+      results[i] =
+          search(i, options.seed + static_cast<unsigned>(i), start_threads, print);
     } catch (...) {  // rethrown below in the targets' order, beside their errors
       results[i].exception = std::current_exception();
     }

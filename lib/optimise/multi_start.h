@@ -25,8 +25,8 @@ struct MultiStartProblem {
   unsigned variables{0};
   std::function<void(nlopt::opt&)> setup;
   std::function<std::pair<double, double>(const std::vector<double>&)> judge;
-  std::string where;                  ///< names the target in the progress line
-  std::string residual_name;          ///< "|torque|", "largest imbalance"
+  std::string where;          ///< names the target in the progress line
+  std::string residual_name;  ///< "|torque|", "largest imbalance"
 };
 
 /// COBYLA's evaluations per start. At 3,000, four or five of the elbow's
@@ -39,11 +39,12 @@ inline constexpr int kEvaluationsPerStart = 10000;
 /// The best point whose violation is below kFeasibleResidual, from the
 /// fixed start (0.3 each) and options.starts random ones in [0, 1] drawn
 /// from `seed` (the first of equals in that order); empty if none is
-/// feasible. The starts run on options.threads threads; the result does not
-/// depend on their number. Ctrl-C is checked after each start.
+/// feasible. The starts run on `threads` threads; the result does not
+/// depend on their number. Ctrl-C is checked before and after each start.
 inline constexpr double kFeasibleResidual = 1e-4;
 std::vector<double> multiStart(const MultiStartProblem& problem, unsigned seed,
-                               const SearchOptions& options, std::mutex& print,
+                               const SearchOptions& options, int threads,
+                               std::mutex& print,
                                std::chrono::steady_clock::time_point start);
 
 /// One target's result.
@@ -59,13 +60,16 @@ struct TargetResult {
 /// seed, t1 and gravity (the points are added by searchTargets).
 EquilibriumSet equilibriumHeader(const std::string& model, const SearchOptions& options);
 
-/// search(i, seed + i, print) for every target i on options.threads threads
-/// (the result does not depend on their number), gathered in order into a
-/// report on `eps` (its header set by the caller); a target's exception is
-/// rethrown here, a target without balance is a SimulationError.
+/// search(i, seed + i, start_threads, print) for every target i on
+/// options.threads threads (the result does not depend on their number),
+/// gathered in order into a report on `eps` (its header set by the caller);
+/// a target's exception is rethrown here, a target without balance is a
+/// SimulationError. Each target runs its starts on start_threads threads:
+/// with the targets' own, at most twice options.threads at once, so that
+/// the last targets' starts take the cores the finished ones left.
 SearchReport searchTargets(
     std::size_t targets, const SearchOptions& options, EquilibriumSet eps,
-    const std::function<TargetResult(std::size_t, unsigned, std::mutex&)>& search,
+    const std::function<TargetResult(std::size_t, unsigned, int, std::mutex&)>& search,
     std::chrono::steady_clock::time_point start);
 
 }  // namespace ehtm
