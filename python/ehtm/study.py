@@ -871,8 +871,7 @@ def _connect(workers, scheduler, security):
         client = Client(cluster, security=security)
     except (OSError, ValueError) as e:  # ssl.SSLError is an OSError
         raise InputError(f"the local cluster did not start: {e} (--tls-* files?)") from None
-    return client, cluster, f"a local cluster of {n} worker threads on 127.0.0.1", \
-        time.monotonic() - t0
+    return client, cluster, "a local cluster on 127.0.0.1", time.monotonic() - t0
 
 
 def _disconnect(connecting):
