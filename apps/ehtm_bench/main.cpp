@@ -431,14 +431,11 @@ void benchAccuracy(const ArmModel& female, const EquilibriumSet& eps,
           const KistemakerRun run = runKistemaker(*model, *e, r, q, {});
           const KistemakerRun& ref = references[k].first;
           evaluations += run.stats.realizations;
-          for (std::size_t i = 0; i < ref.angle_deg.t.size(); ++i) {
-            const double d = std::fabs(sampleAt(run.angle_deg, ref.angle_deg.t[i]) -
-                                       ref.angle_deg.value[i]);
-            if (d > worst) {
-              worst = d;
-              where = names[k] + " at " +
-                      std::to_string(ref.angle_deg.t[i]).substr(0, 5) + " s";
-            }
+          const bench::LargestDifference d =
+              bench::largestDifference(run.angle_deg, ref.angle_deg);
+          if (d.value > worst) {
+            worst = d.value;
+            where = names[k] + " at " + std::to_string(d.t_s).substr(0, 5) + " s";
           }
           const double mse = scoreRun(run, reference, q).mse_deg2;
           worst_mse = std::max(worst_mse, std::fabs(mse / references[k].second - 1));

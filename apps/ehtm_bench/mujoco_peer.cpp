@@ -286,7 +286,8 @@ MujocoRun runMujoco(const ArmModel& model, MujocoElbow elbow, const ArmSetup& al
   return run;
 }
 
-double largestDifference(const std::vector<double>& a, const std::vector<double>& b) {
+// The largest |a_i - b_i| of two runs sampled on the same grid.
+double largestGridDifference(const std::vector<double>& a, const std::vector<double>& b) {
   double d = 0;
   for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
     d = std::max(d, std::fabs(a[i] - b[i]));
@@ -301,11 +302,7 @@ double ourAngleError(const ArmModel& model, const EquilibriumSet& eps,
   KistemakerProtocol tight = p;
   tight.integrator = {IntegratorKind::kRungeKuttaMerson, 1e-9};
   const KistemakerRun ref = runKistemaker(model, eps, type, tight, {});
-  double d = 0;
-  for (std::size_t i = 0; i < ref.angle_deg.t.size(); ++i)
-    d = std::max(d, std::fabs(sampleAt(run.angle_deg, ref.angle_deg.t[i]) -
-                              ref.angle_deg.value[i]));
-  return d;
+  return bench::largestDifference(run.angle_deg, ref.angle_deg).value;
 }
 
 // MuJoCo's own accuracy on its model: Euler and RK4 at steps of 1 ms / 2^k
@@ -328,13 +325,13 @@ MujocoAccuracy mujocoAccuracy(const ArmModel& model, MujocoElbow elbow,
   MujocoAccuracy a;
   const MujocoRun ref = run(mjINT_RK4, 1e-3 / 128, 1);
   a.reference_check_deg =
-      largestDifference(run(mjINT_RK4, 1e-3 / 64, 1).angle_deg, ref.angle_deg);
+      largestGridDifference(run(mjINT_RK4, 1e-3 / 64, 1).angle_deg, ref.angle_deg);
   for (int integrator : {mjINT_EULER, mjINT_RK4}) {
     for (int k = 0; k <= (integrator == mjINT_EULER ? 6 : 2); ++k) {
       const double dt = 1e-3 / (1 << k);
       const MujocoRun r = run(integrator, dt, k < 3 ? 7 : 3);
       a.runs.push_back(
-          {integrator, dt, r.wall_s, largestDifference(r.angle_deg, ref.angle_deg)});
+          {integrator, dt, r.wall_s, largestGridDifference(r.angle_deg, ref.angle_deg)});
     }
   }
   return a;
