@@ -9,11 +9,12 @@ and total Sobol indices with bootstrap confidence intervals).
 
 Samples go to Dask workers in chunks: an embedded LocalCluster on 127.0.0.1 by
 default (one in-process worker with a thread per core: the C++ runs release the
-GIL), or any running `dask scheduler` by its address. Rows are appended to `results.csv.part` as chunks arrive (flushed and
-synced per chunk); `--resume` skips the sample ids already there. When every
-sample is in, `results.csv` is written sorted by sample id, so the same study
-and seed give the same file whatever the number of workers. A sample that
-fails is recorded with its error and never stops the study.
+GIL), or any running `dask scheduler` by its address. Rows are appended to
+`results.csv.part` as chunks arrive (flushed and synced per chunk); `--resume`
+skips the sample ids already there. When every sample is in, `results.csv` is
+written sorted by sample id, so the same study and seed give the same file
+whatever the number of workers. A sample that fails is recorded with its error
+and never stops the study.
 
 The file format is declared once, in FIELDS below; `ehtm-study format` prints it
 (docs/studies.md's "Study file" section is that output).
@@ -949,7 +950,8 @@ def main(argv=None):
     run = sub.add_parser("run", help="run a study file")
     run.add_argument("study", help="the study file (JSON)")
     run.add_argument("--out", required=True, help="output folder")
-    run.add_argument("--workers", type=int, help="threads of the local worker (default: one per core)")
+    run.add_argument("--workers", type=int,
+                     help="threads of the local worker (default: one per core)")
     run.add_argument("--scheduler", help="address of a running dask scheduler, "
                      "e.g. tcp://HOST:8786 or tls://HOST:8786")
     run.add_argument("--quick", action="store_true", help="the study's quick_size")
