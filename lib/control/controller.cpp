@@ -73,10 +73,6 @@ const FieldTable<ControllerParameters>& controllerTable() {
   return table;
 }
 
-double clamp01(double x) {
-  return std::clamp(x, 0.0, 1.0);
-}
-
 namespace {
 
 bool usesOpenLoop(ControllerType t) {

@@ -32,6 +32,7 @@
 // acts always, as Eqs. 4-6 are written. With `reflex_hold_while_stretched`
 // (umat41) the reflex stays at 1 after firing while eps >= 0.
 
+#include <algorithm>
 #include <string>
 
 #include "common/enum_names.h"
@@ -160,7 +161,7 @@ struct StimulationParts {
 /// The lambda term L of Eq. 4 (before gating and clipping).
 double lambdaTerm(double kp, double kd_s, double l_del, double v_del, double lambda,
                   double dlambda, double l_CEopt);
-double clamp01(double x);
+inline double clamp01(double x) { return std::clamp(x, 0.0, 1.0); }
 
 /// STIM at time t (schedules on the piece in force at t_active), from the
 /// history (for delayed values) and the muscle's current sample; l_CEopt [m]

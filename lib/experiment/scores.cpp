@@ -6,23 +6,51 @@
 
 namespace ehtm {
 
+namespace {
+
+// Linear interpolation at t on the interval [s.t[i - 1], s.t[i]] (0 < i < size).
+double interpolate(const Signal& s, std::size_t i, double t) {
+  const double w = (t - s.t[i - 1]) / (s.t[i] - s.t[i - 1]);
+  return s.value[i - 1] + w * (s.value[i] - s.value[i - 1]);
+}
+
+// sampleAt for increasing t: the interval found by walking on from the last
+// one (O(1) a sample on a grid), not by bisection.
+class Cursor {
+ public:
+  explicit Cursor(const Signal& s) : s_(s) {
+    if (s.t.empty()) throw std::invalid_argument("empty signal");
+  }
+  double at(double t) {
+    if (t <= s_.t.front()) return s_.value.front();
+    if (t >= s_.t.back()) return s_.value.back();
+    while (s_.t[i_] <= t) ++i_;  // the first time after t, as upper_bound finds
+    return interpolate(s_, i_, t);
+  }
+
+ private:
+  const Signal& s_;
+  std::size_t i_{0};
+};
+
+}  // namespace
+
 double sampleAt(const Signal& s, double t) {
   if (s.t.empty()) throw std::invalid_argument("empty signal");
   if (t <= s.t.front()) return s.value.front();
   if (t >= s.t.back()) return s.value.back();
   const auto it = std::upper_bound(s.t.begin(), s.t.end(), t);
-  const std::size_t i = static_cast<std::size_t>(it - s.t.begin());
-  const double w = (t - s.t[i - 1]) / (s.t[i] - s.t[i - 1]);
-  return s.value[i - 1] + w * (s.value[i] - s.value[i - 1]);
+  return interpolate(s, static_cast<std::size_t>(it - s.t.begin()), t);
 }
 
 double meanSquaredError(const Signal& a, const Signal& b, double t0, double t1,
                         double dt) {
   const long n = std::lround((t1 - t0) / dt);
+  Cursor at_a(a), at_b(b);
   double sum = 0.0;
   for (long k = 0; k <= n; ++k) {
     const double t = t0 + k * dt;
-    const double d = sampleAt(a, t) - sampleAt(b, t);
+    const double d = at_a.at(t) - at_b.at(t);
     sum += d * d;
   }
   return sum / static_cast<double>(n + 1);
