@@ -1,11 +1,14 @@
 #!/usr/bin/python3
 """Speed of parameter studies (ehtm.study), printed, never asserted: samples
-per second with 1 and 2 local Dask workers and their ratio; the Dask path's
-overhead per sample against a plain in-process loop over the same samples
-(the same C++ call per sample); the projected time of the bundled study
+per second on 1 and 2 threads here (a study without --scheduler) and their
+ratio, and on Dask: an in-process LocalCluster of 2 threads (the default
+before 2026-12-24, the baseline) reached as a scheduler; each one's overhead
+per sample against a plain in-process loop over the same samples (the same
+C++ call per sample); the projected time of the bundled study
 (experiments/sensitivity/study.json) on 2, 64 and 1,024 cores from the
 measured cost per sample. Usage: PYTHONPATH=build/python bench_study.py [N]"""
 
+import concurrent.futures
 import math
 import os
 import sys
@@ -19,7 +22,7 @@ STUDY = os.path.join(ROOT, "experiments", "sensitivity", "study.json")
 
 
 def main():
-    n = int(sys.argv[1]) if len(sys.argv) > 1 else 160
+    n = int(sys.argv[1]) if len(sys.argv) > 1 else 384
     s = study.read_study(STUDY)
     samples = study.make_samples(s, s["quick_size"])[:n]
     with tempfile.TemporaryDirectory() as tmp:
@@ -34,28 +37,43 @@ def main():
     per_sample = loop / n
     rows = [("plain loop (in process, 1 core)", loop, n / loop, math.nan, 0.0)]
     rates = {}
-    for workers in (1, 2):
+
+    def best_of_two(name, run, threads):
         t = None
-        for _ in range(2):  # best of two
+        for _ in range(2):
             with tempfile.TemporaryDirectory() as tmp:
                 base = study.prepare_base(s, tmp, lambda line: None)
                 pending = [(i, list(v)) for i, v in enumerate(samples)]
-                run = study._run_on_dask(s, base, pending, os.path.join(tmp, "r.csv.part"), {},
-                                         workers, None, None, False, lambda line: None)
-            t = run if t is None or run["run_s"] < t["run_s"] else t
-        rates[workers] = n / t["run_s"]
-        overhead = (t["run_s"] * workers - loop) / loop
-        rows.append((f"Dask, {workers} local worker(s)", t["run_s"], rates[workers],
-                     t["cluster_s"], overhead))
+                r = run(base, pending, os.path.join(tmp, "r.csv.part"))
+            t = r if t is None or r["run_s"] < t["run_s"] else t
+        rates[name] = n / t["run_s"]
+        rows.append((name, t["run_s"], rates[name], t.get("cluster_s", math.nan),
+                     (t["run_s"] * threads - loop) / loop))
+
+    for threads in (1, 2):
+        best_of_two(f"{threads} thread(s) here", lambda base, pending, partial: study._run_here(
+            s, base, pending, partial, {}, threads, False, lambda line: None), threads)
+
+    def on_dask(base, pending, partial):
+        from distributed import Client, LocalCluster
+        t0 = time.monotonic()
+        with LocalCluster(n_workers=1, threads_per_worker=2, processes=False, host="127.0.0.1", protocol="tcp://",
+                          dashboard_address=None) as cluster, Client(cluster) as client:
+            connecting = concurrent.futures.Future()
+            connecting.set_result((client, "a LocalCluster", time.monotonic() - t0))
+            return study._run_on_dask(s, base, pending, partial, {}, connecting, False,
+                                      lambda line: None)
+
+    best_of_two("Dask, in-process LocalCluster, 2 threads", on_dask, 2)
     print(f"ehtm.study on the bundled study's base ({n} samples of its design; chunks of "
           f"{s['chunk_size']})\n")
-    print("| run | wall (s) | samples/s | cluster start (s) | overhead per sample |")
+    print("| run | wall (s) | samples/s | cluster reached in (s) | overhead per sample |")
     print("|---|---|---|---|---|")
     for name, wall, rate, start, overhead in rows:
         print(f"| {name} | {wall:.2f} | {rate:.1f} | "
               f"{'' if math.isnan(start) else '%.2f' % start} | {100 * overhead:+.1f} % |")
-    print(f"\n2 workers / 1 worker: {rates[2] / rates[1]:.2f} (the overhead column is the "
-          "workers' total time against the loop's)")
+    print(f"\n2 threads / 1 thread here: {rates['2 thread(s) here'] / rates['1 thread(s) here']:.2f}"
+          " (the overhead column is the threads' total time against the loop's)")
     total = s["size"] * (len(s["parameters"]) + 2)
     print(f"\nThe bundled study: {total} samples at {1000 * per_sample:.1f} ms each "
           "(measured here), projected:")

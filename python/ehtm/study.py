@@ -7,9 +7,9 @@ unit), the outputs, and the method: `grid`, `sample` (Sobol low-discrepancy or
 random, seeded) or `sensitivity` (Saltelli's scheme with OpenTURNS: first-order
 and total Sobol indices with bootstrap confidence intervals).
 
-Samples go to Dask workers in chunks: an embedded LocalCluster on 127.0.0.1 by
-default (one in-process worker with a thread per core: the C++ runs release the
-GIL), or any running `dask scheduler` by its address. Rows are appended to
+Samples go in chunks to the threads of this process (one per core by default:
+the C++ runs release the GIL), or with `--scheduler` to the workers of a running
+`dask scheduler`, here or on a cluster. Rows are appended to
 `results.csv.part` as chunks arrive (flushed and synced per chunk); `--resume`
 skips the sample ids already there. When every sample is in, `results.csv` is
 written sorted by sample id, so the same study and seed give the same file
@@ -770,8 +770,7 @@ def _security(tls):
     from distributed.security import Security
     ca, cert, key = tls
     return Security(tls_ca_file=ca, tls_client_cert=cert, tls_client_key=key,
-                    tls_scheduler_cert=cert, tls_scheduler_key=key, tls_worker_cert=cert,
-                    tls_worker_key=key, require_encryption=True)
+                    require_encryption=True)
 
 
 def run_study(path, out_dir, workers=None, scheduler=None, quick=False, resume=False, tls=None,
@@ -781,6 +780,12 @@ def run_study(path, out_dir, workers=None, scheduler=None, quick=False, resume=F
     log = log or (lambda line: print(line, file=sys.stderr, flush=True))
     study = read_study(path)
     security = _security(tls)
+    if scheduler and scheduler.startswith("tls://") and not security:
+        raise InputError(f"--scheduler {scheduler}: a TLS scheduler needs --tls-ca-file, "
+                         "--tls-cert and --tls-key")
+    if security and not scheduler:
+        raise InputError("--tls-ca-file, --tls-cert, --tls-key: only with --scheduler (a "
+                         "study without one runs in this process, with no connection)")
     if workers is not None and (not isinstance(workers, int) or workers < 1):
         raise InputError(f"--workers: {workers} is outside the allowed range [1, inf)")
     if workers is not None and scheduler:
@@ -812,14 +817,15 @@ def run_study(path, out_dir, workers=None, scheduler=None, quick=False, resume=F
                              "size or --quick?)")
     pending = [(i, samples[i].tolist()) for i in range(len(samples)) if i not in done]
     timings = {"samples": len(samples), "run": len(pending)}
-    # The cluster starts (or the scheduler is reached) on a thread while the
-    # base's equilibria are found here: their C++ releases the GIL.
+    # A scheduler is reached on a thread while the base's equilibria are
+    # found here: their C++ releases the GIL.
     with concurrent.futures.ThreadPoolExecutor(1) as pool:
         # The pool's thread, and Dask's threads started from it, never take
         # Ctrl-C: the main thread does (a thread's mask is its creator's).
         signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
         try:
-            connecting = pool.submit(_connect, workers, scheduler, security) if pending else None
+            connecting = pool.submit(_connect, scheduler, security) \
+                if pending and scheduler else None
         finally:
             signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
         try:
@@ -830,6 +836,9 @@ def run_study(path, out_dir, workers=None, scheduler=None, quick=False, resume=F
             if connecting:
                 timings.update(_run_on_dask(study, base, pending, partial, done, connecting,
                                             progress, log))
+            elif pending:
+                timings.update(_run_here(study, base, pending, partial, done,
+                                         workers or os.cpu_count() or 1, progress, log))
         finally:
             if connecting:
                 _disconnect(connecting)
@@ -851,62 +860,96 @@ def run_study(path, out_dir, workers=None, scheduler=None, quick=False, resume=F
     return result
 
 
-def _connect(workers, scheduler, security):
-    """(client, cluster or None, where, seconds taken)."""
-    from distributed import Client, LocalCluster
+def _connect(scheduler, security):
+    """(client, the scheduler's address, seconds taken)."""
+    from distributed import Client
     t0 = time.monotonic()
-    if scheduler:
-        try:
-            client = Client(scheduler, security=security, timeout=30)
-        except (OSError, TimeoutError, ValueError) as e:
-            raise InputError(f"--scheduler {scheduler}: cannot connect ({e})") from None
-        return client, None, f"scheduler {scheduler}", time.monotonic() - t0
-    n = workers or os.cpu_count() or 1
     try:
-        # Threads, not processes: every sample's run is C++ that releases
-        # the GIL, so threads run in parallel without the worker processes'
-        # start (about 0.8 s of a quick study) or a copy of the base each.
-        cluster = LocalCluster(n_workers=1, threads_per_worker=n, processes=False,
-                               host="127.0.0.1", dashboard_address=None, security=security,
-                               protocol="tls://" if security else "tcp://")
-        client = Client(cluster, security=security)
-    except (OSError, ValueError) as e:  # ssl.SSLError is an OSError
-        raise InputError(f"the local cluster did not start: {e} (--tls-* files?)") from None
-    return client, cluster, "a local cluster on 127.0.0.1", time.monotonic() - t0
+        client = Client(scheduler, security=security, timeout=30)
+    except (OSError, TimeoutError, ValueError) as e:  # ssl.SSLError is an OSError
+        raise InputError(f"--scheduler {scheduler}: cannot connect ({e})") from None
+    return client, f"scheduler {scheduler}", time.monotonic() - t0
 
 
 def _disconnect(connecting):
-    """Closes what _connect opened (once it has: a failed start opened nothing,
-    and its error is _run_on_dask's to raise, or the base's went first)."""
+    """Closes what _connect opened (once it has: a failed connection opened
+    nothing, and its error is _run_on_dask's to raise, or the base's went first)."""
     try:
-        client, cluster, _, _ = connecting.result()
+        client, _, _ = connecting.result()
     except Exception:  # noqa: BLE001
         return
     client.close()
-    if cluster is not None:
-        cluster.close()
 
 
 def _run_on_dask(study, base, pending, partial, done, connecting, progress, log):
     from distributed import as_completed
-    client, _, where, t_cluster = connecting.result()
+    client, where, t_cluster = connecting.result()
     n_workers = sum(w["nthreads"] for w in client.scheduler_info()["workers"].values())
     log(f"running on {where} ({n_workers} worker threads), chunks of {study['chunk_size']}")
     # The task by its importable name: under `python3 -m ehtm.study` this
     # module is __main__, which a worker's __main__ is not.
     from ehtm.study import run_chunk as task
     base_future = client.scatter(base, broadcast=True)
-    k = study["chunk_size"]
-    chunks = (pending[i:i + k] for i in range(0, len(pending), k))
 
     def submit(chunk):
         return client.submit(task, base_future, study["parameters"], study["outputs"], chunk,
                              pure=False)
 
+    timings = _collect(study, pending, partial, done, submit, as_completed, n_workers,
+                       progress)
+    return dict(timings, cluster_s=t_cluster,
+                on=f"{n_workers} Dask worker threads ({where}, reached in {t_cluster:.1f} s)")
+
+
+def _run_here(study, base, pending, partial, done, threads, progress, log):
+    """The chunks on `threads` threads of this process: each sample's run is
+    C++ that releases the GIL, so they run in parallel with no server, no
+    worker process and no copy of the base."""
+    log(f"running on {threads} threads here, chunks of {study['chunk_size']}")
+    with concurrent.futures.ThreadPoolExecutor(threads) as pool:
+        try:
+            return dict(_collect(study, pending, partial, done,
+                                 lambda chunk: pool.submit(run_chunk, base, study["parameters"],
+                                                           study["outputs"], chunk),
+                                 _Completed, threads, progress),
+                        on=f"{threads} threads of this process")
+        finally:  # after Ctrl-C: the chunks running end, none queued starts
+            pool.shutdown(cancel_futures=True)
+
+
+class _Completed:
+    """concurrent.futures' futures as Dask's `as_completed`: iterated as they
+    finish, and more added on the way."""
+
+    def __init__(self, futures):
+        self._pending = set(futures)
+
+    def add(self, future):
+        self._pending.add(future)
+
+    def __iter__(self):
+        return self
+
+    def __next__(self):
+        if not self._pending:
+            raise StopIteration
+        finished, _ = concurrent.futures.wait(
+            self._pending, return_when=concurrent.futures.FIRST_COMPLETED)
+        future = finished.pop()
+        self._pending.remove(future)
+        return future
+
+
+def _collect(study, pending, partial, done, submit, completed, n_workers, progress):
+    """Every pending chunk through `submit` (chunk -> future), its rows
+    appended to `partial` as it finishes (completed: futures -> an iterator
+    over them as they finish that takes more with add())."""
+    k = study["chunk_size"]
+    chunks = (pending[i:i + k] for i in range(0, len(pending), k))
     # A bounded number of chunks in flight, so that a study of millions of
     # samples never holds them all in the scheduler (or here) at once.
     in_flight = max(4, 4 * n_workers)
-    futures = as_completed([submit(c) for _, c in zip(range(in_flight), chunks)])
+    futures = completed([submit(c) for _, c in zip(range(in_flight), chunks)])
     new_file = not os.path.exists(partial) or os.path.getsize(partial) == 0
     bar = None
     if progress:
@@ -935,7 +978,7 @@ def _run_on_dask(study, base, pending, partial, done, connecting, progress, log)
     if bar:
         bar.close()
     t_run = time.monotonic() - t1
-    return {"cluster_s": t_cluster, "run_s": t_run, "workers": n_workers,
+    return {"run_s": t_run, "workers": n_workers,
             "rate_per_s": len(pending) / t_run if t_run > 0 else math.nan}
 
 
@@ -951,7 +994,7 @@ def main(argv=None):
     run.add_argument("study", help="the study file (JSON)")
     run.add_argument("--out", required=True, help="output folder")
     run.add_argument("--workers", type=int,
-                     help="threads of the local worker (default: one per core)")
+                     help="threads here, without --scheduler (default: one per core)")
     run.add_argument("--scheduler", help="address of a running dask scheduler, "
                      "e.g. tcp://HOST:8786 or tls://HOST:8786")
     run.add_argument("--quick", action="store_true", help="the study's quick_size")

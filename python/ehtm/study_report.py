@@ -121,9 +121,8 @@ def write_report(study, result, out_dir, quick):
           f"Method {study['method']}, {timings['samples']} samples"
           f"{' (--quick)' if quick else ''}, seed {study['seed']}; {result['failed']} failed. "
           f"This run simulated {timings['run']} of them in {_f(timings['wall_s'], '%.1f')} s wall"
-          + (f" on {timings['workers']} Dask workers ({_f(timings['rate_per_s'], '%.1f')} "
-             f"samples/s; cluster start {_f(timings['cluster_s'], '%.1f')} s)"
-             if "workers" in timings else "") + ".\n",
+          + (f" on {timings['on']}, {_f(timings['rate_per_s'], '%.1f')} samples/s"
+             if "on" in timings else "") + ".\n",
           "| parameter | path | mode | range | unit | group |\n|---|---|---|---|---|---|"]
     for q in study["parameters"]:
         md.append(f"| {q['name']} | `{q['path']}` | {q['mode']} | [{q['range'][0]:g}, "

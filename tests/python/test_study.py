@@ -1,6 +1,7 @@
 """ehtm.study: parameter studies on Dask. Every server listens on 127.0.0.1,
 is started here and stopped in a finally, by its own PID."""
 
+import contextlib
 import csv
 import json
 import os
@@ -89,37 +90,38 @@ def free_port():
         return s.getsockname()[1]
 
 
-def test_a_real_cluster_on_localhost_gives_the_one_worker_results(tmp_path):
-    s = fixture_study(tmp_path)
-    local = run_cli("run", s, "--out", str(tmp_path / "local"), "--workers", "1", "--no-progress")
-    assert local.returncode == 0, local.stderr
+@contextlib.contextmanager
+def dask_cluster(workers, tls=None):
+    """A dask scheduler on 127.0.0.1 with `workers` one-thread workers, over
+    TLS with tls = (ca, cert, key); yields its address, stops them all."""
     port = free_port()
-    address = f"tcp://127.0.0.1:{port}"
+    address = f"{'tls' if tls else 'tcp'}://127.0.0.1:{port}"
+    security = ["--tls-ca-file", tls[0], "--tls-cert", tls[1], "--tls-key", tls[2]] if tls \
+        else []
+    listen = ["--protocol", "tls"] if tls else []
     procs = []
     try:
         procs.append(subprocess.Popen(
             [sys.executable, "-m", "distributed.cli.dask_scheduler", "--host", "127.0.0.1",
-             "--port", str(port), "--no-dashboard"], env=ENV, stdout=subprocess.DEVNULL,
-            stderr=subprocess.DEVNULL))
-        for _ in range(2):
+             "--port", str(port), "--no-dashboard"] + listen + security, env=ENV,
+            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
+        for _ in range(workers):
             procs.append(subprocess.Popen(
                 [sys.executable, "-m", "distributed.cli.dask_worker", address, "--nworkers", "1",
-                 "--nthreads", "1", "--host", "127.0.0.1", "--no-dashboard"], env=ENV,
-                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
+                 "--nthreads", "1", "--host", "127.0.0.1", "--no-dashboard"] + security,
+                env=ENV, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
         from distributed import Client
+        client_security = study._security(tls) if tls else None
         deadline = time.monotonic() + 60
-        while True:  # the scheduler up, then both workers listed
+        while True:  # the scheduler up, then every worker listed
             try:
-                with Client(address, timeout=5) as c:
-                    c.wait_for_workers(2, timeout=max(1, deadline - time.monotonic()))
+                with Client(address, timeout=5, security=client_security) as c:
+                    c.wait_for_workers(workers, timeout=max(1, deadline - time.monotonic()))
                 break
             except OSError:
                 assert time.monotonic() < deadline, "the scheduler did not start"
                 time.sleep(0.2)
-        remote = run_cli("run", s, "--out", str(tmp_path / "remote"), "--scheduler", address,
-                         "--no-progress")
-        assert remote.returncode == 0, remote.stderr
-        assert "(2 worker threads)" in remote.stderr
+        yield address
     finally:
         for p in procs:
             p.terminate()
@@ -128,6 +130,18 @@ def test_a_real_cluster_on_localhost_gives_the_one_worker_results(tmp_path):
                 p.wait(timeout=20)
             except subprocess.TimeoutExpired:
                 p.kill()
+
+
+def test_a_real_cluster_on_localhost_gives_the_results_of_a_run_here(tmp_path):
+    s = fixture_study(tmp_path)
+    local = run_cli("run", s, "--out", str(tmp_path / "local"), "--workers", "1", "--no-progress")
+    assert local.returncode == 0, local.stderr
+    assert "running on 1 threads here" in local.stderr
+    with dask_cluster(2) as address:
+        remote = run_cli("run", s, "--out", str(tmp_path / "remote"), "--scheduler", address,
+                         "--no-progress")
+    assert remote.returncode == 0, remote.stderr
+    assert "(2 worker threads)" in remote.stderr
     a, b = read_rows(tmp_path / "local" / "results.csv"), read_rows(tmp_path / "remote" /
                                                                      "results.csv")
     assert len(a) == 33 and a == b
@@ -252,7 +266,7 @@ def test_each_declared_parameter_field_is_checked_as_its_format_row_says(tmp_pat
         study.read_study(fixture_study(tmp_path, parameters=params))
 
 
-def test_a_local_study_over_tls_gives_the_same_results(tmp_path):
+def test_a_cluster_over_tls_gives_the_results_of_a_run_here(tmp_path):
     certs = tmp_path / "certs"
     certs.mkdir()
     ca, ca_key, key, cert = (str(certs / n) for n in ("ca.pem", "ca.key", "key.pem", "cert.pem"))
@@ -270,13 +284,22 @@ def test_a_local_study_over_tls_gives_the_same_results(tmp_path):
                               str(ext)], check=True, capture_output=True)
     s = fixture_study(tmp_path, size=8)
     plain = run_cli("run", s, "--out", str(tmp_path / "plain"), "--workers", "1", "--no-progress")
-    tls = run_cli("run", s, "--out", str(tmp_path / "tls"), "--workers", "1", "--no-progress",
-                  "--tls-ca-file", ca, "--tls-cert", cert, "--tls-key", key)
+    tls_options = ["--tls-ca-file", ca, "--tls-cert", cert, "--tls-key", key]
+    with dask_cluster(1, tls=(ca, cert, key)) as address:
+        assert address.startswith("tls://")
+        tls = run_cli("run", s, "--out", str(tmp_path / "tls"), "--scheduler", address,
+                      "--no-progress", *tls_options)
+        # Without its certificates the study does not try, an input error.
+        bare = run_cli("run", s, "--out", str(tmp_path / "bare"), "--scheduler", address,
+                       "--no-progress")
     assert plain.returncode == 0 and tls.returncode == 0, tls.stderr
     assert read_rows(tmp_path / "plain" / "results.csv") == read_rows(tmp_path / "tls" /
                                                                       "results.csv")
+    assert bare.returncode == 2 and "needs --tls-ca-file" in bare.stderr, bare.stderr
     half = run_cli("run", s, "--out", str(tmp_path / "half"), "--tls-ca-file", ca)
     assert half.returncode == 2 and "go together" in half.stderr
+    here = run_cli("run", s, "--out", str(tmp_path / "here"), *tls_options)
+    assert here.returncode == 2 and "only with --scheduler" in here.stderr
 
 
 def test_the_docs_study_format_is_the_declared_one():
