@@ -66,7 +66,8 @@ ehtm_test(control_tests
   SOURCES control/controller_test.cpp control/delay_line_test.cpp
   LIBS ehtm_control)
 
-ehtm_test(optimise_tests SOURCES optimise/equilibrium_search_test.cpp optimise/static_model_test.cpp
+ehtm_test(optimise_tests SOURCES optimise/equilibrium_search_test.cpp optimise/static_arm_test.cpp
+  optimise/static_model_test.cpp
           LIBS ehtm_optimise)
 
 ehtm_test(experiment_tests

@@ -35,6 +35,11 @@ double hatzeSensitivity(const ActivationParameters& a, double l_CE_rel);
 /// (the length matters only for the Hatze models).
 double activity(const ActivationParameters& a, double state, double l_CE_rel);
 
+/// dq / d(l_CE/l_CEopt) at a held state: nonzero only for the Hatze models
+/// (through rho; 0 where the length guard holds rho), for the stiffness of
+/// a muscle at rest.
+double activityLengthSlope(const ActivationParameters& a, double state, double l_CE_rel);
+
 /// d(state)/dt for a stimulation in [0, 1]; 0 for the constant model.
 double activationStateDerivative(const ActivationParameters& a, double state,
                                  double stim);

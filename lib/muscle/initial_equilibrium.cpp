@@ -54,16 +54,35 @@ FibreEquilibrium solveFibreEquilibrium(const MuscleModel& muscle, double l_MTU,
   return {l_CE, q_at(l_CE), residual(l_CE)};
 }
 
+namespace {
+
+// d(F_max q F_isom + F_PEE)/dl_CE at rest [N/m].
+double fibreStiffness(const MuscleModel& muscle, double l_CE, double activation_state,
+                      double q) {
+  const MuscleParameters& p = muscle.params();
+  const double dq_dl =
+      activityLengthSlope(p.activation, activation_state, l_CE / p.l_CEopt) / p.l_CEopt;
+  return p.F_max * (dq_dl * isometricForceLength(p, l_CE) +
+                    q * isometricForceLengthSlope(p, l_CE)) +
+         parallelElasticStiffness(muscle, l_CE);
+}
+
+}  // namespace
+
 RestingMuscle restingMuscle(const MuscleModel& muscle, MuscleType type, double l_MTU,
                             double activation_state) {
   const MuscleParameters& p = muscle.params();
   if (type == MuscleType::kHill3) {
     const double l_CE = l_MTU - p.l_SEE0;
     const double q = activity(p.activation, activation_state, l_CE / p.l_CEopt);
-    return {l_CE, hill3Forces(muscle, l_CE, 0.0, q).F_MTU};
+    return {l_CE, hill3Forces(muscle, l_CE, 0.0, q).F_MTU,
+            fibreStiffness(muscle, l_CE, activation_state, q)};
   }
   const FibreEquilibrium eq = solveFibreEquilibrium(muscle, l_MTU, activation_state);
-  return {eq.l_CE, serialElasticForce(muscle, l_MTU - eq.l_CE)};
+  const double k_F = fibreStiffness(muscle, eq.l_CE, activation_state, eq.q);
+  const double k_SEE = serialElasticStiffness(muscle, l_MTU - eq.l_CE);
+  return {eq.l_CE, serialElasticForce(muscle, l_MTU - eq.l_CE),
+          k_SEE * k_F / (k_SEE + k_F)};
 }
 
 }  // namespace ehtm

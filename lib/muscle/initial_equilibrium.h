@@ -42,9 +42,17 @@ FibreEquilibrium solveFibreEquilibrium(const MuscleModel& muscle, double l_MTU,
 /// the MTU pulls with [N]. The EHTM's fibre is in force equilibrium
 /// (NoFibreEquilibrium if the MTU is slack); the three-element muscle's fibre
 /// follows its rigid tendon, l_CE = l_MTU - l_SEE0.
+///
+/// Its stiffness dF_MTU/dl_MTU at the held activation state, in closed form:
+/// the fibre's k_F = d(F_max q F_isom + F_PEE)/dl_CE (q through Hatze's
+/// length dependence) in series with the SEE's k_SEE for the EHTM,
+///   k = k_SEE k_F / (k_SEE + k_F)
+/// (the fibre re-equilibrated: dl_CE/dl_MTU = k_SEE / (k_SEE + k_F)), and k_F
+/// alone for the three-element muscle.
 struct RestingMuscle {
   double l_CE;
   double F_MTU;
+  double stiffness_N_per_m;
 };
 RestingMuscle restingMuscle(const MuscleModel& muscle, MuscleType type, double l_MTU,
                             double activation_state);

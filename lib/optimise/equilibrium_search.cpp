@@ -11,6 +11,7 @@
 #include <limits>
 #include <mutex>
 #include <nlopt.hpp>
+#include <optional>
 
 #include "common/input_error.h"
 #include "common/simulation_error.h"
@@ -82,6 +83,11 @@ struct Problem {
   std::vector<int> free_groups;      ///< groups that are variables, in order
   std::vector<double> fixed_value;   ///< per group: its fixed stimulation, or -1
   std::atomic<long> evaluations{0}, failures{0};  // the starts run in parallel
+  /// Unique over the program's life (a later problem may reuse this address).
+  const unsigned long long id = [] {
+    static std::atomic<unsigned long long> next{0};
+    return ++next;
+  }();
 
   std::vector<double> groupStim(const double* x) const {
     std::vector<double> u = fixed_value;
@@ -95,6 +101,26 @@ struct Problem {
     for (int g : group_of_muscle) s.push_back(u[g]);
     return s;
   }
+
+  /// The arm's balance at x, or nothing where a muscle is slack. COBYLA asks
+  /// for the objective and then the constraint at each point: the second
+  /// call takes the first's fibre equilibria (kept per thread, as the
+  /// starts run in parallel).
+  const std::optional<StaticBalance>& at(unsigned n, const double* x) const {
+    thread_local unsigned long long problem = 0;
+    thread_local std::vector<double> last_x;
+    thread_local std::optional<StaticBalance> last;
+    if (problem != id || !std::equal(x, x + n, last_x.begin(), last_x.end())) {
+      problem = id;
+      last_x.assign(x, x + n);
+      try {
+        last = arm->balance(muscleStim(x), options->gravity);
+      } catch (const NoFibreEquilibrium&) {
+        last.reset();
+      }
+    }
+    return last;
+  }
 };
 
 double objective(unsigned n, const double* u, double*, void* data) {
@@ -107,22 +133,22 @@ double objective(unsigned n, const double* u, double*, void* data) {
     (void)n;
     return sum;
   }
-  try {
-    return -p->arm->stiffness(stim, p->options->gravity);  // N m/rad
-  } catch (const NoFibreEquilibrium&) {  // a slack muscle: a penalty, not an end
+  const std::optional<StaticBalance>& b = p->at(n, u);
+  if (!b) {  // a slack muscle: a penalty, not an end
     ++p->failures;
     return 1e6;
   }
+  return -b->stiffness_N_m_per_rad;
 }
 
-double balance(unsigned, const double* u, double*, void* data) {
+double balance(unsigned n, const double* u, double*, void* data) {
   auto* p = static_cast<Problem*>(data);
-  try {
-    return p->arm->torque(p->muscleStim(u), p->options->gravity);
-  } catch (const NoFibreEquilibrium&) {
+  const std::optional<StaticBalance>& b = p->at(n, u);
+  if (!b) {
     ++p->failures;
     return 1e3;
   }
+  return b->torque_N_m;
 }
 
 TargetResult searchAngle(const ArmModel& model, double angle_deg, unsigned seed,

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "muscle/reference_muscles.h"
+
 namespace ehtm {
 namespace {
 
@@ -78,6 +80,28 @@ TEST(HatzeActivation, OriginalSensitivityGrowsFasterWithLength) {
               1e-12);
   EXPECT_GT(hatzeSensitivity(original, 1.2), hatzeSensitivity(simplified, 1.2));
   EXPECT_LT(hatzeSensitivity(original, 0.8), hatzeSensitivity(simplified, 0.8));
+}
+
+TEST(HatzeActivation, ActivitysLengthSlopeIsItsCentralDifference) {
+  for (ActivationModel model : {ActivationModel::kHatze, ActivationModel::kHatzeSimplified}) {
+    ActivationParameters a = testing::vivaBicepsLongHead().activation;
+    a.model = model;
+    const double h = 1e-7;
+    for (double state : {0.0, 0.05, 0.3, 1.0}) {
+      for (double l : {0.6, 1.0, 1.4, 1.9}) {
+        const double fd = (activity(a, state, l + h) - activity(a, state, l - h)) / (2 * h);
+        EXPECT_NEAR(activityLengthSlope(a, state, l), fd, 1e-7 * (1 + std::fabs(fd)))
+            << activationModelName(model) << " state " << state << " l " << l;
+      }
+    }
+    // Beyond the length guard rho, and so q, no longer change with length.
+    EXPECT_EQ(activityLengthSlope(a, 0.5, 1.995), 0.0);
+  }
+  for (ActivationModel model : {ActivationModel::kZajac, ActivationModel::kConstant}) {
+    ActivationParameters a = testing::vivaBicepsLongHead().activation;
+    a.model = model;
+    EXPECT_EQ(activityLengthSlope(a, 0.5, 1.2), 0.0);
+  }
 }
 
 TEST(ConstantActivation, HasNoStateAndReturnsQ) {

@@ -28,6 +28,38 @@ TEST(IsometricForceLength, IsOneAtOptimumAndExpMinusOneOneWidthAway) {
               std::exp(-std::pow(0.5, p.nu_CEasc)), 1e-15);
 }
 
+// The slopes (for the stiffness at rest) against central differences of the
+// forces, on both limbs and about the PEE's rest length; at l_CEopt the slope
+// is 0 from both sides (nu > 1), where a central difference is off by
+// O(h^(nu - 1)).
+TEST(IsometricForceLength, SlopeIsTheCentralDifferenceOfTheRelation) {
+  for (double factor : {1.0, 0.8, 1.2}) {  // the Table 1 exponents, and pow's
+    MuscleParameters p = testing::vivaBicepsLongHead();
+    p.nu_CEdes *= factor;
+    p.nu_CEasc *= factor;
+    const double h = 1e-7 * p.l_CEopt;
+    EXPECT_EQ(isometricForceLengthSlope(p, p.l_CEopt), 0.0);
+    for (double l_rel : {0.5, 0.8, 0.97, 1.03, 1.3, 1.7}) {
+      const double l = l_rel * p.l_CEopt;
+      const double fd =
+          (isometricForceLength(p, l + h) - isometricForceLength(p, l - h)) / (2 * h);
+      EXPECT_NEAR(isometricForceLengthSlope(p, l), fd, 1e-6 / p.l_CEopt)
+          << "l_CE/l_CEopt " << l_rel << " factor " << factor;
+    }
+  }
+}
+
+TEST(ParallelElasticElement, StiffnessIsTheCentralDifferenceOfTheForce) {
+  const MuscleModel m(testing::vivaBicepsLongHead());
+  const double l0 = m.derived().l_PEE0, h = 1e-8;
+  EXPECT_EQ(parallelElasticStiffness(m, 0.9 * l0), 0.0);
+  for (double l_rel : {1.01, 1.1, 1.4}) {
+    const double l = l_rel * l0;
+    const double fd = (parallelElasticForce(m, l + h) - parallelElasticForce(m, l - h)) / (2 * h);
+    EXPECT_NEAR(parallelElasticStiffness(m, l), fd, 1e-6 * (1 + std::fabs(fd))) << l_rel;
+  }
+}
+
 TEST(DerivedConstants, MatchTheMatlabReferenceMuscle) {
   const MuscleModel m(testing::haeufleMus01());
   // Values quoted for muscle_param_mus01.m (3-4 significant digits).

@@ -41,6 +41,34 @@ TEST_P(InitialEquilibriumTest, ResidualTinyAndFibreInsideTheMtu) {
   }
 }
 
+// The closed-form stiffness at rest against central differences of the
+// resting MTU force (each side's fibre re-equilibrated, the state held), for
+// the EHTM and the three-element muscle, on both force-length limbs (not at
+// l_CEopt itself, where F_isom's second derivative jumps and a central
+// difference is off by O(h^(nu - 1)); the slope there is 0 on both sides).
+TEST_P(InitialEquilibriumTest, RestingStiffnessIsTheCentralDifferenceOfTheForce) {
+  MuscleParameters p = testing::vivaBicepsLongHead();
+  p.activation.model = GetParam();
+  p.activation.q = 0.8;
+  const MuscleModel m(p);
+  const double l_opt_mtu = p.l_CEopt + p.l_SEE0, h = 1e-7;
+  for (MuscleType type : {MuscleType::kEhtm, MuscleType::kHill3}) {
+    for (double stretch : {0.9, 0.98, 1.02, 1.1, 1.25}) {
+      for (double stim : {0.0, 0.2, 1.0}) {
+        const double l = stretch * l_opt_mtu;
+        const double state = steadyActivationState(p.activation, stim);
+        const double fd = (restingMuscle(m, type, l + h, state).F_MTU -
+                           restingMuscle(m, type, l - h, state).F_MTU) /
+                          (2 * h);
+        EXPECT_NEAR(restingMuscle(m, type, l, state).stiffness_N_per_m, fd,
+                    1e-5 * (1 + std::fabs(fd)))
+            << (type == MuscleType::kEhtm ? "EHTM" : "Hill3") << " stretch " << stretch
+            << " stim " << stim;
+      }
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(AllActivationModels, InitialEquilibriumTest,
                          ::testing::Values(ActivationModel::kZajac,
                                            ActivationModel::kHatze,
