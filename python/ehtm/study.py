@@ -37,7 +37,7 @@ import numpy as np
 
 import ehtm
 from ehtm import InputError
-from ehtm.study_report import keeps_ctrl_c, write_atomic, write_report
+from ehtm.study_report import keeps_ctrl_c, prepare_plotting, write_atomic, write_report
 
 METHODS = ("grid", "sample", "sensitivity")
 SAMPLERS = ("sobol", "random")
@@ -804,41 +804,51 @@ def run_study(path, out_dir, workers=None, scheduler=None, quick=False, resume=F
     if not resume and (os.path.exists(partial) or os.path.exists(final)):
         raise InputError(f"--out {out_dir}: has results of a study already (--resume goes on "
                          "with them; or use another folder)")
-    samples = make_samples(study, size)
-    log(f"{study['method']} study of {len(study['parameters'])} parameters: {len(samples)} "
-        f"samples (seed {study['seed']}), outputs {', '.join(study['outputs'])}")
     started = time.monotonic()
-    done = read_partial(partial, study) if resume else {}
-    if resume and not done and os.path.exists(final):
-        done = read_partial(final, study)
-    for sample_id, row in done.items():
-        if sample_id >= len(samples) or not np.array_equal(row[1], samples[sample_id]):
-            raise InputError(f"{partial}: sample {sample_id} is not this study's (another seed, "
-                             "size or --quick?)")
-    pending = [(i, samples[i].tolist()) for i in range(len(samples)) if i not in done]
-    timings = {"samples": len(samples), "run": len(pending)}
-    # A scheduler is reached on a thread while the base's equilibria are
-    # found here: their C++ releases the GIL.
-    with concurrent.futures.ThreadPoolExecutor(1) as pool:
-        # The pool's thread, and Dask's threads started from it, never take
-        # Ctrl-C: the main thread does (a thread's mask is its creator's).
+    # The base's equilibria are found on a thread (their C++ releases the
+    # GIL) while this one draws the design and loads the report's plotting,
+    # and a scheduler is reached on another. The pool's threads, and Dask's
+    # threads started from them, never take Ctrl-C: this one does (a
+    # thread's mask is its creator's), and then asks the C++ to stop.
+    base_log = []
+    with concurrent.futures.ThreadPoolExecutor(2) as pool:
         signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
         try:
-            connecting = pool.submit(_connect, scheduler, security) \
-                if pending and scheduler else None
+            basing = pool.submit(prepare_base, study, out_dir, base_log.append)
+            connecting = pool.submit(_connect, scheduler, security) if scheduler else None
         finally:
             signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
         try:
-            base = prepare_base(study, out_dir, log)
+            samples = make_samples(study, size)
+            log(f"{study['method']} study of {len(study['parameters'])} parameters: "
+                f"{len(samples)} samples (seed {study['seed']}), outputs "
+                f"{', '.join(study['outputs'])}")
+            done = read_partial(partial, study) if resume else {}
+            if resume and not done and os.path.exists(final):
+                done = read_partial(final, study)
+            for sample_id, row in done.items():
+                if sample_id >= len(samples) or not np.array_equal(row[1], samples[sample_id]):
+                    raise InputError(f"{partial}: sample {sample_id} is not this study's "
+                                     "(another seed, size or --quick?)")
+            pending = [(i, samples[i].tolist()) for i in range(len(samples)) if i not in done]
+            timings = {"samples": len(samples), "run": len(pending)}
+            if study["method"] == "sensitivity":
+                prepare_plotting()
+            base = basing.result()
+            for line in base_log:
+                log(line)
             check_parameters(study, base)
             if done:
                 log(f"resuming: {len(done)} samples done, {len(pending)} to go")
-            if connecting:
+            if connecting and pending:
                 timings.update(_run_on_dask(study, base, pending, partial, done, connecting,
                                             progress, log))
             elif pending:
                 timings.update(_run_here(study, base, pending, partial, done,
                                          workers or os.cpu_count() or 1, progress, log))
+        except KeyboardInterrupt:
+            ehtm._ehtm.request_interrupt()  # the equilibria, if still searching
+            raise
         finally:
             if connecting:
                 _disconnect(connecting)

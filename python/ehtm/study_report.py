@@ -278,9 +278,16 @@ def _write_indices(study, indices, out_dir, names):
     _plot(indices, names, os.path.join(out_dir, "indices.png"))
 
 
-def _plot(indices, names, path):
+def prepare_plotting():
+    """Imports matplotlib (a third of a second) ahead of the plot, while
+    other threads compute."""
     import matplotlib
     matplotlib.use("Agg")
+    import matplotlib.pyplot  # noqa: F401
+
+
+def _plot(indices, names, path):
+    prepare_plotting()
     import matplotlib.pyplot as plt
     shown = [(o, ind) for o, ind in indices.items() if "error" not in ind]
     if not shown:

@@ -415,3 +415,20 @@ def test_a_study_killed_before_its_header_reached_the_disk_resumes(tmp_path):
     r = study.run_study(s, str(out), workers=1, quick=True, resume=True, progress=False,
                         log=lambda _: None)
     assert r["failed"] == 0 and len(r["rows"]) == len(r["samples"])
+
+
+def test_ctrl_c_reaches_the_base_equilibria_searched_on_another_thread(tmp_path):
+    # A study searches the base's equilibria on a thread while its main
+    # thread draws the design; on Ctrl-C the main thread asks the C++ to stop.
+    import concurrent.futures
+    with open(os.path.join(ROOT, "models", "viva_female_arm.json")) as f:
+        arm = ehtm.Arm(json.load(f))
+    protocol = os.path.join(ROOT, "experiments", "kistemaker2006", "protocol.json")
+    with concurrent.futures.ThreadPoolExecutor(1) as pool:
+        search = pool.submit(ehtm._ehtm.kistemaker_equilibria, protocol, arm._model,
+                             str(tmp_path), 2)
+        time.sleep(0.15)  # the search takes about 0.6 s here
+        ehtm._ehtm.request_interrupt()
+        with pytest.raises(KeyboardInterrupt):
+            search.result(timeout=60)
+    assert not any(name.endswith("eps.json") for name in os.listdir(tmp_path))
