@@ -686,16 +686,19 @@ def prepare_base(study, out_dir, log):
             "controller": b["controller"], "row_index": labels.index(b["controller"])}
 
 
-def check_parameters(study, base):
+def check_parameters(study, base, threads=1):
     """Each parameter's path checked against the base before any worker
     starts: one sample with it at its range's midpoint (the others at the
     base) must read through the C++ tables, so a path that names no field is
-    an InputError naming the parameter, not a study of failed rows."""
+    an InputError naming the parameter, not a study of failed rows. The
+    samples run on `threads` threads; the first parameter in the file's
+    order that fails is the one named."""
     if base["kind"] == "ishigami":
         return
-    for i, q in enumerate(study["parameters"]):
+
+    def check(i):
+        q = study["parameters"][i]
         mid = 0.5 * (q["range"][0] + q["range"][1])
-        ctx = f"{study['file']}: parameters[{i}] ('{q['name']}', path {q['path']})"
         try:
             model, protocol, variation = _apply([mid], [q], base)
             arm = ehtm.Arm(model)
@@ -707,9 +710,15 @@ def check_parameters(study, base):
                                              float(variation["stimulation_scale"]),
                                              float(variation["elbow_load_N_m"]), False)
         except InputError as e:
-            raise InputError(f"{ctx}: {e}") from None
+            return f"{study['file']}: parameters[{i}] ('{q['name']}', path {q['path']}): {e}"
         except ehtm.SimulationError:
             pass  # the path reads; a run that fails at the midpoint is a result
+        return None
+
+    with concurrent.futures.ThreadPoolExecutor(threads) as pool:
+        for error in pool.map(check, range(len(study["parameters"]))):
+            if error:
+                raise InputError(error)
 
 
 # Files ---------------------------------------------------------------------------
@@ -837,7 +846,7 @@ def run_study(path, out_dir, workers=None, scheduler=None, quick=False, resume=F
             base = basing.result()
             for line in base_log:
                 log(line)
-            check_parameters(study, base)
+            check_parameters(study, base, 1 if scheduler else workers or os.cpu_count() or 1)
             if done:
                 log(f"resuming: {len(done)} samples done, {len(pending)} to go")
             if connecting and pending:
