@@ -57,8 +57,9 @@ def main():
     def on_dask(base, pending, partial):
         from distributed import Client, LocalCluster
         t0 = time.monotonic()
-        with LocalCluster(n_workers=1, threads_per_worker=2, processes=False, host="127.0.0.1", protocol="tcp://",
-                          dashboard_address=None) as cluster, Client(cluster) as client:
+        with LocalCluster(n_workers=1, threads_per_worker=2, processes=False, host="127.0.0.1",
+                          protocol="tcp://", dashboard_address=None) as cluster, \
+                Client(cluster) as client:
             connecting = concurrent.futures.Future()
             connecting.set_result((client, "a LocalCluster", time.monotonic() - t0))
             return study._run_on_dask(s, base, pending, partial, {}, connecting, False,
@@ -72,8 +73,9 @@ def main():
     for name, wall, rate, start, overhead in rows:
         print(f"| {name} | {wall:.2f} | {rate:.1f} | "
               f"{'' if math.isnan(start) else '%.2f' % start} | {100 * overhead:+.1f} % |")
-    print(f"\n2 threads / 1 thread here: {rates['2 thread(s) here'] / rates['1 thread(s) here']:.2f}"
-          " (the overhead column is the threads' total time against the loop's)")
+    ratio = rates["2 thread(s) here"] / rates["1 thread(s) here"]
+    print(f"\n2 threads / 1 thread here: {ratio:.2f} (the overhead column is the threads' "
+          "total time against the loop's)")
     total = s["size"] * (len(s["parameters"]) + 2)
     print(f"\nThe bundled study: {total} samples at {1000 * per_sample:.1f} ms each "
           "(measured here), projected:")

@@ -1,5 +1,5 @@
-"""ehtm.study: parameter studies at scale on Dask (`ehtm-study run STUDY.json --out DIR`,
-or `python3 -m ehtm.study run ...`).
+"""ehtm.study: parameter studies on this machine's threads or a Dask cluster
+(`ehtm-study run STUDY.json --out DIR`, or `python3 -m ehtm.study run ...`).
 
 A study file declares a base (a Kistemaker row on an arm, or an analytic test
 function), the parameters to vary (each a path into the inputs, a range and a
@@ -1005,9 +1005,9 @@ def _collect(study, pending, partial, done, submit, completed, n_workers, progre
 
 def main(argv=None):
     parser = argparse.ArgumentParser(
-        prog="ehtm-study", description="Parameter studies of ehtm-arm on Dask. Exit codes: 0 "
-        "done, 2 bad input, 3 the study's base failed, 130 interrupted (--resume goes on), 1 "
-        "an internal error.")
+        prog="ehtm-study", description="Parameter studies of ehtm-arm, here or on Dask. Exit "
+        "codes: 0 done, 2 bad input, 3 the study's base failed, 130 interrupted (--resume goes "
+        "on), 1 an internal error.")
     sub = parser.add_subparsers(dest="command", required=True)
     run = sub.add_parser("run", help="run a study file")
     run.add_argument("study", help="the study file (JSON)")
