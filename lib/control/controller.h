@@ -161,7 +161,9 @@ struct StimulationParts {
 /// The lambda term L of Eq. 4 (before gating and clipping).
 double lambdaTerm(double kp, double kd_s, double l_del, double v_del, double lambda,
                   double dlambda, double l_CEopt);
-inline double clamp01(double x) { return std::clamp(x, 0.0, 1.0); }
+inline double clamp01(double x) {
+  return std::clamp(x, 0.0, 1.0);
+}
 
 /// STIM at time t (schedules on the piece in force at t_active), from the
 /// history (for delayed values) and the muscle's current sample; l_CEopt [m]

@@ -68,10 +68,10 @@ double activityLengthSlope(const ActivationParameters& a, double state, double l
   const double x3 = x * x * x;
   // q = (q0 + x^3) / (1 + x^3): dq/dx = 3 x^2 (1 - q0) / (1 + x^3)^2.
   const double dq_dx = 3.0 * x * x * (1.0 - a.q0) / ((1.0 + x3) * (1.0 + x3));
-  const double drho_dl = a.model == ActivationModel::kHatze
-                             ? a.c * a.eta * (a.k - 1.0) * a.k / ((a.k - l_CE_rel) *
-                                                                  (a.k - l_CE_rel))
-                             : a.c * a.eta;
+  const double drho_dl =
+      a.model == ActivationModel::kHatze
+          ? a.c * a.eta * (a.k - 1.0) * a.k / ((a.k - l_CE_rel) * (a.k - l_CE_rel))
+          : a.c * a.eta;
   return dq_dx * drho_dl * gamma;
 }
 

@@ -130,7 +130,6 @@ double objective(unsigned n, const double* u, double*, void* data) {
   if (p->options->criterion == Criterion::kEffort) {
     double sum = 0;
     for (double s : stim) sum += s;
-    (void)n;
     return sum;
   }
   const std::optional<StaticBalance>& b = p->at(n, u);

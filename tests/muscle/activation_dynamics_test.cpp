@@ -83,13 +83,15 @@ TEST(HatzeActivation, OriginalSensitivityGrowsFasterWithLength) {
 }
 
 TEST(HatzeActivation, ActivitysLengthSlopeIsItsCentralDifference) {
-  for (ActivationModel model : {ActivationModel::kHatze, ActivationModel::kHatzeSimplified}) {
+  for (ActivationModel model :
+       {ActivationModel::kHatze, ActivationModel::kHatzeSimplified}) {
     ActivationParameters a = testing::vivaBicepsLongHead().activation;
     a.model = model;
     const double h = 1e-7;
     for (double state : {0.0, 0.05, 0.3, 1.0}) {
       for (double l : {0.6, 1.0, 1.4, 1.9}) {
-        const double fd = (activity(a, state, l + h) - activity(a, state, l - h)) / (2 * h);
+        const double fd =
+            (activity(a, state, l + h) - activity(a, state, l - h)) / (2 * h);
         EXPECT_NEAR(activityLengthSlope(a, state, l), fd, 1e-7 * (1 + std::fabs(fd)))
             << activationModelName(model) << " state " << state << " l " << l;
       }

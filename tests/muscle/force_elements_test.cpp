@@ -55,7 +55,8 @@ TEST(ParallelElasticElement, StiffnessIsTheCentralDifferenceOfTheForce) {
   EXPECT_EQ(parallelElasticStiffness(m, 0.9 * l0), 0.0);
   for (double l_rel : {1.01, 1.1, 1.4}) {
     const double l = l_rel * l0;
-    const double fd = (parallelElasticForce(m, l + h) - parallelElasticForce(m, l - h)) / (2 * h);
+    const double fd =
+        (parallelElasticForce(m, l + h) - parallelElasticForce(m, l - h)) / (2 * h);
     EXPECT_NEAR(parallelElasticStiffness(m, l), fd, 1e-6 * (1 + std::fabs(fd))) << l_rel;
   }
 }
