@@ -28,7 +28,8 @@ function(ehtm_test name)
   endif()
 endfunction()
 
-ehtm_test(common_tests SOURCES common/cubic_hermite_test.cpp common/piecewise_linear_test.cpp
+ehtm_test(common_tests SOURCES common/cubic_hermite_test.cpp common/quartic_extension_test.cpp
+          common/piecewise_linear_test.cpp
           common/csv_table_test.cpp common/unit_vector_test.cpp common/motion_file_test.cpp
           LIBS ehtm_common)
 

@@ -89,8 +89,13 @@ void ArmDynamics::derivatives(const ArmStepContext& context, double t, const dou
   }
 }
 
-FibreSample ArmDynamics::sample(int i, double t, const MuscleEvaluation& e) const {
-  return fibreSample(muscles_[i].model, muscles_[i].type, t, e);
+FibreSample ArmDynamics::sample(int i, double t, const MuscleEvaluation& e,
+                                const double* extension) const {
+  FibreSample s = fibreSample(muscles_[i].model, muscles_[i].type, t, e);
+  const int fibre = layout_.fibre[i];
+  if (extension != nullptr && fibre >= 0)
+    s.l_CE_extension = extension[fibre] * muscles_[i].model.params().l_CEopt;
+  return s;
 }
 
 }  // namespace ehtm

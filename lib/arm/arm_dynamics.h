@@ -75,7 +75,11 @@ class ArmDynamics {
   void derivatives(const ArmStepContext& context, double t, const double* y, double* ydot,
                    std::vector<MuscleEvaluation>* muscles = nullptr) const;
   /// The delay line's sample of muscle i's evaluation at t.
-  FibreSample sample(int i, double t, const MuscleEvaluation& e) const;
+  /// With `extension` (the step's continuous extension term of the whole
+  /// state, ode/ode_method.h), the sample carries its fibre's (l_CE over
+  /// the step that ended here).
+  FibreSample sample(int i, double t, const MuscleEvaluation& e,
+                     const double* extension = nullptr) const;
   const ControllerParameters& controller(int i) const { return muscles_[i].controller; }
 
  private:

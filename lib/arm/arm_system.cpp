@@ -307,7 +307,8 @@ void ArmSystem::addDirectHooks(RunHooks& hooks) const {
     d->valid = true;
     return true;
   };
-  hooks.direct.accept = [this, d, n](SimTK::State& st, double t, const double* y) {
+  hooks.direct.accept = [this, d, n](SimTK::State& st, double t, const double* y,
+                                     const double* extension) {
     // The last evaluation if it was at this point (the step's end: the
     // method's last stage); else one here.
     long evaluations = 0;
@@ -320,7 +321,7 @@ void ArmSystem::addDirectHooks(RunHooks& hooks) const {
     for (std::size_t i = 0; i < muscles_.size(); ++i) {
       if (!muscles_[i]->keepsHistory()) continue;
       recordSample(dynamics_->controller(static_cast<int>(i)),
-                   dynamics_->sample(static_cast<int>(i), t, (*at)[i]),
+                   dynamics_->sample(static_cast<int>(i), t, (*at)[i], extension),
                    &muscles_[i]->updHistory(st));
     }
     return evaluations;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/cubic_hermite.h"
+#include "common/quartic_extension.h"
 
 namespace ehtm {
 
@@ -46,8 +47,14 @@ FibreSample DelayLine::at(double t) const {
   // cubic: the delayed signals are continuous with a continuous slope, so the
   // integrator sees no kink at every past step.
   const CubicHermite p(b.t - a.t, (t - a.t) / (b.t - a.t));
-  const double l = p.value(a.l_CE, a.v_CE, b.l_CE, b.v_CE);
-  const double v = p.slope(a.l_CE, a.v_CE, b.l_CE, b.v_CE);
+  double l = p.value(a.l_CE, a.v_CE, b.l_CE, b.v_CE);
+  double v = p.slope(a.l_CE, a.v_CE, b.l_CE, b.v_CE);
+  if (std::isfinite(b.l_CE_extension)) {
+    const QuarticExtension q(b.t - a.t, a.l_CE, a.v_CE, b.l_CE, b.v_CE, b.l_CE_extension);
+    const double s = (t - a.t) / (b.t - a.t);
+    l = q.value(s);
+    v = q.slope(s);
+  }
   if (std::isfinite(a.dF_SEE_dt) && std::isfinite(b.dF_SEE_dt)) {
     return {t, l, v, p.value(a.F_SEE, a.dF_SEE_dt, b.F_SEE, b.dF_SEE_dt),
             p.slope(a.F_SEE, a.dF_SEE_dt, b.F_SEE, b.dF_SEE_dt)};

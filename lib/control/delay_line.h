@@ -2,7 +2,11 @@
 // The neural delay line: past samples (t, l_CE, v_CE, F_SEE) of one muscle,
 // read at t - delay by cubic Hermite interpolation (v_CE is the slope of l_CE;
 // the delayed v_CE is the slope of that cubic), so that the delayed signals
-// have no kink at the samples and an error of O(h^4) in l_CE. The tendon force
+// have no kink at the samples and an error of O(h^4) in l_CE. Where the
+// integrator gave its continuous extension of the step (dormand_prince's,
+// of order 4), l_CE is that quartic instead and v_CE its slope: an error of
+// O(h^5), and a slope of v_CE that jumps at the samples by O(h^3), not
+// O(h^2), which a later step across such a point would pay for. The tendon force
 // F_SEE (for the Golgi tendon organ) is interpolated the same way with its
 // slope dF_SEE/dt where the muscle gives one (the EHTM: the SEE's stiffness
 // times its lengthening speed, exact), linearly where it does not (NaN: the
@@ -14,6 +18,7 @@
 // (sim/muscle_force.h), so the line holds the trajectory, never a trial
 // stage.
 
+#include <cmath>
 #include <vector>
 
 namespace ehtm {
@@ -26,6 +31,10 @@ struct FibreSample {
   /// (its tendon is rigid and carries the whole MTU force).
   double F_SEE{0.0};
   double dF_SEE_dt{0.0};  ///< its slope [N/s]; NaN: unknown (linear interpolation)
+  /// The integrator's continuous extension of l_CE over the step that ended
+  /// at this sample: its term beyond the ends and slopes (r5 of
+  /// ode/ode_method.h) [m]; NaN: none (a cubic Hermite instead).
+  double l_CE_extension{std::nan("")};
 };
 
 class DelayLine {

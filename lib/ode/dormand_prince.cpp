@@ -23,6 +23,13 @@ constexpr double kA[kStages][kStages] = {
 constexpr double kE[kStages] = {71.0 / 57600,      0,          -71.0 / 16695, 71.0 / 1920,
                                 -17253.0 / 339200, 22.0 / 525, -1.0 / 40};
 
+// Shampine's continuous extension (Hairer, Norsett and Wanner I, section
+// II.6, and dopri5's CONTD5): the weights of h k_i in its last term.
+constexpr double kD[kStages] = {-12715105075.0 / 11282082432.0, 0,
+                                87487479700.0 / 32700410799.0,  -10690763975.0 / 1880347072.0,
+                                701980252875.0 / 199316789632.0, -1453857185.0 / 822651844.0,
+                                69997945.0 / 29380423.0};
+
 // Lund's PI stabilisation (Hairer, Norsett and Wanner I, section II.4, and
 // their code dopri5): beta = 0.04.
 constexpr double kBeta = 0.04;
@@ -40,7 +47,8 @@ DormandPrince::DormandPrince(int n, const OdeOptions& options)
     : options_(options),
       h_(firstStep(options)),
       stage_y_(n),
-      error_(n) {
+      error_(n),
+      dense_(n) {
   for (Eigen::VectorXd& k : k_) k.resize(n);
 }
 
@@ -80,6 +88,10 @@ double DormandPrince::step(OdeRightHandSide& rhs, double t, const Eigen::VectorX
     requireEvaluatedFixedStep(options_, ok);
     if (fixed || (ok && err <= 1)) {
       ++counts_.steps;
+      dense_.setZero();
+      for (int i = 0; i < kStages; ++i) {
+        if (kD[i] != 0) dense_ += (h * kD[i]) * k_[i];
+      }
       if (!fixed) {
         // A last step shortened to reach t_end keeps the proposal it had.
         const double next = h * piFactor(err, rejected ? 1.0 : 5.0);

@@ -43,6 +43,11 @@ class DormandPrince final : public OdeMethod {
   /// After an accepted step: f(t_new, y_new), from the last call of
   /// derivative(), which was made at exactly that point.
   const Eigen::VectorXd* derivativeAtEnd() const override { return &k_[6]; }
+  /// Shampine's (1986) extension of order 4, as in Hairer's dopri5: a
+  /// delayed feedback read from it (control/delay_line.h) has a slope that
+  /// jumps by O(h^3) at past step ends, not the O(h^2) of a cubic Hermite,
+  /// which a step across such a point pays for in its error.
+  const Eigen::VectorXd* continuousExtensionTerm() const override { return &dense_; }
   const OdeCounts& counts() const override { return counts_; }
   /// The step the next call tries first [s].
   double proposedStep() const { return h_; }
@@ -59,7 +64,7 @@ class DormandPrince final : public OdeMethod {
   double h_;
   double previous_err_{1e-4};  ///< err of the last accepted step (at least 1e-4)
   bool unevaluable_{false};    ///< the last attempt could not evaluate f
-  Eigen::VectorXd k_[7], stage_y_, error_;
+  Eigen::VectorXd k_[7], stage_y_, error_, dense_;
   OdeCounts counts_;
 };
 

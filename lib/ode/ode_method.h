@@ -67,6 +67,11 @@ class OdeMethod {
   /// its last call of derivative() (first same as last); else nullptr, and
   /// the caller evaluates it.
   virtual const Eigen::VectorXd* derivativeAtEnd() const { return nullptr; }
+  /// The last accepted step's continuous extension of order 4, if the
+  /// method has one: its term r5 beyond the step's ends and slopes, per
+  /// component (common/quartic_extension.h); else nullptr (a cubic Hermite
+  /// through the ends is the caller's).
+  virtual const Eigen::VectorXd* continuousExtensionTerm() const { return nullptr; }
   /// Forget what the method carries between steps (at a restart, where f changed).
   virtual void restart() {}
   virtual const OdeCounts& counts() const = 0;

@@ -219,7 +219,11 @@ class OdeStepper final : public Stepper, private OdeRightHandSide {
     }
     state_.setTime(t_new);
     setY(y_new_);
-    if (use_direct_) realizations_ += direct_.accept(state_, t_new, y_new_.data());
+    if (use_direct_) {
+      const Eigen::VectorXd* extension = method_->continuousExtensionTerm();
+      realizations_ += direct_.accept(state_, t_new, y_new_.data(),
+                                      extension ? extension->data() : nullptr);
+    }
     startAt(method_->derivativeAtEnd());
     return true;
   }

@@ -89,9 +89,12 @@ struct DirectRightHandSide {
   std::function<bool(double t, const double* y, double* ydot)> derivative;
   /// Records the accepted step's end (t, y), which the state holds, in the
   /// state's discrete variables: the delay lines' samples, as a
-  /// realization's auto-update would. Returns the evaluations of f it made
-  /// (0 if it kept the last one of derivative(), made at that point).
-  std::function<long(SimTK::State&, double t, const double* y)> accept;
+  /// realization's auto-update would; with the step's continuous extension
+  /// term (ode/ode_method.h) where the method has one, else nullptr.
+  /// Returns the evaluations of f it made (0 if it kept the last one of
+  /// derivative(), made at that point).
+  std::function<long(SimTK::State&, double t, const double* y, const double* extension)>
+      accept;
 };
 
 struct RunHooks {

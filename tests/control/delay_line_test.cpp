@@ -5,6 +5,8 @@
 #include <cmath>
 #include <random>
 
+#include "common/cubic_hermite.h"
+#include "common/quartic_extension.h"
 #include "control/controller.h"
 
 namespace ehtm {
@@ -42,6 +44,28 @@ TEST(DelayLine, SineWithinTheCubicHermiteBounds) {
   EXPECT_GT(worst_l, 0.3 * bound_l);  // the bound is tight, the check is real
   EXPECT_LE(worst_v, bound_v);
   EXPECT_GT(worst_v, 0.3 * bound_v);
+}
+
+// A sample with the integrator's continuous extension of its step is read
+// on that quartic (l_CE and its slope v_CE), one without on the cubic
+// Hermite; both meet the samples and their slopes.
+TEST(DelayLine, ReadsTheIntegratorsContinuousExtensionWhereTheSampleHasOne) {
+  const double h = 0.004;
+  FibreSample a{1.0, 0.10, -0.02}, b{1.0 + h, 0.0999, 0.01}, c{1.0 + 2 * h, 0.1001, 0.03};
+  b.l_CE_extension = 3e-6;  // c has none
+  DelayLine line;
+  for (const FibreSample& x : {a, b, c}) line.add(x);
+  for (double s : {0.0, 0.3, 0.7, 1.0}) {
+    const QuarticExtension q(h, a.l_CE, a.v_CE, b.l_CE, b.v_CE, b.l_CE_extension);
+    const FibreSample first = line.at(a.t + s * h);
+    EXPECT_NEAR(first.l_CE, q.value(s), 1e-15) << s;
+    EXPECT_NEAR(first.v_CE, q.slope(s), 1e-12) << s;
+    const CubicHermite p(h, s);
+    const FibreSample second = line.at(b.t + s * h);
+    EXPECT_NEAR(second.l_CE, p.value(b.l_CE, b.v_CE, c.l_CE, c.v_CE), 1e-15) << s;
+    EXPECT_NEAR(second.v_CE, p.slope(b.l_CE, b.v_CE, c.l_CE, c.v_CE), 1e-12) << s;
+  }
+  EXPECT_NEAR(line.at(b.t - 1e-12).v_CE, b.v_CE, 1e-9);  // continuous at the sample
 }
 
 TEST(DelayLine, NeverExtrapolates) {

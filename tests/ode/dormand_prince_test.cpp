@@ -12,6 +12,7 @@
 #include <cmath>
 #include <vector>
 
+#include "common/quartic_extension.h"
 #include "ode_test_problems.h"
 
 namespace ehtm {
@@ -113,6 +114,37 @@ TEST(DormandPrince, ItsLastStageIsTheDerivativeAtTheStepsEnd) {
   const OdeCounts& c = method.counts();
   EXPECT_EQ(rhs.evaluations - start_evaluations, 6 * (c.steps + c.rejections));
   EXPECT_EQ(c.evaluations, 6 * (c.steps + c.rejections));
+}
+
+// Its continuous extension (Shampine's, order 4): inside one step its error
+// against the exact solution falls as h^5 (at points where the error's
+// leading term does not nearly vanish for this problem: at s = 0.25 it
+// does); the step's end is met exactly.
+TEST(DormandPrince, ItsContinuousExtensionIsOfOrderFourInsideAStep) {
+  const double t0 = 0.3;
+  for (double s : {0.5, 0.8}) {
+    std::vector<double> errors;
+    for (double h : {0.2, 0.1, 0.05}) {
+      ExpSin rhs;
+      OdeOptions o;
+      o.fixed_step_s = h;
+      DormandPrince method(1, o);
+      const Eigen::VectorXd y = one(ExpSin::exact(t0));
+      Eigen::VectorXd f(1), y_new(1);
+      rhs.derivative(t0, y, f);
+      method.step(rhs, t0, y, f, t0 + h, y_new);
+      ASSERT_NE(method.continuousExtensionTerm(), nullptr);
+      const QuarticExtension q(h, y[0], f[0], y_new[0], (*method.derivativeAtEnd())[0],
+                               (*method.continuousExtensionTerm())[0]);
+      EXPECT_EQ(q.value(1), y_new[0]);
+      errors.push_back(std::fabs(q.value(s) - ExpSin::exact(t0 + s * h)));
+    }
+    for (std::size_t i = 1; i < errors.size(); ++i) {
+      const double ratio = errors[i - 1] / errors[i];  // 2^5 = 32 for order 4
+      EXPECT_GT(ratio, 24.0) << "s " << s << ", " << i;
+      EXPECT_LT(ratio, 40.0) << "s " << s << ", " << i;
+    }
+  }
 }
 
 TEST(DormandPrince, StaysStableOnAStiffSystemAtTheEdgeOfItsStabilityRegion) {
