@@ -43,7 +43,7 @@ KistemakerProtocol tightReference(const KistemakerProtocol& p) {
   return tight;
 }
 
-// The default settings (dormand_prince, 5e-7) against rk_merson at 1e-9, on
+// The default settings (dormand_prince, 1e-6) against rk_merson at 1e-9, on
 // the rows where the error is largest (docs/performance.md: the lambda row's
 // sustained oscillation with the delay) and on the paper's two others: within
 // 0.01 deg without delay and 0.02 deg with a 25 ms delay, the documented
