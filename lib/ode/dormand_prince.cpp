@@ -25,10 +25,11 @@ constexpr double kE[kStages] = {71.0 / 57600,      0,          -71.0 / 16695, 71
 
 // Shampine's continuous extension (Hairer, Norsett and Wanner I, section
 // II.6, and dopri5's CONTD5): the weights of h k_i in its last term.
-constexpr double kD[kStages] = {-12715105075.0 / 11282082432.0, 0,
-                                87487479700.0 / 32700410799.0,  -10690763975.0 / 1880347072.0,
-                                701980252875.0 / 199316789632.0, -1453857185.0 / 822651844.0,
-                                69997945.0 / 29380423.0};
+constexpr double kD[kStages] = {
+    -12715105075.0 / 11282082432.0,  0,
+    87487479700.0 / 32700410799.0,   -10690763975.0 / 1880347072.0,
+    701980252875.0 / 199316789632.0, -1453857185.0 / 822651844.0,
+    69997945.0 / 29380423.0};
 
 // Lund's PI stabilisation (Hairer, Norsett and Wanner I, section II.4, and
 // their code dopri5): beta = 0.04.
@@ -44,11 +45,7 @@ double DormandPrince::piFactor(double err, double largest) const {
 }
 
 DormandPrince::DormandPrince(int n, const OdeOptions& options)
-    : options_(options),
-      h_(firstStep(options)),
-      stage_y_(n),
-      error_(n),
-      dense_(n) {
+    : options_(options), h_(firstStep(options)), stage_y_(n), error_(n), dense_(n) {
   for (Eigen::VectorXd& k : k_) k.resize(n);
 }
 

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "common/quartic_extension.h"
@@ -43,21 +44,32 @@ Eigen::VectorXd one(double v) {
   return Eigen::VectorXd::Constant(1, v);
 }
 
+OdeOptions fixedStep(double h) {
+  OdeOptions o;
+  o.fixed_step_s = h;
+  return o;
+}
+
+// Each error at a halved step is 2^5 = 32 times smaller (order 5 at the end
+// of an interval, or order 4 inside one step).
+void expectEachHalvingCutsBy32(const std::vector<double>& errors,
+                               const std::string& what) {
+  for (std::size_t i = 1; i < errors.size(); ++i) {
+    const double ratio = errors[i - 1] / errors[i];
+    EXPECT_GT(ratio, 24.0) << what << i;
+    EXPECT_LT(ratio, 40.0) << what << i;
+  }
+}
+
 TEST(DormandPrince, ConvergesAtOrderFiveUnderFixedSteps) {
   std::vector<double> errors;
   for (double h : {0.1, 0.05, 0.025}) {
     ExpSin rhs;
-    OdeOptions o;
-    o.fixed_step_s = h;
-    DormandPrince method(1, o);
+    DormandPrince method(1, fixedStep(h));
     const Eigen::VectorXd y = integrate(rhs, method, one(1.0), 4.0);
     errors.push_back(std::fabs(y[0] - ExpSin::exact(4.0)));
   }
-  for (std::size_t i = 1; i < errors.size(); ++i) {
-    const double ratio = errors[i - 1] / errors[i];  // 2^5 = 32 for order 5
-    EXPECT_GT(ratio, 24.0) << i;
-    EXPECT_LT(ratio, 40.0) << i;
-  }
+  expectEachHalvingCutsBy32(errors, "halving ");
 }
 
 TEST(DormandPrince, GlobalErrorFollowsTheAccuracy) {
@@ -126,9 +138,7 @@ TEST(DormandPrince, ItsContinuousExtensionIsOfOrderFourInsideAStep) {
     std::vector<double> errors;
     for (double h : {0.2, 0.1, 0.05}) {
       ExpSin rhs;
-      OdeOptions o;
-      o.fixed_step_s = h;
-      DormandPrince method(1, o);
+      DormandPrince method(1, fixedStep(h));
       const Eigen::VectorXd y = one(ExpSin::exact(t0));
       Eigen::VectorXd f(1), y_new(1);
       rhs.derivative(t0, y, f);
@@ -139,11 +149,7 @@ TEST(DormandPrince, ItsContinuousExtensionIsOfOrderFourInsideAStep) {
       EXPECT_EQ(q.value(1), y_new[0]);
       errors.push_back(std::fabs(q.value(s) - ExpSin::exact(t0 + s * h)));
     }
-    for (std::size_t i = 1; i < errors.size(); ++i) {
-      const double ratio = errors[i - 1] / errors[i];  // 2^5 = 32 for order 4
-      EXPECT_GT(ratio, 24.0) << "s " << s << ", " << i;
-      EXPECT_LT(ratio, 40.0) << "s " << s << ", " << i;
-    }
+    expectEachHalvingCutsBy32(errors, "s " + std::to_string(s) + ", halving ");
   }
 }
 
@@ -185,8 +191,8 @@ TEST(DormandPrince, AFixedStepTakesARoundingSizedRemainderAlong) {
   DormandPrince method(1, o);
   const double t_end = 2e-3 * (1 + 1e-11);
   double last = 0;
-  const Eigen::VectorXd y =
-      integrate(rhs, method, one(1.0), t_end, [&](double t, const Eigen::VectorXd&) { last = t; });
+  const Eigen::VectorXd y = integrate(
+      rhs, method, one(1.0), t_end, [&](double t, const Eigen::VectorXd&) { last = t; });
   EXPECT_EQ(last, t_end);
   EXPECT_EQ(method.counts().steps, 2);
   EXPECT_NEAR(y[0], ExpSin::exact(t_end), 1e-12);
