@@ -43,24 +43,26 @@ FibreSample DelayLine::at(double t) const {
                        [](double x, const FibreSample& s) { return x < s.t; });
   const FibreSample& b = *after;
   const FibreSample& a = *(after - 1);
-  // Cubic Hermite in l_CE (v_CE is its slope), and v_CE as the slope of that
-  // cubic: the delayed signals are continuous with a continuous slope, so the
-  // integrator sees no kink at every past step.
-  const CubicHermite p(b.t - a.t, (t - a.t) / (b.t - a.t));
-  double l = p.value(a.l_CE, a.v_CE, b.l_CE, b.v_CE);
-  double v = p.slope(a.l_CE, a.v_CE, b.l_CE, b.v_CE);
+  // The integrator's quartic in l_CE where the sample has it, else the cubic
+  // Hermite (v_CE is its slope), and v_CE as the slope of either: the delayed
+  // signals are continuous with a continuous slope, so the integrator sees no
+  // kink at every past step.
+  const double h = b.t - a.t, s = (t - a.t) / h;
+  const CubicHermite p(h, s);
+  double l = 0, v = 0;
   if (std::isfinite(b.l_CE_extension)) {
-    const QuarticExtension q(b.t - a.t, a.l_CE, a.v_CE, b.l_CE, b.v_CE, b.l_CE_extension);
-    const double s = (t - a.t) / (b.t - a.t);
+    const QuarticExtension q(h, a.l_CE, a.v_CE, b.l_CE, b.v_CE, b.l_CE_extension);
     l = q.value(s);
     v = q.slope(s);
+  } else {
+    l = p.value(a.l_CE, a.v_CE, b.l_CE, b.v_CE);
+    v = p.slope(a.l_CE, a.v_CE, b.l_CE, b.v_CE);
   }
   if (std::isfinite(a.dF_SEE_dt) && std::isfinite(b.dF_SEE_dt)) {
     return {t, l, v, p.value(a.F_SEE, a.dF_SEE_dt, b.F_SEE, b.dF_SEE_dt),
             p.slope(a.F_SEE, a.dF_SEE_dt, b.F_SEE, b.dF_SEE_dt)};
   }
-  const double w = (t - a.t) / (b.t - a.t);
-  return {t, l, v, a.F_SEE + w * (b.F_SEE - a.F_SEE), (b.F_SEE - a.F_SEE) / (b.t - a.t)};
+  return {t, l, v, a.F_SEE + s * (b.F_SEE - a.F_SEE), (b.F_SEE - a.F_SEE) / h};
 }
 
 }  // namespace ehtm
