@@ -691,11 +691,11 @@ PYBIND11_MODULE(_ehtm, m) {
     out[kPeakForce] = peak_force;
     return out;
   });
-  // The source arm's equilibria of a protocol, from (or into) the C++ cache
-  // in out_dir: the one equilibrium cache, keyed on what made it.
   // Asks whatever C++ runs, on any thread, to stop (ehtm.study's Ctrl-C,
   // which its main thread takes while a worker thread searches).
   m.def("request_interrupt", [] { requestInterrupt(); });
+  // The source arm's equilibria of a protocol, from (or into) the C++ cache
+  // in out_dir: the one equilibrium cache, keyed on what made it.
   m.def("kistemaker_equilibria",
         [](const py::object& protocol_source, const ArmModel& arm,
            const std::string& out_dir, int threads) {

@@ -820,6 +820,7 @@ def run_study(path, out_dir, workers=None, scheduler=None, quick=False, resume=F
     # threads started from them, never take Ctrl-C: this one does (a
     # thread's mask is its creator's), and then asks the C++ to stop.
     base_log = []
+    threads = workers or os.cpu_count() or 1  # here, without a scheduler
     with concurrent.futures.ThreadPoolExecutor(2) as pool:
         signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
         try:
@@ -846,15 +847,15 @@ def run_study(path, out_dir, workers=None, scheduler=None, quick=False, resume=F
             base = basing.result()
             for line in base_log:
                 log(line)
-            check_parameters(study, base, 1 if scheduler else workers or os.cpu_count() or 1)
+            check_parameters(study, base, 1 if scheduler else threads)
             if done:
                 log(f"resuming: {len(done)} samples done, {len(pending)} to go")
             if connecting and pending:
                 timings.update(_run_on_dask(study, base, pending, partial, done, connecting,
                                             progress, log))
             elif pending:
-                timings.update(_run_here(study, base, pending, partial, done,
-                                         workers or os.cpu_count() or 1, progress, log))
+                timings.update(_run_here(study, base, pending, partial, done, threads,
+                                         progress, log))
         except KeyboardInterrupt:
             ehtm._ehtm.request_interrupt()  # the equilibria, if still searching
             raise

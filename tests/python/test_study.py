@@ -1,6 +1,7 @@
 """ehtm.study: parameter studies on Dask. Every server listens on 127.0.0.1,
 is started here and stopped in a finally, by its own PID."""
 
+import concurrent.futures
 import contextlib
 import csv
 import json
@@ -420,7 +421,6 @@ def test_a_study_killed_before_its_header_reached_the_disk_resumes(tmp_path):
 def test_ctrl_c_reaches_the_base_equilibria_searched_on_another_thread(tmp_path):
     # A study searches the base's equilibria on a thread while its main
     # thread draws the design; on Ctrl-C the main thread asks the C++ to stop.
-    import concurrent.futures
     with open(os.path.join(ROOT, "models", "viva_female_arm.json")) as f:
         arm = ehtm.Arm(json.load(f))
     protocol = os.path.join(ROOT, "experiments", "kistemaker2006", "protocol.json")
