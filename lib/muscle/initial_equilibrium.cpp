@@ -1,5 +1,7 @@
 #include "muscle/initial_equilibrium.h"
 
+#include <algorithm>
+#include <array>
 #include <boost/math/tools/roots.hpp>
 #include <boost/math/tools/toms748_solve.hpp>
 #include <cstdint>
@@ -28,8 +30,26 @@ FibreEquilibrium solveFibreEquilibrium(const MuscleModel& muscle, double l_MTU,
   const auto q_at = [&](double l_CE) {
     return activity(p.activation, activation_state, l_CE / p.l_CEopt);
   };
+  // The solver's evaluations, kept so that the final bracket's ends are read
+  // back rather than evaluated again (three of a root's 13 evaluations).
+  struct Evaluation {
+    double l_CE, q, r;
+  };
+  std::array<Evaluation, 16> seen{};
+  std::size_t n_seen = 0;
   const auto residual = [&](double l_CE) {
-    return isometricBalanceResidual(muscle, l_CE, l_MTU, q_at(l_CE));
+    const double q = q_at(l_CE);
+    const double r = isometricBalanceResidual(muscle, l_CE, l_MTU, q);
+    seen[n_seen++ % seen.size()] = {l_CE, q, r};
+    return r;
+  };
+  const auto evaluation_at = [&](double l_CE) {
+    for (std::size_t k = 0; k < std::min(n_seen, seen.size()); ++k) {
+      const Evaluation& e = seen[(n_seen - 1 - k) % seen.size()];
+      if (e.l_CE == l_CE) return e;
+    }
+    residual(l_CE);
+    return seen[(n_seen - 1) % seen.size()];
   };
   const double lo = 0.0;
   const double hi = l_MTU;
@@ -48,10 +68,10 @@ FibreEquilibrium solveFibreEquilibrium(const MuscleModel& muscle, double l_MTU,
   const auto bracket =
       boost::math::tools::toms748_solve(residual, lo, hi, r_lo, r_hi, tol, max_iter);
   // Of the final bracket, report the end with the smaller residual.
-  const double r_a = residual(bracket.first);
-  const double r_b = residual(bracket.second);
-  const double l_CE = std::fabs(r_a) <= std::fabs(r_b) ? bracket.first : bracket.second;
-  return {l_CE, q_at(l_CE), residual(l_CE)};
+  const Evaluation a = evaluation_at(bracket.first);
+  const Evaluation b = evaluation_at(bracket.second);
+  const Evaluation& e = std::fabs(a.r) <= std::fabs(b.r) ? a : b;
+  return {e.l_CE, e.q, e.r};
 }
 
 namespace {
