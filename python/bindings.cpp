@@ -293,6 +293,29 @@ py::dict muscleForces(
   return result;
 }
 
+// A study sample's protocol, equilibria and row, read and checked.
+struct StudySample {
+  KistemakerProtocol protocol;
+  EquilibriumSet eps;
+  std::size_t row_index;
+  const ControllerRow& row() const { return protocol.controllers[row_index]; }
+};
+StudySample studySample(const py::object& protocol_source, const ArmModel& arm,
+                        const py::object& eps_source, const std::string& row_name) {
+  std::string context, eps_context;
+  StudySample s{kistemakerProtocolFromJson(
+                    inputJson(protocol_source, "protocol", &context), context),
+                {},
+                0};
+  s.eps =
+      epsFromJson(inputJson(eps_source, "equilibria", &eps_context), arm, eps_context);
+  const ControllerRow* row = findRow(s.protocol, row_name);
+  if (row == nullptr)
+    throw InputError(context + ": no controller row named '" + row_name + "'");
+  s.row_index = static_cast<std::size_t>(row - s.protocol.controllers.data());
+  return s;
+}
+
 }  // namespace
 }  // namespace ehtm
 
@@ -657,14 +680,10 @@ PYBIND11_MODULE(_ehtm, m) {
                                 const py::object& eps_source, const std::string& row_name,
                                 double stimulation_scale, double elbow_load_N_m,
                                 bool muscle_forces) {
-    std::string context, eps_context;
-    const KistemakerProtocol p = kistemakerProtocolFromJson(
-        inputJson(protocol_source, "protocol", &context), context);
-    const EquilibriumSet eps =
-        epsFromJson(inputJson(eps_source, "equilibria", &eps_context), arm, eps_context);
-    const ControllerRow* row = findRow(p, row_name);
-    if (row == nullptr)
-      throw InputError(context + ": no controller row named '" + row_name + "'");
+    const StudySample sample = studySample(protocol_source, arm, eps_source, row_name);
+    const KistemakerProtocol& p = sample.protocol;
+    const EquilibriumSet& eps = sample.eps;
+    const ControllerRow* row = &sample.row();
     double peak_force = NAN;
     KistemakerRun run;
     {
@@ -690,6 +709,16 @@ PYBIND11_MODULE(_ehtm, m) {
     out[kFinalAngle] = run.angle_deg.value.back();
     out[kPeakForce] = peak_force;
     return out;
+  });
+  // What kistemaker_sample checks before its run (a study's parameter
+  // paths, checked at their midpoints), without the run.
+  m.def("kistemaker_check", [](const py::object& protocol_source, const ArmModel& arm,
+                               const py::object& eps_source, const std::string& row_name,
+                               double stimulation_scale, double elbow_load_N_m) {
+    const StudySample sample = studySample(protocol_source, arm, eps_source, row_name);
+    CppCall cpp;
+    checkKistemaker(arm, sample.eps, sample.row(), sample.protocol,
+                    {stimulation_scale, elbow_load_N_m});
   });
   // Asks whatever C++ runs, on any thread, to stop (ehtm.study's Ctrl-C,
   // which its main thread takes while a worker thread searches).

@@ -74,11 +74,12 @@ ArmSetup kistemakerSetup(const ArmModel& model, const EquilibriumSet& eps,
   return setup;
 }
 
-KistemakerRun runKistemaker(
-    const ArmModel& model, const EquilibriumSet& eps, const ControllerRow& controller,
-    const KistemakerProtocol& p,
-    const std::function<void(const ArmSystem&, const SimTK::State&)>& row,
-    const KistemakerVariation& variation) {
+namespace {
+
+// The row's setup with the variation applied (InputError if it is out of range).
+ArmSetup variedSetup(const ArmModel& model, const EquilibriumSet& eps,
+                     const ControllerRow& controller, const KistemakerProtocol& p,
+                     const KistemakerVariation& variation) {
   const double scale = variation.stimulation_scale;
   if (!(scale >= 0 && std::isfinite(scale)))
     throw outOfRange("variation", "stimulation_scale", scale, "[0, inf)");
@@ -99,18 +100,41 @@ KistemakerRun runKistemaker(
     load.schedule = PiecewiseLinear::constant(variation.elbow_load_N_m);
     setup.loads.push_back(load);
   }
-  const ArmSystem arm(model, setup);
-  // At rest in the first equilibrium: its steady activations (of the scaled
-  // stimulation), fibres in equilibrium.
+  return setup;
+}
+
+// At rest in the first equilibrium: its steady activations (of the scaled
+// stimulation), fibres in equilibrium.
+SimTK::State startState(const ArmSystem& arm, const ArmModel& model,
+                        const EquilibriumSet& eps, const KistemakerProtocol& p,
+                        double stimulation_scale) {
   const EquilibriumPoint& first = equilibriumAt(eps, p.start_angle_deg);
   std::vector<double> activation;
   for (const ArmMuscle& m : model.muscles) {
     activation.push_back(steadyActivationState(
-        m.params.activation, clamp01(scale * first.stimulation.at(m.id))));
+        m.params.activation, clamp01(stimulation_scale * first.stimulation.at(m.id))));
   }
-  KistemakerRun run;
+  return arm.initialState(p.start_angle_deg * kRadPerDeg, activation);
+}
+
+}  // namespace
+
+void checkKistemaker(const ArmModel& model, const EquilibriumSet& eps,
+                     const ControllerRow& controller, const KistemakerProtocol& p,
+                     const KistemakerVariation& variation) {
+  const ArmSystem arm(model, variedSetup(model, eps, controller, p, variation));
+  startState(arm, model, eps, p, variation.stimulation_scale);
+}
+
+KistemakerRun runKistemaker(
+    const ArmModel& model, const EquilibriumSet& eps, const ControllerRow& controller,
+    const KistemakerProtocol& p,
+    const std::function<void(const ArmSystem&, const SimTK::State&)>& row,
+    const KistemakerVariation& variation) {
+  const ArmSystem arm(model, variedSetup(model, eps, controller, p, variation));
   const SimTK::State initial =
-      arm.initialState(p.start_angle_deg * kRadPerDeg, activation);
+      startState(arm, model, eps, p, variation.stimulation_scale);
+  KistemakerRun run;
   if (!row) {  // angle and speed only: read from the states, nothing realized for them
     run.stats = arm.runAngles(initial, p.integrator, p.end_time_s, p.dt_out_s,
                               [&](double t, double angle_rad, double speed_rad_s) {

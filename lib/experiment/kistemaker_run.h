@@ -35,6 +35,13 @@ struct KistemakerVariation {
   double elbow_load_N_m{0.0};  ///< a constant torque about the elbow (+ flexion) [N m]
 };
 
+/// What runKistemaker does before it integrates: the variation, the setup,
+/// the system and its start, each checked (InputError; NoFibreEquilibrium
+/// or SimulationError where the start has no fibre equilibrium).
+void checkKistemaker(const ArmModel& model, const EquilibriumSet& eps,
+                     const ControllerRow& controller, const KistemakerProtocol& p,
+                     const KistemakerVariation& variation = {});
+
 /// Runs one arm under one controller; `row` gets every output state.
 KistemakerRun runKistemaker(
     const ArmModel& model, const EquilibriumSet& eps, const ControllerRow& controller,

@@ -690,9 +690,11 @@ def check_parameters(study, base, threads=1):
     """Each parameter's path checked against the base before any worker
     starts: one sample with it at its range's midpoint (the others at the
     base) must read through the C++ tables, so a path that names no field is
-    an InputError naming the parameter, not a study of failed rows. The
-    samples run on `threads` threads; the first parameter in the file's
-    order that fails is the one named."""
+    an InputError naming the parameter, not a study of failed rows. A
+    Kistemaker sample is built and started there, not integrated (every
+    input is checked before a run integrates). The checks run on `threads`
+    threads; the first parameter in the file's order that fails is the one
+    named."""
     if base["kind"] == "ishigami":
         return
 
@@ -705,10 +707,10 @@ def check_parameters(study, base, threads=1):
             if base["kind"] == "simulate":
                 arm.simulate(protocol)
             else:
-                ehtm._ehtm.kistemaker_sample(protocol, arm._model, base["equilibria"],
-                                             base["controller"],
-                                             float(variation["stimulation_scale"]),
-                                             float(variation["elbow_load_N_m"]), False)
+                ehtm._ehtm.kistemaker_check(protocol, arm._model, base["equilibria"],
+                                            base["controller"],
+                                            float(variation["stimulation_scale"]),
+                                            float(variation["elbow_load_N_m"]))
         except InputError as e:
             return f"{study['file']}: parameters[{i}] ('{q['name']}', path {q['path']}): {e}"
         except ehtm.SimulationError:

@@ -348,6 +348,12 @@ def test_a_simulate_base_varies_the_model_and_the_protocol_by_path(tmp_path):
     ({"name": "gain", "path": "row.kq", "range": [1, 2], "unit": "-"}, "row.kq"),
     ({"name": "who", "path": "muscles.NOBODY.dW_des", "range": [0.4, 0.5], "unit": "-"},
      "NOBODY"),
+    # A path that reads, to a value its field refuses: from the protocol's
+    # table, and from the run's own check of its variation (kistemaker_check).
+    ({"name": "late", "path": "protocol.delay_s", "range": [-0.02, -0.01], "unit": "s"},
+     "'late', path protocol.delay_s.*delay_s"),
+    ({"name": "pre", "path": "stimulation_scale", "range": [-2, -1], "unit": "-"},
+     "'pre', path stimulation_scale.*stimulation_scale"),
 ])
 def test_a_path_that_names_no_field_is_refused_naming_it_before_any_worker(tmp_path, parameter,
                                                                            names):
