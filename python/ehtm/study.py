@@ -817,19 +817,24 @@ def run_study(path, out_dir, workers=None, scheduler=None, quick=False, resume=F
                          "with them; or use another folder)")
     started = time.monotonic()
     # The base's equilibria are found on a thread (their C++ releases the
-    # GIL) while this one draws the design and loads the report's plotting,
-    # and a scheduler is reached on another. The pool's threads, and Dask's
+    # GIL) while this one draws the design, and a scheduler is reached on
+    # another; the report's plotting loads there while the samples run (the
+    # cores are busy either way, and the search need not wait for it). The
+    # pool's threads, and Dask's
     # threads started from them, never take Ctrl-C: this one does (a
     # thread's mask is its creator's), and then asks the C++ to stop.
     base_log = []
     threads = workers or os.cpu_count() or 1  # here, without a scheduler
     with concurrent.futures.ThreadPoolExecutor(2) as pool:
-        signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
-        try:
-            basing = pool.submit(prepare_base, study, out_dir, base_log.append)
-            connecting = pool.submit(_connect, scheduler, security) if scheduler else None
-        finally:
-            signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+        def submit(f, *args):
+            signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+            try:
+                return pool.submit(f, *args)
+            finally:
+                signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+
+        basing = submit(prepare_base, study, out_dir, base_log.append)
+        connecting = submit(_connect, scheduler, security) if scheduler else None
         try:
             samples = make_samples(study, size)
             log(f"{study['method']} study of {len(study['parameters'])} parameters: "
@@ -844,12 +849,12 @@ def run_study(path, out_dir, workers=None, scheduler=None, quick=False, resume=F
                                      "(another seed, size or --quick?)")
             pending = [(i, samples[i].tolist()) for i in range(len(samples)) if i not in done]
             timings = {"samples": len(samples), "run": len(pending)}
-            if study["method"] == "sensitivity":
-                prepare_plotting()
             base = basing.result()
             for line in base_log:
                 log(line)
             check_parameters(study, base, 1 if scheduler else threads)
+            if study["method"] == "sensitivity":
+                submit(prepare_plotting)  # for the report, while the samples run
             if done:
                 log(f"resuming: {len(done)} samples done, {len(pending)} to go")
             if connecting and pending:
@@ -1050,5 +1055,15 @@ def main(argv=None):
     return 0
 
 
+def exit_now(code):
+    """Ends the command with `code` once its output is flushed, without
+    tearing down the imported libraries one by one (a tenth of a second of
+    OpenTURNS' and matplotlib's finalisers). Every file the study writes is
+    closed and synced by then, its threads joined and any client closed."""
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(code)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    exit_now(main())

@@ -2,6 +2,7 @@
 OpenTURNS from Saltelli's design (the study's estimator, bootstrap
 intervals), indices.csv, indices.md, indices.png and report.md."""
 
+import concurrent.futures
 import functools
 import math
 import os
@@ -141,21 +142,26 @@ def write_report(study, result, out_dir, quick):
     if study["method"] == "sensitivity":
         size = study["quick_size"] if quick else study["size"]
         indices = sobol_indices(study, samples, outputs, size)
-        _write_indices(study, indices, out_dir, names)
-        md.append(f"\n## Sobol indices\n\n{ESTIMATOR_NAMES[study['estimator']]}'s estimator "
-                  "on Saltelli's design (OpenTURNS), "
-                  f"{study['bootstrap']} bootstrap resamples, {study['confidence']:g} intervals: "
-                  "indices.md, indices.csv, indices.png.\n")
-        ranking = group_ranking(study, indices)
-        md.append(f"**Ranking** of the groups by their total index (summed over members, mean "
-                  f"over {', '.join(study['ranking_outputs'])}):\n")
-        for k, (g, s) in enumerate(ranking):
-            md.append(f"{k + 1}. {g}: {_f(s)}")
-        if study["reference_ranking"]:
-            md.append("\n" + _compare(ranking, study["reference_ranking"]))
-    report = "\n".join(md) + "\n"
-    write_atomic(os.path.join(out_dir, "report.md"), report)
-    write_page(study, samples, outputs, indices, os.path.join(out_dir, "report.html"), quick)
+    # The page's C++ writes it (4 MB with plotly.js) on a thread while this
+    # one draws the indices' figure.
+    with concurrent.futures.ThreadPoolExecutor(1) as pool:
+        page = pool.submit(write_page, study, samples, outputs, indices,
+                           os.path.join(out_dir, "report.html"), quick)
+        if indices is not None:
+            _write_indices(study, indices, out_dir, names)
+            md.append(f"\n## Sobol indices\n\n{ESTIMATOR_NAMES[study['estimator']]}'s estimator "
+                      "on Saltelli's design (OpenTURNS), "
+                      f"{study['bootstrap']} bootstrap resamples, {study['confidence']:g} "
+                      "intervals: indices.md, indices.csv, indices.png.\n")
+            ranking = group_ranking(study, indices)
+            md.append(f"**Ranking** of the groups by their total index (summed over members, "
+                      f"mean over {', '.join(study['ranking_outputs'])}):\n")
+            for k, (g, s) in enumerate(ranking):
+                md.append(f"{k + 1}. {g}: {_f(s)}")
+            if study["reference_ranking"]:
+                md.append("\n" + _compare(ranking, study["reference_ranking"]))
+        write_atomic(os.path.join(out_dir, "report.md"), "\n".join(md) + "\n")
+        page.result()
     return indices
 
 
@@ -279,23 +285,29 @@ def _write_indices(study, indices, out_dir, names):
 
 
 def prepare_plotting():
-    """Imports matplotlib (a third of a second) ahead of the plot, while
-    other threads compute."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot  # noqa: F401
+    """Imports matplotlib (a quarter of a second) and loads its fonts ahead
+    of the plot, while other threads compute. Its object API only: no
+    pyplot, no figure manager, nothing global."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+    fig = Figure(figsize=(1, 1))
+    FigureCanvasAgg(fig)
+    fig.text(0.5, 0.5, "0")
+    fig.canvas.draw()
 
 
 def _plot(indices, names, path):
-    prepare_plotting()
-    import matplotlib.pyplot as plt
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
     shown = [(o, ind) for o, ind in indices.items() if "error" not in ind]
     if not shown:
         return
-    fig, axes = plt.subplots(len(shown), 1, figsize=(max(6, 0.6 * len(names) + 2),
-                                                     2.6 * len(shown)), squeeze=False)
+    width, row = max(6, 0.6 * len(names) + 2), 2.6  # [in]
+    fig = Figure(figsize=(width, row * len(shown)), dpi=110)
+    canvas = FigureCanvasAgg(fig)
+    axes = fig.subplots(len(shown), 1, squeeze=False)[:, 0]
     x = np.arange(len(names))
-    for ax, (o, ind) in zip(axes[:, 0], shown):
+    for ax, (o, ind) in zip(axes, shown):
         for offset, key, label in ((-0.2, "first", "first order"), (0.2, "total", "total")):
             v = np.array(ind[key])
             err = np.array([v - np.array(ind[key + "_lo"]), np.array(ind[key + "_hi"]) - v])
@@ -304,8 +316,24 @@ def _plot(indices, names, path):
         ax.set_xticks(x)
         ax.set_xticklabels(names, rotation=45, ha="right", fontsize=8)
         ax.grid(axis="y", alpha=0.3)
-    axes[0, 0].legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path + ".part.png", dpi=110)
-    plt.close(fig)
+    axes[0].legend(fontsize=8)
+    _layout(fig, axes, canvas.get_renderer(), row)
+    # Level 1 of zlib: a third of the default's time, a slightly larger file.
+    fig.savefig(path + ".part.png", pil_kwargs={"compress_level": 1})
     os.replace(path + ".part.png", path)
+
+
+def _layout(fig, axes, renderer, row):
+    """The margins that the titles and the rotated tick labels need,
+    measured on their text alone (tight_layout measures the whole figure
+    by drawing it, a third of the plot's time)."""
+    to_in = 1.0 / fig.dpi
+    labels = [t for ax in axes for t in ax.get_xticklabels()]
+    below = max(t.get_window_extent(renderer).height for t in labels) * to_in + 0.15
+    above = max(ax.title.get_window_extent(renderer).height for ax in axes) * to_in + 0.15
+    ticks = [t for ax in axes for t in ax.get_yticklabels()]
+    left = max((t.get_window_extent(renderer).width for t in ticks), default=0) * to_in + 0.2
+    w, h = fig.get_size_inches()
+    axes_h = row - above - below
+    fig.subplots_adjust(left=left / w, right=1 - 0.1 / w, top=1 - above / h, bottom=below / h,
+                        hspace=(above + below) / axes_h)
