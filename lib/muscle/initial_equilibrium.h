@@ -3,11 +3,12 @@
 // v_CE = 0 and v_MTU = 0 the SDE carries nothing, and l_CE is the root in
 // (0, l_MTU) of
 //   F_SEE(l_MTU - l_CE) - F_max q F_isom(l_CE) - F_PEE(l_CE) = 0,
-// found by a bracketing solver (TOMS 748, Boost.Math) on [0, l_MTU], as umat41
-// uses Brent's ZEROIN on the same interval. The residual falls monotonically
-// on the ascending limb; on the descending limb several roots can exist and
-// the solver returns one of them.
+// found by a bracketing solver (TOMS 748, Boost.Math), as umat41 uses Brent's
+// ZEROIN on [0, l_MTU]; the bracket is narrowed first (solveFibreEquilibrium).
+// The residual falls monotonically on the ascending limb; on the descending
+// limb several roots can exist and the solver returns one of them.
 
+#include <cmath>
 #include <stdexcept>
 
 #include "muscle/muscle_model.h"
@@ -33,9 +34,14 @@ double isometricBalanceResidual(const MuscleModel& muscle, double l_CE, double l
 
 /// Solves for l_CE at a given activation state (q0 / gamma; ignored for the
 /// constant model). Throws NoFibreEquilibrium when the MTU is so short that
-/// no root exists (the tendon is slack at every fibre length).
+/// no root exists (the tendon is slack at every fibre length). The solver
+/// starts from the narrowest bracket it can prove: within 1e-4 l_CEopt of
+/// `hint` (a nearby problem's root, e.g. a search's last point) where the
+/// residual changes sign there, else [l_MTU - l_SEE(F_max + F_PEE), l_MTU -
+/// l_SEE0], which holds every root of [0, l_MTU], else [0, l_MTU]. Where
+/// several roots exist the hint may choose another one than no hint would.
 FibreEquilibrium solveFibreEquilibrium(const MuscleModel& muscle, double l_MTU,
-                                       double activation_state);
+                                       double activation_state, double hint = NAN);
 
 /// A muscle at rest (v_CE = v_MTU = 0) at an MTU length and activation
 /// state, for either contraction model: its fibre length [m] and the force
@@ -55,6 +61,6 @@ struct RestingMuscle {
   double stiffness_N_per_m;
 };
 RestingMuscle restingMuscle(const MuscleModel& muscle, MuscleType type, double l_MTU,
-                            double activation_state);
+                            double activation_state, double hint = NAN);
 
 }  // namespace ehtm

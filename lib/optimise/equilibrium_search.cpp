@@ -104,22 +104,37 @@ struct Problem {
 
   /// The arm's balance at x, or nothing where a muscle is slack. COBYLA asks
   /// for the objective and then the constraint at each point: the second
-  /// call takes the first's fibre equilibria (kept per thread, as the
-  /// starts run in parallel).
+  /// call takes the first's fibre equilibria, and each point's roots start
+  /// from the last point's fibre lengths. Both are a start's own, kept on
+  /// its thread (the starts run in parallel) and cleared as it begins, so
+  /// that no start sees another's and the result does not depend on the
+  /// thread count.
+  struct StartState {
+    unsigned long long problem = 0;
+    std::vector<double> last_x;
+    std::optional<StaticBalance> last;
+    std::vector<double> hints;
+  };
+  static StartState& startState() {
+    thread_local StartState s;
+    return s;
+  }
+  /// At each start's beginning (on its thread): nothing carried from the last start.
+  void beginStart() const { startState() = StartState{}; }
   const std::optional<StaticBalance>& at(unsigned n, const double* x) const {
-    thread_local unsigned long long problem = 0;
-    thread_local std::vector<double> last_x;
-    thread_local std::optional<StaticBalance> last;
-    if (problem != id || !std::equal(x, x + n, last_x.begin(), last_x.end())) {
-      problem = id;
-      last_x.assign(x, x + n);
+    StartState& s = startState();
+    if (s.problem != id || !std::equal(x, x + n, s.last_x.begin(), s.last_x.end())) {
+      if (s.problem != id) s.hints.clear();
+      s.problem = id;
+      s.last_x.assign(x, x + n);
+      std::optional<StaticBalance>& last = s.last;
       try {
-        last = arm->balance(muscleStim(x), options->gravity);
+        last = arm->balance(muscleStim(x), options->gravity, &s.hints);
       } catch (const NoFibreEquilibrium&) {
         last.reset();
       }
     }
-    return last;
+    return s.last;
   }
 };
 
@@ -175,6 +190,7 @@ TargetResult searchAngle(const ArmModel& model, double angle_deg, unsigned seed,
   const MultiStartProblem search{
       n,
       [&](nlopt::opt& opt) {
+        problem.beginStart();
         opt.set_min_objective(objective, &problem);
         opt.add_equality_constraint(balance, &problem, kTorqueTolerance);
       },

@@ -30,13 +30,17 @@ StaticArm::StaticArm(const ArmModel& model, double angle_rad)
       (kinematics.gravityTorque(R_plus) - kinematics.gravityTorque(R_minus)) / (2 * h);
 }
 
-StaticBalance StaticArm::balance(const std::vector<double>& stim, bool gravity) const {
+StaticBalance StaticArm::balance(const std::vector<double>& stim, bool gravity,
+                                 std::vector<double>* hints) const {
+  if (hints != nullptr && hints->size() != muscles_.size())
+    hints->assign(muscles_.size(), NAN);
   StaticBalance b{gravity ? gravity_torque_ : 0.0,
                   gravity ? -gravity_torque_slope_ : 0.0};
   for (std::size_t i = 0; i < muscles_.size(); ++i) {
     const double state = steadyActivationState(muscles_[i].params().activation, stim[i]);
-    const RestingMuscle m =
-        restingMuscle(muscles_[i], model_.muscles[i].type, l_MTU_[i], state);
+    const RestingMuscle m = restingMuscle(muscles_[i], model_.muscles[i].type, l_MTU_[i],
+                                          state, hints != nullptr ? (*hints)[i] : NAN);
+    if (hints != nullptr) (*hints)[i] = m.l_CE;
     const double r = moment_arm_[i];
     b.torque_N_m += m.F_MTU * r;
     // dl_MTU/dangle = -r: the muscle's own stiffness through its moment arm,

@@ -32,8 +32,11 @@ class StaticArm {
   /// The muscles' elbow torque (+ flexion) and its negative slope at STIM
   /// per muscle, from one fibre equilibrium per muscle; with gravity, plus
   /// the forearm's gravity torque. NoFibreEquilibrium if a muscle has no
-  /// fibre equilibrium.
-  StaticBalance balance(const std::vector<double>& stim, bool gravity) const;
+  /// fibre equilibrium. `hints`, if given, holds each muscle's last fibre
+  /// length [m] (NaN: none; resized to the muscles) to start its root from,
+  /// and gets this call's (a search passes its own from point to point).
+  StaticBalance balance(const std::vector<double>& stim, bool gravity,
+                        std::vector<double>* hints = nullptr) const;
   double torque(const std::vector<double>& stim, bool gravity) const {
     return balance(stim, gravity).torque_N_m;
   }

@@ -41,6 +41,45 @@ TEST_P(InitialEquilibriumTest, ResidualTinyAndFibreInsideTheMtu) {
   }
 }
 
+// The root against plain bisection of the residual on the whole [0, l_MTU]
+// (umat41's interval; where it changes sign once the two must agree), and
+// the same root from a hint: at the root, inside its bracket of 1e-4
+// l_CEopt, just outside it and far away (those fall back), and none.
+TEST_P(InitialEquilibriumTest, EveryBracketAndHintGiveTheRootOfTheWholeInterval) {
+  MuscleParameters p = testing::vivaBicepsLongHead();
+  p.activation.model = GetParam();
+  p.activation.q = 0.8;
+  const MuscleModel m(p);
+  const double l_opt_mtu = p.l_CEopt + p.l_SEE0;
+  for (double stretch : {0.75, 0.9, 1.0, 1.1, 1.3}) {
+    const double l_MTU = stretch * l_opt_mtu;
+    for (double stim : {0.0, 0.2, 1.0}) {
+      const double state = steadyActivationState(p.activation, stim);
+      const auto residual = [&](double l) {
+        return isometricBalanceResidual(m, l, l_MTU,
+                                        activity(p.activation, state, l / p.l_CEopt));
+      };
+      double lo = 0, hi = l_MTU;
+      for (int k = 0; k < 200 && hi - lo > 1e-15; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (residual(mid) > 0 ? lo : hi) = mid;
+      }
+      const double tolerance = 1e-13;  // [m]
+      const FibreEquilibrium eq = solveFibreEquilibrium(m, l_MTU, state);
+      EXPECT_NEAR(eq.l_CE, lo, tolerance) << "stretch " << stretch << " stim " << stim;
+      const double d = 1e-4 * p.l_CEopt;
+      for (double hint : {eq.l_CE, eq.l_CE + 0.5 * d, eq.l_CE - 0.7 * d, eq.l_CE + 3 * d,
+                          eq.l_CE - 40 * d, -1.0, 2 * l_MTU, std::nan("")}) {
+        const FibreEquilibrium hinted = solveFibreEquilibrium(m, l_MTU, state, hint);
+        EXPECT_NEAR(hinted.l_CE, eq.l_CE, tolerance)
+            << "stretch " << stretch << " stim " << stim << " hint " << hint;
+        EXPECT_LT(std::fabs(hinted.residual), 1e-9 * p.F_max);
+        EXPECT_DOUBLE_EQ(hinted.q, activity(p.activation, state, hinted.l_CE / p.l_CEopt));
+      }
+    }
+  }
+}
+
 // The closed-form stiffness at rest against central differences of the
 // resting MTU force (each side's fibre re-equilibrated, the state held), for
 // the EHTM and the three-element muscle, on both force-length limbs (not at
