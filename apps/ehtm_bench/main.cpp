@@ -415,6 +415,7 @@ void benchAccuracy(const ArmModel& female, const EquilibriumSet& eps,
     for (const Case& c : {Case{IntegratorKind::kRungeKuttaMerson, 1e-5},
                           Case{IntegratorKind::kDormandPrince, 1e-5},
                           Case{IntegratorKind::kDormandPrince, 1e-6},
+                          Case{IntegratorKind::kDormandPrince, 7e-7},
                           Case{IntegratorSettings{}.kind, IntegratorSettings{}.accuracy},
                           Case{IntegratorKind::kDormandPrince, 2e-7},
                           Case{IntegratorKind::kDormandPrince, 1e-7}}) {

@@ -44,7 +44,7 @@ struct IntegratorSettings {
   long max_steps{kDefaultMaxSteps};
   double max_wall_s{0.0};  ///< > 0: a run that takes longer fails [s of wall time]
   static constexpr long kDefaultMaxSteps = 5'000'000;
-  static constexpr double kDefaultAccuracy = 1e-6;
+  static constexpr double kDefaultAccuracy = 5e-7;
 };
 
 /// The integrators' names in files: rk_merson, rk3, ...

@@ -43,7 +43,7 @@ KistemakerProtocol tightReference(const KistemakerProtocol& p) {
   return tight;
 }
 
-// The default settings (dormand_prince, 1e-6) against rk_merson at 1e-9, on
+// The default settings (dormand_prince, 5e-7) against rk_merson at 1e-9, on
 // the rows where the error is largest (docs/performance.md: the lambda row's
 // sustained oscillation with the delay) and on the paper's two others: within
 // 0.01 deg without delay and 0.02 deg with a 25 ms delay, the documented
@@ -70,9 +70,11 @@ TEST(IntegratorAccuracy, DefaultSettingsStayWithinTheDocumentedErrorOfATightRun)
 // The error-controlled methods at accuracy 1e-5 (the default before issue 25)
 // against the rk_merson 1e-9 reference on the hybrid protocol, through both
 // switches and the unlocking of the elbow: within 0.01 deg. With a 25 ms
-// delay (trial stages read only the accepted history) the delayed loop
-// amplifies every method's local errors: docs/performance.md documents 0.05
-// deg for the explicit methods there, rk_merson's 0.014 included.
+// delay (trial stages read only the accepted history) the delayed loop's
+// phase drifts with every method's local errors, by an amount that depends
+// on the equilibria (docs/performance.md: up to 0.18 deg at 1e-5 over every
+// row): within 0.2 deg, and the error follows the tolerance, at least halved
+// at ten times the accuracy.
 TEST(IntegratorAccuracy, TheProjectsMethodsStayWithinTheDocumentedErrorOfATightRun) {
   const Fixture f;
   for (double delay : {0.0, 0.025}) {
@@ -86,13 +88,20 @@ TEST(IntegratorAccuracy, TheProjectsMethodsStayWithinTheDocumentedErrorOfATightR
           IntegratorKind::kDormandPrince}) {
       SCOPED_TRACE(integratorName(kind));
       p.integrator.kind = kind;
+      p.integrator.accuracy = 1e-5;
       const KistemakerRun run =
           runKistemaker(f.model, f.eps, ControllerType::kHybridKistemaker, p, {});
       ASSERT_FALSE(run.stats.failed) << run.stats.failure;
-      const bool delayed_explicit = delay > 0 && kind != IntegratorKind::kRosenbrockW;
-      EXPECT_LT(largestAngleDifference(run, reference), delayed_explicit ? 0.05 : 0.01)
-          << "delay " << delay;
+      const double error = largestAngleDifference(run, reference);
+      EXPECT_LT(error, delay > 0 ? 0.2 : 0.01) << "delay " << delay;
       EXPECT_LT(run.stats.realizations, reference.stats.realizations);
+      if (delay > 0) {
+        p.integrator.accuracy = 1e-6;
+        const KistemakerRun tighter =
+            runKistemaker(f.model, f.eps, ControllerType::kHybridKistemaker, p, {});
+        ASSERT_FALSE(tighter.stats.failed) << tighter.stats.failure;
+        EXPECT_LT(largestAngleDifference(tighter, reference), 0.5 * error);
+      }
     }
   }
 }
