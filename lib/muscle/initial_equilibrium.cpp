@@ -2,13 +2,9 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
-#include <cstdio>
-#ifndef HINT_WIDTH
-#define HINT_WIDTH 3e-3
-#endif
 #include <boost/math/tools/roots.hpp>
 #include <boost/math/tools/toms748_solve.hpp>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>

@@ -820,9 +820,9 @@ def run_study(path, out_dir, workers=None, scheduler=None, quick=False, resume=F
     # GIL) while this one draws the design, and a scheduler is reached on
     # another; the report's plotting loads there while the samples run (the
     # cores are busy either way, and the search need not wait for it). The
-    # pool's threads, and Dask's
-    # threads started from them, never take Ctrl-C: this one does (a
-    # thread's mask is its creator's), and then asks the C++ to stop.
+    # pool's threads, and Dask's threads started from them, never take
+    # Ctrl-C: this one does (a thread's mask is its creator's), and then
+    # asks the C++ to stop.
     base_log = []
     threads = workers or os.cpu_count() or 1  # here, without a scheduler
     with concurrent.futures.ThreadPoolExecutor(2) as pool:

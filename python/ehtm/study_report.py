@@ -326,14 +326,19 @@ def _plot(indices, names, path):
 def _layout(fig, axes, renderer, row):
     """The margins that the titles and the rotated tick labels need,
     measured on their text alone (tight_layout measures the whole figure
-    by drawing it, a third of the plot's time)."""
+    by drawing it, a third of the plot's time). Rows grow where long
+    parameter names need it, so that each plot keeps 1.5 in."""
     to_in = 1.0 / fig.dpi
-    labels = [t for ax in axes for t in ax.get_xticklabels()]
-    below = max(t.get_window_extent(renderer).height for t in labels) * to_in + 0.15
-    above = max(ax.title.get_window_extent(renderer).height for ax in axes) * to_in + 0.15
-    ticks = [t for ax in axes for t in ax.get_yticklabels()]
-    left = max((t.get_window_extent(renderer).width for t in ticks), default=0) * to_in + 0.2
-    w, h = fig.get_size_inches()
-    axes_h = row - above - below
-    fig.subplots_adjust(left=left / w, right=1 - 0.1 / w, top=1 - above / h, bottom=below / h,
-                        hspace=(above + below) / axes_h)
+
+    def largest(texts, size):
+        return max((size(t.get_window_extent(renderer)) for t in texts), default=0) * to_in
+
+    below = largest([t for ax in axes for t in ax.get_xticklabels()], lambda b: b.height) + 0.15
+    above = largest([ax.title for ax in axes], lambda b: b.height) + 0.15
+    left = largest([t for ax in axes for t in ax.get_yticklabels()], lambda b: b.width) + 0.2
+    row = max(row, above + below + 1.5)
+    w = fig.get_size_inches()[0]
+    h = row * len(axes)
+    fig.set_size_inches(w, h)
+    fig.subplots_adjust(left=min(left / w, 0.5), right=1 - 0.1 / w, top=1 - above / h,
+                        bottom=below / h, hspace=(above + below) / (row - above - below))

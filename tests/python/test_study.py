@@ -438,3 +438,24 @@ def test_ctrl_c_reaches_the_base_equilibria_searched_on_another_thread(tmp_path)
         with pytest.raises(KeyboardInterrupt):
             search.result(timeout=60)
     assert not any(name.endswith("eps.json") for name in os.listdir(tmp_path))
+
+
+@pytest.mark.parametrize("name_length", [3, 14, 120])
+def test_the_indices_figure_fits_any_parameter_name(tmp_path, name_length):
+    """The figure's margins come from its labels' own extents: a long
+    parameter name grows its rows (each plot keeps its height) rather than
+    leaving no room."""
+    from matplotlib.image import imread
+    names = [("p%d" % i).ljust(name_length, "x") for i in range(4)]
+    v = [0.1, 0.4, 0.2, 0.3]
+    ind = {k: v for k in ("first", "total")}
+    ind.update({k + "_lo": [x - 0.05 for x in v] for k in ("first", "total")})
+    ind.update({k + "_hi": [x + 0.05 for x in v] for k in ("first", "total")})
+    path = str(tmp_path / "indices.png")
+    study_report._plot({"y1": ind, "y2": ind, "broken": {"error": "constant"}}, names, path)
+    image = imread(path)
+    height_in = image.shape[0] / 110
+    assert height_in >= 2 * 2.6 - 0.01  # two plots; the output with an error has none
+    if name_length == 120:
+        assert height_in > 2 * 2.6 + 1  # the rows grew for the long names
+    assert not os.path.exists(path + ".part.png")
