@@ -13,32 +13,41 @@
 namespace ehtm {
 namespace {
 
-class InitialEquilibriumTest : public ::testing::TestWithParam<ActivationModel> {};
-
-TEST_P(InitialEquilibriumTest, ResidualTinyAndFibreInsideTheMtu) {
-  MuscleParameters p = testing::vivaBicepsLongHead();
-  p.activation.model = GetParam();
-  p.activation.q = 0.8;
-  const MuscleModel m(p);
-  const double l_opt_mtu = p.l_CEopt + p.l_SEE0;
-  for (double stretch : {0.75, 0.9, 1.0, 1.1, 1.3}) {
-    const double l_MTU = stretch * l_opt_mtu;
-    for (double stim : {0.0, 0.2, 1.0}) {
-      const double state = steadyActivationState(p.activation, stim);
-      const FibreEquilibrium eq = solveFibreEquilibrium(m, l_MTU, state);
-      EXPECT_GT(eq.l_CE, 0.0);
-      EXPECT_LT(eq.l_CE, l_MTU);
-      EXPECT_LT(std::fabs(eq.residual), 1e-9 * p.F_max)
-          << "stretch " << stretch << " stim " << stim;
-      EXPECT_DOUBLE_EQ(eq.q, activity(p.activation, state, eq.l_CE / p.l_CEopt));
-      // Independent check: the balance residual recomputed from the element forces.
-      EXPECT_LT(std::fabs(isometricBalanceResidual(m, eq.l_CE, l_MTU, eq.q)),
-                1e-9 * p.F_max);
-      // The contraction dynamics agree that nothing moves there.
-      const ContractionResult r = contractionDynamics(m, {eq.l_CE, l_MTU, 0.0, eq.q});
-      EXPECT_NEAR(r.v_CE, 0.0, 1e-9 * p.l_CEopt);
+class InitialEquilibriumTest : public ::testing::TestWithParam<ActivationModel> {
+ protected:
+  // The biceps long head with this activation model at rest at five MTU
+  // lengths and three stimulations: f(muscle, l_MTU, activation state).
+  template <class F>
+  void atRest(F f) const {
+    MuscleParameters p = testing::vivaBicepsLongHead();
+    p.activation.model = GetParam();
+    p.activation.q = 0.8;
+    const MuscleModel m(p);
+    for (double stretch : {0.75, 0.9, 1.0, 1.1, 1.3}) {
+      for (double stim : {0.0, 0.2, 1.0}) {
+        SCOPED_TRACE("stretch " + std::to_string(stretch) + " stim " +
+                     std::to_string(stim));
+        f(m, stretch * (p.l_CEopt + p.l_SEE0), steadyActivationState(p.activation, stim));
+      }
     }
   }
+};
+
+TEST_P(InitialEquilibriumTest, ResidualTinyAndFibreInsideTheMtu) {
+  atRest([](const MuscleModel& m, double l_MTU, double state) {
+    const MuscleParameters& p = m.params();
+    const FibreEquilibrium eq = solveFibreEquilibrium(m, l_MTU, state);
+    EXPECT_GT(eq.l_CE, 0.0);
+    EXPECT_LT(eq.l_CE, l_MTU);
+    EXPECT_LT(std::fabs(eq.residual), 1e-9 * p.F_max);
+    EXPECT_DOUBLE_EQ(eq.q, activity(p.activation, state, eq.l_CE / p.l_CEopt));
+    // Independent check: the balance residual recomputed from the element forces.
+    EXPECT_LT(std::fabs(isometricBalanceResidual(m, eq.l_CE, l_MTU, eq.q)),
+              1e-9 * p.F_max);
+    // The contraction dynamics agree that nothing moves there.
+    const ContractionResult r = contractionDynamics(m, {eq.l_CE, l_MTU, 0.0, eq.q});
+    EXPECT_NEAR(r.v_CE, 0.0, 1e-9 * p.l_CEopt);
+  });
 }
 
 // The root against plain bisection of the residual on the whole [0, l_MTU]
@@ -46,38 +55,29 @@ TEST_P(InitialEquilibriumTest, ResidualTinyAndFibreInsideTheMtu) {
 // the same root from a hint: at the root, inside its bracket of 1e-4
 // l_CEopt, just outside it and far away (those fall back), and none.
 TEST_P(InitialEquilibriumTest, EveryBracketAndHintGiveTheRootOfTheWholeInterval) {
-  MuscleParameters p = testing::vivaBicepsLongHead();
-  p.activation.model = GetParam();
-  p.activation.q = 0.8;
-  const MuscleModel m(p);
-  const double l_opt_mtu = p.l_CEopt + p.l_SEE0;
-  for (double stretch : {0.75, 0.9, 1.0, 1.1, 1.3}) {
-    const double l_MTU = stretch * l_opt_mtu;
-    for (double stim : {0.0, 0.2, 1.0}) {
-      const double state = steadyActivationState(p.activation, stim);
-      const auto residual = [&](double l) {
-        return isometricBalanceResidual(m, l, l_MTU,
-                                        activity(p.activation, state, l / p.l_CEopt));
-      };
-      double lo = 0, hi = l_MTU;
-      for (int k = 0; k < 200 && hi - lo > 1e-15; ++k) {
-        const double mid = 0.5 * (lo + hi);
-        (residual(mid) > 0 ? lo : hi) = mid;
-      }
-      const double tolerance = 1e-13;  // [m]
-      const FibreEquilibrium eq = solveFibreEquilibrium(m, l_MTU, state);
-      EXPECT_NEAR(eq.l_CE, lo, tolerance) << "stretch " << stretch << " stim " << stim;
-      const double d = 1e-4 * p.l_CEopt;
-      for (double hint : {eq.l_CE, eq.l_CE + 0.5 * d, eq.l_CE - 0.7 * d, eq.l_CE + 3 * d,
-                          eq.l_CE - 40 * d, -1.0, 2 * l_MTU, std::nan("")}) {
-        const FibreEquilibrium hinted = solveFibreEquilibrium(m, l_MTU, state, hint);
-        EXPECT_NEAR(hinted.l_CE, eq.l_CE, tolerance)
-            << "stretch " << stretch << " stim " << stim << " hint " << hint;
-        EXPECT_LT(std::fabs(hinted.residual), 1e-9 * p.F_max);
-        EXPECT_DOUBLE_EQ(hinted.q, activity(p.activation, state, hinted.l_CE / p.l_CEopt));
-      }
+  atRest([](const MuscleModel& m, double l_MTU, double state) {
+    const MuscleParameters& p = m.params();
+    const auto residual = [&](double l) {
+      return isometricBalanceResidual(m, l, l_MTU,
+                                      activity(p.activation, state, l / p.l_CEopt));
+    };
+    double lo = 0, hi = l_MTU;
+    for (int k = 0; k < 200 && hi - lo > 1e-15; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (residual(mid) > 0 ? lo : hi) = mid;
     }
-  }
+    const double tolerance = 1e-13;  // [m]
+    const FibreEquilibrium eq = solveFibreEquilibrium(m, l_MTU, state);
+    EXPECT_NEAR(eq.l_CE, lo, tolerance);
+    const double d = 1e-4 * p.l_CEopt;
+    for (double hint : {eq.l_CE, eq.l_CE + 0.5 * d, eq.l_CE - 0.7 * d, eq.l_CE + 3 * d,
+                        eq.l_CE - 40 * d, -1.0, 2 * l_MTU, std::nan("")}) {
+      const FibreEquilibrium hinted = solveFibreEquilibrium(m, l_MTU, state, hint);
+      EXPECT_NEAR(hinted.l_CE, eq.l_CE, tolerance) << "hint " << hint;
+      EXPECT_LT(std::fabs(hinted.residual), 1e-9 * p.F_max);
+      EXPECT_DOUBLE_EQ(hinted.q, activity(p.activation, state, hinted.l_CE / p.l_CEopt));
+    }
+  });
 }
 
 // The closed-form stiffness at rest against central differences of the
