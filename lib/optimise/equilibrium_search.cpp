@@ -127,11 +127,10 @@ struct Problem {
       if (s.problem != id) s.hints.clear();
       s.problem = id;
       s.last_x.assign(x, x + n);
-      std::optional<StaticBalance>& last = s.last;
       try {
-        last = arm->balance(muscleStim(x), options->gravity, &s.hints);
+        s.last = arm->balance(muscleStim(x), options->gravity, &s.hints);
       } catch (const NoFibreEquilibrium&) {
-        last.reset();
+        s.last.reset();
       }
     }
     return s.last;
@@ -141,10 +140,9 @@ struct Problem {
 double objective(unsigned n, const double* u, double*, void* data) {
   auto* p = static_cast<Problem*>(data);
   ++p->evaluations;
-  const std::vector<double> stim = p->muscleStim(u);
   if (p->options->criterion == Criterion::kEffort) {
     double sum = 0;
-    for (double s : stim) sum += s;
+    for (double s : p->muscleStim(u)) sum += s;
     return sum;
   }
   const std::optional<StaticBalance>& b = p->at(n, u);
