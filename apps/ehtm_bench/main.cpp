@@ -411,13 +411,16 @@ void benchAccuracy(const ArmModel& female, const EquilibriumSet& eps,
       }
     }
     // rk_merson 1e-5 was the default before issue 25; the default is
-    // IntegratorSettings{} (the row marked "default").
+    // IntegratorSettings{} (the row marked "default": each row's run at the
+    // default for its system, the delayed one where its controller reads a
+    // delayed signal).
     for (const Case& c : {Case{IntegratorKind::kRungeKuttaMerson, 1e-5},
                           Case{IntegratorKind::kDormandPrince, 1e-5},
+                          Case{IntegratorKind::kDormandPrince, 5e-6},
+                          Case{IntegratorKind::kDormandPrince, 2e-6},
                           Case{IntegratorKind::kDormandPrince, 1e-6},
-                          Case{IntegratorKind::kDormandPrince, 7e-7},
+                          Case{IntegratorKind::kDormandPrince, 5e-7},
                           Case{IntegratorSettings{}.kind, IntegratorSettings{}.accuracy},
-                          Case{IntegratorKind::kDormandPrince, 2e-7},
                           Case{IntegratorKind::kDormandPrince, 1e-7}}) {
       KistemakerProtocol q = p;
       q.integrator.kind = c.kind;
@@ -443,11 +446,15 @@ void benchAccuracy(const ArmModel& female, const EquilibriumSet& eps,
           ++k;
         }
       }
-      const bool is_default = c.kind == IntegratorSettings{}.kind &&
-                              c.accuracy == IntegratorSettings{}.accuracy;
-      std::printf("| %.0f ms | %s | %g%s | %.3g | %s | %.3g %% | %ld |\n", delay * 1e3,
-                  integratorName(c.kind), c.accuracy, is_default ? " (default)" : "",
-                  worst, where.c_str(), 100 * worst_mse, evaluations);
+      const std::string accuracy =
+          c.accuracy > 0 ? formatNumber(c.accuracy)
+          : delay > 0    ? "default (" + formatNumber(IntegratorSettings::kDefaultDelayedAccuracy) +
+                            "; the alpha rows " +
+                            formatNumber(IntegratorSettings::kDefaultAccuracy) + ")"
+                         : "default (" + formatNumber(IntegratorSettings::kDefaultAccuracy) + ")";
+      std::printf("| %.0f ms | %s | %s | %.3g | %s | %.3g %% | %ld |\n", delay * 1e3,
+                  integratorName(c.kind), accuracy.c_str(), worst, where.c_str(),
+                  100 * worst_mse, evaluations);
     }
   }
 }
@@ -487,7 +494,8 @@ int runBench(const std::vector<std::string>& only, const std::string& eps_path) 
     header(
         "Kistemaker protocol (3 s), hybrid (Kistemaker) controller, female arm, "
         "accuracy " +
-        formatNumber(p.integrator.accuracy));
+        (p.integrator.accuracy > 0 ? formatNumber(p.integrator.accuracy)
+                                   : std::string("the default")));
     for (IntegratorKind kind :
          {IntegratorKind::kRungeKuttaMerson, IntegratorKind::kDormandPrince}) {
       for (double dt_out : {0.001, 0.01}) {

@@ -619,7 +619,7 @@ void runArm26Peer() {
       "| Arm26, dormand_prince %g, one output row | %.2f ms | %ld | %ld | %.0fx | %.2f "
       "ms | "
       "%.2f |\n",
-      mj_versionString(), kRepetitions, run.integrator.accuracy, 1e3 * ours, stats.steps,
+      mj_versionString(), kRepetitions, stats.accuracy, 1e3 * ours, stats.steps,
       stats.realizations, run.duration_s / ours, 1e3 * mujoco, ours / mujoco);
   std::printf(
       "\nEnd posture at 3 s: ehtm-arm shoulder %.2f / elbow %.2f deg; MuJoCo %.2f / %.2f "
@@ -739,7 +739,7 @@ int runPeers(const std::string& eps_path) {
       const KistemakerRun run =
           bench::timedKistemaker(female, eps, c.type, p, &wall, kRepetitions);
       std::printf("| %s | %s %g | %.2f ms | %ld | %ld | %.2f | %.2f |\n", c.label,
-                  integratorName(kind), p.integrator.accuracy, 1e3 * wall,
+                  integratorName(kind), run.stats.accuracy, 1e3 * wall,
                   run.stats.steps, run.stats.realizations, wall / generated,
                   wall / holzbaur);
       if (kind == IntegratorSettings{}.kind)

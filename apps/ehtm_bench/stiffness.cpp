@@ -64,7 +64,7 @@ void benchStiffness(const ArmModel& female, const EquilibriumSet& eps,
       "the movements (0-0.3 s, 1.5-1.8 s) and at rest\n\n| accuracy | steps in the "
       "movements | mean step there | steps at rest | mean step there | evaluations |\n"
       "|---|---|---|---|---|---|\n");
-  for (double accuracy : {base.integrator.accuracy, 1e-5, 1e-4}) {
+  for (double accuracy : {base.integrator.accuracyFor(false), 1e-5, 1e-4}) {
     KistemakerProtocol p = base;
     p.delay_s = 0;
     p.integrator.kind = IntegratorKind::kDormandPrince;

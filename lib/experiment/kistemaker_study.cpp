@@ -53,7 +53,10 @@ nlohmann::json targetKey(const KistemakerProtocol& p, const ArmModel& source,
           {"model", armModelTable().write(target)},
           {"transfer", transferTable().write(kistemakerTransferSettings(p))},
           {"delay_s", p.delay_s},
-          {"integrator", integratorTable().write(p.integrator)}};
+          {"integrator", integratorTable().write(p.integrator)},
+          // What an accuracy of 0 stands for: a new default is a new key.
+          {"default_accuracies",
+           {IntegratorSettings::kDefaultAccuracy, IntegratorSettings::kDefaultDelayedAccuracy}}};
 }
 std::string keyPath(const std::string& eps_path) {
   return eps_path + ".key.json";

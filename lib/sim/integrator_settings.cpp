@@ -36,8 +36,10 @@ const FieldTable<IntegratorSettings>& integratorTable() {
              "rosenbrock_w: 3rd order linearly implicit (ROS34PW2), for stiff muscles; "
              "dormand_prince: 5(4) explicit (DOPRI5), the arm's fastest: it evaluates "
              "the arm without realizing Simbody's stages")
-        .number("accuracy", &S::accuracy, "-", Range::from(0, 1, true, true),
-                "relative accuracy of the error control")
+        .number("accuracy", &S::accuracy, "-", Range::from(0, 1, false, true),
+                "relative accuracy of the error control; 0: the default, 2e-06, or "
+                "5e-07 where a controller feeds back through a neural delay (such a "
+                "loop amplifies the local errors about 20 times more)")
         .number("max_step_s", &S::max_step_s, "s", Range::nonNegative(),
                 "largest step; 0: no limit (a delayed controller limits it to its delay)")
         .number("fixed_step_s", &S::fixed_step_s, "s", Range::nonNegative(),
@@ -87,6 +89,8 @@ std::unique_ptr<SimTK::Integrator> makeIntegrator(const SimTK::System& system,
       throw std::logic_error(std::string("makeIntegrator: ") +
                              integratorName(settings.kind) + " is run by runSimulation");
   }
+  if (!(settings.accuracy > 0))
+    throw std::logic_error("makeIntegrator: the accuracy is resolved by runSimulation");
   integ->setAccuracy(settings.accuracy);
   if (settings.max_step_s > 0.0) integ->setMaximumStepSize(settings.max_step_s);
   if (settings.fixed_step_s > 0.0) integ->setFixedStepSize(settings.fixed_step_s);

@@ -31,12 +31,14 @@ enum class IntegratorKind {
 
 struct IntegratorSettings {
   IntegratorKind kind{IntegratorKind::kDormandPrince};
-  /// Relative accuracy of the error control [-]. The default keeps every row
-  /// of the Kistemaker protocol on both arms within the documented bounds of
-  /// the converged solution, 0.01 deg without delay and 0.02 deg with a 25 ms
-  /// delay (docs/performance.md: the delayed loops' phase error follows the
-  /// accuracy, not the method).
-  double accuracy{kDefaultAccuracy};
+  /// Relative accuracy of the error control [-]; 0: the run's default,
+  /// accuracyFor(). The two defaults keep every row of the Kistemaker
+  /// protocol on both arms within the documented bounds of the converged
+  /// solution, 0.01 deg without delay and 0.02 deg with a 25 ms delay, with a
+  /// margin of about 3: a loop that feeds back through a delay amplifies the
+  /// local errors about 20 times more (its phase error follows the accuracy,
+  /// not the method; docs/performance.md), so it needs the tighter one.
+  double accuracy{0.0};
   double max_step_s{0.0};    ///< largest step [s]; 0: no limit
   double fixed_step_s{0.0};  ///< > 0: take fixed steps of this size [s]
   /// The run's bound on work: a run that needs more steps fails (exit 3,
@@ -44,7 +46,16 @@ struct IntegratorSettings {
   long max_steps{kDefaultMaxSteps};
   double max_wall_s{0.0};  ///< > 0: a run that takes longer fails [s of wall time]
   static constexpr long kDefaultMaxSteps = 5'000'000;
-  static constexpr double kDefaultAccuracy = 5e-7;
+  static constexpr double kDefaultAccuracy = 2e-6;         ///< no delayed feedback
+  static constexpr double kDefaultDelayedAccuracy = 5e-7;  ///< a delayed feedback
+
+  /// The accuracy a run uses: `accuracy`, or where it is 0 the default for a
+  /// system with or without an element that reads a delayed signal
+  /// (ScheduleClock::delayedFeedback).
+  double accuracyFor(bool delayed_feedback) const {
+    if (accuracy > 0) return accuracy;
+    return delayed_feedback ? kDefaultDelayedAccuracy : kDefaultAccuracy;
+  }
 };
 
 /// The integrators' names in files: rk_merson, rk3, ...

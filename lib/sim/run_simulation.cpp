@@ -402,6 +402,8 @@ SimulationStats runSimulation(const SimTK::MultibodySystem& system,
   const auto start = std::chrono::steady_clock::now();
   SimulationStats stats;
   IntegratorSettings limited = settings;
+  limited.accuracy = settings.accuracyFor(clock.delayedFeedback());
+  stats.accuracy = limited.accuracy;
   if (clock.maxStep() > 0) {  // the delay line's contract (ScheduleClock::limitStep)
     limited.max_step_s = settings.max_step_s > 0
                              ? std::min(settings.max_step_s, clock.maxStep())

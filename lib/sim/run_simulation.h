@@ -6,7 +6,9 @@
 // it stand, and the returned stats say when and why. Anything else (an
 // exception from the output callback or a hook, an InputError) propagates:
 // it is not a failed simulation. The step is limited as the clock says
-// (ScheduleClock::limitStep). Bounded: a fixed step or an output grid that
+// (ScheduleClock::limitStep), and an accuracy of 0 is the default for a
+// system with or without a delayed feedback (IntegratorSettings::accuracyFor,
+// the clock's delayedFeedback). Bounded: a fixed step or an output grid that
 // needs more than the integrator's max_steps, or outputs beyond
 // kMaxOutputValues, is an InputError up front; a run that passes max_steps or
 // max_wall_s fails; interruptRequested() (common/interrupt.h) throws
@@ -30,6 +32,9 @@ struct SimulationStats {
   /// Right-hand-side evaluations: system realizations, or evaluations of a
   /// direct right-hand side (DirectRightHandSide).
   long realizations{};
+  /// The error control's accuracy the run used (the settings', or the
+  /// default for its system: IntegratorSettings::accuracyFor) [-].
+  double accuracy{};
   bool failed{false};
   std::string failure;  ///< what went wrong, with the time
 };

@@ -27,6 +27,10 @@ class ScheduleClock {
   void limitStep(double max_step_s);
   /// The step limit [s]; 0: none.
   double maxStep() const;
+  /// Whether an element reads a delayed signal (it registered limitStep):
+  /// such a run's default accuracy is the tighter one
+  /// (IntegratorSettings::accuracyFor).
+  bool delayedFeedback() const { return maxStep() > 0; }
 
   /// The breakpoint time that the curves are currently evaluated after.
   double activeTime(const SimTK::State& s) const;

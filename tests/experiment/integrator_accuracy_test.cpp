@@ -43,11 +43,13 @@ KistemakerProtocol tightReference(const KistemakerProtocol& p) {
   return tight;
 }
 
-// The default settings (dormand_prince, 5e-7) against rk_merson at 1e-9, on
-// the rows where the error is largest (docs/performance.md: the lambda row's
-// sustained oscillation with the delay) and on the paper's two others: within
-// 0.01 deg without delay and 0.02 deg with a 25 ms delay, the documented
-// bounds, for fewer evaluations than the reference.
+// The default settings (dormand_prince at 2e-6, or 5e-7 where a controller
+// feeds back through the delay) against rk_merson at 1e-9, on the rows where
+// the error is largest (docs/performance.md: the lambda row's sustained
+// oscillation with the delay) and on the paper's two others: within 0.01 deg
+// without delay and 0.02 deg with a 25 ms delay, the documented bounds, for
+// fewer evaluations than the reference. The alpha row reads no delayed
+// signal, so the delay leaves it at the looser default.
 TEST(IntegratorAccuracy, DefaultSettingsStayWithinTheDocumentedErrorOfATightRun) {
   const Fixture f;
   EXPECT_EQ(f.protocol.integrator.kind, IntegratorSettings{}.kind);
@@ -61,6 +63,10 @@ TEST(IntegratorAccuracy, DefaultSettingsStayWithinTheDocumentedErrorOfATightRun)
       const KistemakerRun run = runKistemaker(f.model, f.eps, type, p, {});
       const KistemakerRun reference = runKistemaker(f.model, f.eps, type, tightReference(p), {});
       ASSERT_FALSE(run.stats.failed) << run.stats.failure;
+      EXPECT_EQ(run.stats.accuracy, delay > 0 && type != ControllerType::kAlpha
+                                        ? IntegratorSettings::kDefaultDelayedAccuracy
+                                        : IntegratorSettings::kDefaultAccuracy);
+      EXPECT_EQ(reference.stats.accuracy, 1e-9);
       EXPECT_LT(largestAngleDifference(run, reference), delay > 0 ? 0.02 : 0.01);
       EXPECT_LT(run.stats.realizations, reference.stats.realizations);
     }

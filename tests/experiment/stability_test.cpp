@@ -63,7 +63,7 @@ TEST(IsometricStudy, TheEhtmRingingIsTheLockOscillatorAndConverged) {
   EXPECT_NEAR(stiffer.calm.dominant_frequency_Hz, 2 * f0, 0.6 * resolution_Hz);
 
   IsometricSettings tight = st;
-  tight.integrator.accuracy = st.integrator.accuracy / 100;
+  tight.integrator.accuracy = base.stats.accuracy / 100;
   const IsometricRun converged = runIsometric(model, MuscleType::kEhtm, tight);
   EXPECT_NEAR(base.calm.ringing_peak_to_peak / converged.calm.ringing_peak_to_peak, 1.0,
               0.1);
