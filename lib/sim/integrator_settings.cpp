@@ -39,7 +39,7 @@ const FieldTable<IntegratorSettings>& integratorTable() {
         .number("accuracy", &S::accuracy, "-", Range::from(0, 1, false, true),
                 "relative accuracy of the error control; 0: the default, 2e-06, or "
                 "5e-07 where a controller feeds back through a neural delay (such a "
-                "loop amplifies the local errors about 20 times more)")
+                "loop amplifies the local errors 15 to 50 times more)")
         .number("max_step_s", &S::max_step_s, "s", Range::nonNegative(),
                 "largest step; 0: no limit (a delayed controller limits it to its delay)")
         .number("fixed_step_s", &S::fixed_step_s, "s", Range::nonNegative(),

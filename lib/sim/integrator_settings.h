@@ -36,7 +36,7 @@ struct IntegratorSettings {
   /// protocol on both arms within the documented bounds of the converged
   /// solution, 0.01 deg without delay and 0.02 deg with a 25 ms delay, with a
   /// margin of about 3: a loop that feeds back through a delay amplifies the
-  /// local errors about 20 times more (its phase error follows the accuracy,
+  /// local errors 15 to 50 times more (its phase error follows the accuracy,
   /// not the method; docs/performance.md), so it needs the tighter one.
   double accuracy{0.0};
   double max_step_s{0.0};    ///< largest step [s]; 0: no limit
