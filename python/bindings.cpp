@@ -249,6 +249,7 @@ py::dict seriesDict(const TimeSeries& s, const SimulationStats& stats) {
   out["time_s"] = stats.simulated_time_s;
   out["steps"] = stats.steps;
   out["realizations"] = stats.realizations;
+  out["accuracy"] = stats.accuracy;
   out["wall_time_s"] = stats.wall_time_s;
   return out;
 }

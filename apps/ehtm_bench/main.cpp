@@ -448,10 +448,11 @@ void benchAccuracy(const ArmModel& female, const EquilibriumSet& eps,
       }
       const std::string accuracy =
           c.accuracy > 0 ? formatNumber(c.accuracy)
-          : delay > 0    ? "default (" + formatNumber(IntegratorSettings::kDefaultDelayedAccuracy) +
-                            "; the alpha rows " +
-                            formatNumber(IntegratorSettings::kDefaultAccuracy) + ")"
-                         : "default (" + formatNumber(IntegratorSettings::kDefaultAccuracy) + ")";
+          : delay > 0
+              ? "default (" + formatNumber(IntegratorSettings::kDefaultDelayedAccuracy) +
+                    "; the alpha rows " +
+                    formatNumber(IntegratorSettings::kDefaultAccuracy) + ")"
+              : "default (" + formatNumber(IntegratorSettings::kDefaultAccuracy) + ")";
       std::printf("| %.0f ms | %s | %s | %.3g | %s | %.3g %% | %ld |\n", delay * 1e3,
                   integratorName(c.kind), accuracy.c_str(), worst, where.c_str(),
                   100 * worst_mse, evaluations);

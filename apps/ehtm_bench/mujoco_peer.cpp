@@ -739,9 +739,8 @@ int runPeers(const std::string& eps_path) {
       const KistemakerRun run =
           bench::timedKistemaker(female, eps, c.type, p, &wall, kRepetitions);
       std::printf("| %s | %s %g | %.2f ms | %ld | %ld | %.2f | %.2f |\n", c.label,
-                  integratorName(kind), run.stats.accuracy, 1e3 * wall,
-                  run.stats.steps, run.stats.realizations, wall / generated,
-                  wall / holzbaur);
+                  integratorName(kind), run.stats.accuracy, 1e3 * wall, run.stats.steps,
+                  run.stats.realizations, wall / generated, wall / holzbaur);
       if (kind == IntegratorSettings{}.kind)
         defaults.push_back({c.label, wall, ourAngleError(female, eps, c.type, p, run),
                             c.delay_s > 0 ? 0.02 : 0.01});

@@ -56,7 +56,8 @@ nlohmann::json targetKey(const KistemakerProtocol& p, const ArmModel& source,
           {"integrator", integratorTable().write(p.integrator)},
           // What an accuracy of 0 stands for: a new default is a new key.
           {"default_accuracies",
-           {IntegratorSettings::kDefaultAccuracy, IntegratorSettings::kDefaultDelayedAccuracy}}};
+           {IntegratorSettings::kDefaultAccuracy,
+            IntegratorSettings::kDefaultDelayedAccuracy}}};
 }
 std::string keyPath(const std::string& eps_path) {
   return eps_path + ".key.json";

@@ -124,6 +124,9 @@ class _Series:
         self.columns = list(result["order"])
         self.steps = result["steps"]
         self.realizations = result["realizations"]
+        # The error control's accuracy the run used: the protocol's, or the
+        # default for a run with or without a delayed feedback.
+        self.accuracy = result["accuracy"]
         self.wall_time_s = result["wall_time_s"]  # the integration's own
         self.cpp_call_s = result.get("cpp_call_s")  # the whole C++ call (set-up included)
 

@@ -66,6 +66,24 @@ def test_simulate_gives_the_cli_rows_bit_for_bit(integrator):
     assert run.to_pandas().shape == (31, len(header))
 
 
+def test_the_default_accuracy_follows_the_delay():
+    # An accuracy of 0 (the default) is the tighter one only where a
+    # controller reads a delayed signal (the fixture's extensor, 20 ms).
+    with open(TWO_PROTOCOL) as f:
+        protocol = json.load(f)
+    protocol["integrator"] = {"name": "dormand_prince"}
+    arm = ehtm.Arm.from_file(TWO_ARM)
+    delayed = arm.simulate(protocol)
+    protocol["controllers"]["TRLA"]["delay_s"] = 0.0
+    undelayed = arm.simulate(protocol)
+    assert (delayed.accuracy, undelayed.accuracy) == (5e-7, 2e-6)
+    protocol["integrator"]["accuracy"] = 1e-5
+    assert arm.simulate(protocol).accuracy == 1e-5
+    # the looser default takes fewer steps for the same run
+    assert undelayed.steps < arm.simulate(dict(protocol, integrator={
+        "name": "dormand_prince", "accuracy": 5e-7})).steps
+
+
 def test_simulate_muscle_gives_the_cli_rows_bit_for_bit():
     with tempfile.TemporaryDirectory() as d:
         out = os.path.join(d, "m.csv")
