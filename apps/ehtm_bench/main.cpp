@@ -24,6 +24,7 @@
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -413,7 +414,7 @@ void benchAccuracy(const ArmModel& female, const EquilibriumSet& eps,
     // rk_merson 1e-5 was the default before issue 25; the default is
     // IntegratorSettings{} (the row marked "default": each row's run at the
     // default for its system, the delayed one where its controller reads a
-    // delayed signal).
+    // delayed signal; the row lists the accuracies its runs report).
     for (const Case& c : {Case{IntegratorKind::kRungeKuttaMerson, 1e-5},
                           Case{IntegratorKind::kDormandPrince, 1e-5},
                           Case{IntegratorKind::kDormandPrince, 5e-6},
@@ -428,6 +429,7 @@ void benchAccuracy(const ArmModel& female, const EquilibriumSet& eps,
       double worst = 0, worst_mse = 0;
       long evaluations = 0;
       std::string where;
+      std::set<double, std::greater<>> used;  // the accuracies the runs report
       std::size_t k = 0;
       for (const auto& [model, e] :
            {std::pair{&female, &eps}, std::pair{&male, &male_eps}}) {
@@ -435,6 +437,7 @@ void benchAccuracy(const ArmModel& female, const EquilibriumSet& eps,
           const KistemakerRun run = runKistemaker(*model, *e, r, q, {});
           const KistemakerRun& ref = references[k].first;
           evaluations += run.stats.realizations;
+          used.insert(run.stats.accuracy);
           const bench::LargestDifference d =
               bench::largestDifference(run.angle_deg, ref.angle_deg);
           if (d.value > worst) {
@@ -446,13 +449,9 @@ void benchAccuracy(const ArmModel& female, const EquilibriumSet& eps,
           ++k;
         }
       }
-      const std::string accuracy =
-          c.accuracy > 0 ? formatNumber(c.accuracy)
-          : delay > 0
-              ? "default (" + formatNumber(IntegratorSettings::kDefaultDelayedAccuracy) +
-                    "; the alpha rows " +
-                    formatNumber(IntegratorSettings::kDefaultAccuracy) + ")"
-              : "default (" + formatNumber(IntegratorSettings::kDefaultAccuracy) + ")";
+      std::string accuracy;
+      for (double a : used) accuracy += (accuracy.empty() ? "" : ", ") + formatNumber(a);
+      if (c.accuracy == 0) accuracy = "default (" + accuracy + ")";
       std::printf("| %.0f ms | %s | %s | %.3g | %s | %.3g %% | %ld |\n", delay * 1e3,
                   integratorName(c.kind), accuracy.c_str(), worst, where.c_str(),
                   100 * worst_mse, evaluations);
